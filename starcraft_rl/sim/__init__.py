@@ -1,0 +1,1 @@
+"""The combat simulator: Brood War marine combat frame by frame, compiled with numba."""

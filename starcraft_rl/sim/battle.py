@@ -1,0 +1,96 @@
+"""The state of one battle: a float64 matrix, one row per unit, one column per field.
+
+Blue units come first, red after, so a team is a slice (as in SMAX). A matrix of named columns is
+what numba compiles best; integer fields (team, order, target ids) are stored as exact floats.
+The per-frame event matrix has the same rows.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+# --- unit state columns -------------------------------------------------------------------------
+X = 0
+Y = 1  # y grows downwards, as on screen and in the engine
+HX = 2  # heading as a unit vector: (1, 0) faces east, (0, 1) faces south
+HY = 3
+HP = 4
+ALIVE = 5  # 1.0 or 0.0
+TEAM = 6  # BLUE or RED
+TYPE = 7  # row of the unit table
+COOLDOWN = 8  # frames until the weapon is ready
+WINDUP = 9  # frames until the shot of an attack under way fires (0: none under way)
+LOCK = 10  # frames until the unit may move or turn again after a shot
+ORDER = 11  # ORDER_STOP, ORDER_ATTACK or ORDER_MOVE
+ORDER_TARGET = 12  # unit row, for ORDER_ATTACK
+ORDER_X = 13  # point, for ORDER_MOVE
+ORDER_Y = 14
+SHOT_TARGET = 15  # target of the last shot, fired without moving since (a repeat is faster); -1 none
+BULLET_TARGET = 16  # target of the bullet in flight; -1 none
+BULLET_TIMER = 17  # frames until it lands
+IN_RANGE = 18  # 1.0 if the attack target was in weapon range this frame (the unit stands)
+N_FIELDS = 19
+
+BLUE = 0
+RED = 1
+
+ORDER_STOP = 0
+ORDER_ATTACK = 1
+ORDER_MOVE = 2
+
+# --- per-frame events, one row per unit ---------------------------------------------------------
+DEALT = 0  # damage this unit's bullets did this frame
+RECEIVED = 1  # damage this unit took this frame
+KILLS = 2  # units this unit's bullets killed this frame
+SHOTS = 3  # shots this unit fired this frame
+DIED = 4  # 1.0 in the frame the unit died
+HIT_BY = 5  # row of the last unit whose bullet hit this unit this frame; -1 none
+HIT_ON = 6  # row of the unit this unit's bullet hit this frame; -1 none
+N_EVENTS = 7
+
+# --- game results -------------------------------------------------------------------------------
+R_OUTCOME = 0  # +1 blue won, -1 red won, 0 draw (both sides emptied in one frame, or time limit)
+R_FRAMES = 1
+R_BLUE_ALIVE = 2
+R_RED_ALIVE = 3
+R_BLUE_HP = 4
+R_RED_HP = 5
+R_TIMEOUT = 6  # 1.0 if the time limit ended the game
+N_RESULTS = 7
+
+
+def empty_battle(n_units: int) -> np.ndarray:
+    u = np.zeros((n_units, N_FIELDS))
+    u[:, SHOT_TARGET] = -1.0
+    u[:, BULLET_TARGET] = -1.0
+    u[:, ORDER_TARGET] = -1.0
+    return u
+
+
+def empty_events(n_units: int) -> np.ndarray:
+    ev = np.zeros((n_units, N_EVENTS))
+    ev[:, HIT_BY] = -1.0
+    ev[:, HIT_ON] = -1.0
+    return ev
+
+
+def place_units(
+    blue: list[tuple[float, float]],
+    red: list[tuple[float, float]],
+    table: np.ndarray,
+    blue_heading: float = 0.0,
+    red_heading: float = np.pi,  # radians, 0 = east
+    unit_type: int = 0,
+) -> np.ndarray:
+    """A battle with units at exact positions, full health, weapons ready: for tests and tools."""
+    n = len(blue) + len(red)
+    u = empty_battle(n)
+    for i, (x, y) in enumerate(list(blue) + list(red)):
+        u[i, X], u[i, Y] = x, y
+        u[i, TEAM] = BLUE if i < len(blue) else RED
+        h = blue_heading if i < len(blue) else red_heading
+        u[i, HX], u[i, HY] = np.cos(h), np.sin(h)
+        u[i, TYPE] = unit_type
+        u[i, HP] = table[unit_type, 0]
+        u[i, ALIVE] = 1.0
+    return u

@@ -1,0 +1,308 @@
+"""Scripted players. Each is a compiled function whose docstring is its specification.
+
+Signature of every script: ``script(u, ev, team, table, reach, dist, mem, rng, frame)``. It reads
+the battle ``u``, the geometry cache (``reach[i, j]``: i can shoot j now; ``dist[i, j]``: centre
+distance) and the events ``ev`` of the frame just played, and writes orders (ORDER, ORDER_TARGET,
+ORDER_X, ORDER_Y) for the living units of ``team``. ``mem`` (n_units x MEM_FIELDS) is the script's
+own memory, passed explicitly and reset at the start of each game; ``rng`` is the team's own random
+stream. Any script can play either side.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from starcraft_rl.sim.battle import (
+    ALIVE,
+    COOLDOWN,
+    HIT_BY,
+    HP,
+    LOCK,
+    ORDER,
+    ORDER_ATTACK,
+    ORDER_MOVE,
+    ORDER_STOP,
+    ORDER_TARGET,
+    ORDER_X,
+    ORDER_Y,
+    RECEIVED,
+    TEAM,
+    TYPE,
+    X,
+    Y,
+)
+from starcraft_rl.sim.geometry import box_distance, centre_distance
+from starcraft_rl.sim.rng import randint, uniform
+from starcraft_rl.sim.units import ACQUISITION_RANGE
+
+# script memory columns
+MEM_TARGET = 0  # builtin: current automatic target (-1 none); random: unused
+MEM_NEXT = 1  # random: frame of the next decision
+MEM_FIELDS = 2
+
+SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random")
+FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
+
+# builtin AI timing (OpenBW): idle and attack-moving units rescan every 15 frames.
+BUILTIN_SCAN_FRAMES = 15
+BUILTIN_HELP_BOX = 96.0  # px: friends within this box around a damaged unit retaliate too
+KITE_STEP = 64.0  # px: how far a kiter backs off during its cooldown
+RANDOM_INTERVAL = 24  # frames between a random unit's decisions (about one game second)
+RANDOM_MOVE = 128.0  # px: radius of a random unit's move points
+
+
+@njit(cache=True, inline="always")
+def attack(u, i: int, j: int) -> None:
+    u[i, ORDER] = ORDER_ATTACK
+    u[i, ORDER_TARGET] = j
+
+
+@njit(cache=True, inline="always")
+def move(u, i: int, x: float, y: float) -> None:
+    u[i, ORDER] = ORDER_MOVE
+    u[i, ORDER_X] = x
+    u[i, ORDER_Y] = y
+
+
+@njit(cache=True)
+def closest_enemy(u, i: int, in_range_only: bool, reach, dist) -> int:
+    """Row of the living enemy of unit i closest by centre ``xy_length`` (-1 if none), ties by row."""
+    best, best_d = -1, 1e18
+    for j in range(u.shape[0]):
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == u[i, TEAM]:
+            continue
+        if in_range_only and reach[i, j] == 0.0:
+            continue
+        if dist[i, j] < best_d:
+            best, best_d = j, dist[i, j]
+    return best
+
+
+@njit(cache=True)
+def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Every unit shoots the same enemy: the one with the fewest hit points among those that any of
+    our units can reach (in weapon range now), ties broken by centre distance to our centroid, then
+    by row. With no enemy in reach, every unit walks toward (attacks) the enemy closest to itself."""
+    cx, cy, n = 0.0, 0.0, 0
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
+            cx += u[i, X]
+            cy += u[i, Y]
+            n += 1
+    if n == 0:
+        return
+    cx /= n
+    cy /= n
+    best, best_hp, best_d = -1, 1e18, 1e18
+    for j in range(u.shape[0]):
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team:
+            continue
+        reachable = False
+        for i in range(u.shape[0]):
+            if u[i, TEAM] == team and reach[i, j] == 1.0:
+                reachable = True
+                break
+        if not reachable:
+            continue
+        d = float(centre_distance(cx, cy, u[j, X], u[j, Y]))
+        if u[j, HP] < best_hp or (u[j, HP] == best_hp and d < best_d):
+            best, best_hp, best_d = j, u[j, HP], d
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
+            continue
+        if best >= 0:
+            attack(u, i, best)
+        else:
+            j = closest_enemy(u, i, False, reach, dist)
+            if j >= 0:
+                attack(u, i, j)
+
+
+@njit(cache=True)
+def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Each unit attacks the closest enemy in weapon range (centre distance); with none in range,
+    it walks toward (attacks) the closest enemy."""
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
+            continue
+        j = closest_enemy(u, i, True, reach, dist)
+        if j < 0:
+            j = closest_enemy(u, i, False, reach, dist)
+        if j >= 0:
+            attack(u, i, j)
+
+
+@njit(cache=True)
+def attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Each unit attacks the enemy in weapon range with the fewest hit points (ties: closest, then
+    row); with none in range, it walks toward (attacks) the closest enemy. No coordination."""
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
+            continue
+        best, best_hp, best_d = -1, 1e18, 1e18
+        for j in range(u.shape[0]):
+            if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or reach[i, j] == 0.0:
+                continue
+            d = dist[i, j]
+            if u[j, HP] < best_hp or (u[j, HP] == best_hp and d < best_d):
+                best, best_hp, best_d = j, u[j, HP], d
+        if best < 0:
+            best = closest_enemy(u, i, False, reach, dist)
+        if best >= 0:
+            attack(u, i, best)
+
+
+@njit(cache=True)
+def kiter(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Each unit shoots the closest enemy in range when its weapon is ready (or a shot is under way);
+    during every cooldown it backs away from the closest enemy, ``KITE_STEP`` px along the line
+    from that enemy to itself. With no enemy in range it walks toward the closest."""
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
+            continue
+        j = closest_enemy(u, i, True, reach, dist)
+        if j < 0:
+            j = closest_enemy(u, i, False, reach, dist)
+            if j >= 0:
+                attack(u, i, j)
+            continue
+        if u[i, COOLDOWN] == 0.0 or u[i, LOCK] > 0.0:
+            attack(u, i, j)  # ready, winding up, or locked after the shot
+            continue
+        dx, dy = u[i, X] - u[j, X], u[i, Y] - u[j, Y]
+        d = math.sqrt(dx * dx + dy * dy) + 1e-9
+        move(u, i, u[i, X] + KITE_STEP * dx / d, u[i, Y] + KITE_STEP * dy / d)
+
+
+@njit(cache=True)
+def random_player(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Every ``RANDOM_INTERVAL`` frames (offset by row), each unit picks uniformly among: attack each
+    living enemy, or move to a uniform random point within ``RANDOM_MOVE`` px. A unit whose target
+    died picks again at once. The baseline a learner must beat."""
+    n_enemy = 0
+    for j in range(u.shape[0]):
+        if u[j, ALIVE] == 1.0 and u[j, TEAM] != team:
+            n_enemy += 1
+    if n_enemy == 0:
+        return
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
+            continue
+        lost = u[i, ORDER] == ORDER_STOP or (
+            u[i, ORDER] == ORDER_ATTACK and u[int(u[i, ORDER_TARGET]), ALIVE] == 0.0
+        )
+        if frame < mem[i, MEM_NEXT] and not lost:
+            continue
+        mem[i, MEM_NEXT] = frame + RANDOM_INTERVAL
+        k = randint(rng, n_enemy + 1)
+        if k == n_enemy:
+            a = uniform(rng) * 2.0 * math.pi
+            r = uniform(rng) * RANDOM_MOVE
+            move(u, i, u[i, X] + r * math.cos(a), u[i, Y] + r * math.sin(a))
+            continue
+        for j in range(u.shape[0]):
+            if u[j, ALIVE] == 1.0 and u[j, TEAM] != team:
+                if k == 0:
+                    attack(u, i, j)
+                    break
+                k -= 1
+
+
+@njit(cache=True)
+def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """The game's own unit AI for units given an attack-move toward the enemy (OpenBW
+    ``order_AttackMove``, ``find_acquire_target``, ``on_hit_change_target``):
+
+    - Each unit attack-moves toward the centroid of the living enemies.
+    - Target choice: every ``BUILTIN_SCAN_FRAMES`` frames (staggered by row), a unit without a target
+      takes the closest enemy (centre distance) within its acquisition range (box distance).
+    - Sticky: a target is kept while it lives and stays within weapon range; once lost, the unit
+      switches to the closest enemy within acquisition range, or walks on.
+    - Retaliation: a unit hit this frame that has no valid target in range takes its attacker, and so
+      does every friend within a ``BUILTIN_HELP_BOX`` px box around it with no valid target in range.
+    Departure: orders take effect at once (the engine runs orders every 9 frames) and every marine is
+    one priority class, so no priority ordering is needed.
+    """
+    n = u.shape[0]
+    # retaliation, from the hits of the frame just played
+    for v in range(n):
+        if u[v, TEAM] != team or ev[v, RECEIVED] <= 0.0 or ev[v, HIT_BY] < 0.0:
+            continue
+        a = int(ev[v, HIT_BY])
+        if u[a, ALIVE] == 0.0:
+            continue
+        for f in range(n):
+            if u[f, ALIVE] == 0.0 or u[f, TEAM] != team:
+                continue
+            if f != v and (abs(u[f, X] - u[v, X]) > BUILTIN_HELP_BOX or abs(u[f, Y] - u[v, Y]) > BUILTIN_HELP_BOX):
+                continue
+            t = int(mem[f, MEM_TARGET])
+            if t >= 0 and u[t, ALIVE] == 1.0 and reach[f, t] == 1.0:
+                continue
+            mem[f, MEM_TARGET] = a
+    cx, cy, m = 0.0, 0.0, 0
+    for j in range(n):
+        if u[j, ALIVE] == 1.0 and u[j, TEAM] != team:
+            cx += u[j, X]
+            cy += u[j, Y]
+            m += 1
+    if m == 0:
+        return
+    cx /= m
+    cy /= m
+    k = -1  # index within the team: staggers the rescans the same way for both sides
+    for i in range(n):
+        if u[i, TEAM] != team:
+            continue
+        k += 1
+        if u[i, ALIVE] == 0.0:
+            continue
+        ti = int(u[i, TYPE])
+        acq = table[ti, ACQUISITION_RANGE]
+        t = int(mem[i, MEM_TARGET])
+        if t >= 0:
+            if u[t, ALIVE] == 0.0 or (
+                reach[i, t] == 0.0
+                # a retaliation target out of range is chased while it is within acquisition range
+                and box_distance(u[i, X], u[i, Y], u[t, X], u[t, Y], table, ti, int(u[t, TYPE])) > acq
+            ):
+                t = -1
+        lost = t < 0 and mem[i, MEM_TARGET] >= 0
+        if t < 0 and (lost or (frame + k) % BUILTIN_SCAN_FRAMES == 0):
+            best, best_d = -1, 1e18
+            for j in range(n):
+                if u[j, ALIVE] == 0.0 or u[j, TEAM] == team:
+                    continue
+                if box_distance(u[i, X], u[i, Y], u[j, X], u[j, Y], table, ti, int(u[j, TYPE])) > acq:
+                    continue
+                if dist[i, j] < best_d:
+                    best, best_d = j, dist[i, j]
+            t = best
+        mem[i, MEM_TARGET] = t
+        if t >= 0:
+            attack(u, i, t)
+        else:
+            move(u, i, cx, cy)
+
+
+@njit(cache=True)
+def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Dispatch to a script by its index in ``SCRIPTS``."""
+    if script == FOCUS_FIRE:
+        focus_fire(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == BUILTIN:
+        builtin(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == ATTACK_CLOSEST:
+        attack_closest(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == ATTACK_WEAKEST:
+        attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == KITER:
+        kiter(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == RANDOM:
+        random_player(u, ev, team, table, reach, dist, mem, rng, frame)
+
+
+def script_index(name: str) -> int:
+    return SCRIPTS.index(name)
