@@ -1,0 +1,145 @@
+"""Figures 3-5: win ratio per block of games against games played, one panel per learner.
+
+Plot functions take a matplotlib ``ax`` and return it; ``learning_figure`` lays out a figure and
+``write_figures`` saves the paper's three. No pyplot: figures are made and saved without global state.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from starcraft_rl.report.stats import Band
+
+MEAN_COLOR = "tab:blue"  # the paper's mean line is blue, its 68% interval red (Fig. 3 caption)
+BAND_COLOR = "tab:red"
+PAPER_COLOR = "black"
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One of the paper's learning-curve figures: a title and one (experiment, panel title) per panel."""
+
+    file: str
+    title: str
+    panels: tuple[tuple[str, str], ...]
+
+
+FIGURES = (
+    FigureSpec(
+        "fig3.png",
+        "Fig. 3: 3v3, from random weights",
+        (("3v3_sarsa", "Online Sarsa"), ("3v3_nfs", "Neural-fitted Sarsa")),
+    ),
+    FigureSpec(
+        "fig4.png",
+        "Fig. 4: 6v6, from random weights (non-incremental)",
+        (("6v6_sarsa", "Online Sarsa"), ("6v6_nfs", "Neural-fitted Sarsa")),
+    ),
+    FigureSpec(
+        "fig5.png",
+        "Fig. 5: 6v6, starting from the 3v3 networks (incremental)",
+        (("6v6_incremental_sarsa", "Online Sarsa"), ("6v6_incremental_nfs", "Neural-fitted Sarsa")),
+    ),
+)
+
+
+def plot_learning_curve(
+    ax: Axes, band: Band, title: str, paper_mean: float | None = None, paper_window: int = 1000
+) -> Axes:
+    """Mean win ratio per block with its 68% band (mean +- s.e. over seeds) and, if given, the paper's
+    Table II mean as a dashed line over the last ``paper_window`` games of our curve, where it was measured."""
+    n_max = int(band.n_seeds.max()) if len(band.n_seeds) else 0
+    ax.fill_between(
+        band.games,
+        band.low,
+        band.high,
+        color=BAND_COLOR,
+        alpha=0.25,
+        linewidth=0,
+        label="68% band (mean \u00b1 s.e.)",
+    )
+    ax.plot(
+        band.games,
+        band.mean,
+        color=MEAN_COLOR,
+        linewidth=1.6,
+        label=f"mean of {n_max} seed{'s' * (n_max != 1)}",
+    )
+    if paper_mean is not None and np.isfinite(paper_mean) and len(band.games):
+        end = float(band.games[-1])
+        start = max(0.0, end - max(paper_window, 0.15 * end))
+        ax.hlines(
+            paper_mean,
+            start,
+            end,
+            colors=PAPER_COLOR,
+            linestyles="--",
+            linewidth=2.0,
+            zorder=3,
+            label=f"paper, Table II: {paper_mean:.2f}",
+        )
+    _style(ax, title, band.block)
+    ax.legend(loc="best", fontsize=8, framealpha=0.8)
+    return ax
+
+
+def plot_missing(ax: Axes, title: str, reason: str = "no runs yet", block: int = 500) -> Axes:
+    """An empty panel that says what is missing, so a figure shows what exists."""
+    ax.text(0.5, 0.5, reason, transform=ax.transAxes, ha="center", va="center", color="0.4", fontsize=11)
+    _style(ax, title, block)
+    ax.set_xticks([])
+    return ax
+
+
+def _style(ax: Axes, title: str, block: int) -> None:
+    ax.set_title(title, fontsize=11)
+    ax.set_xlabel("games played")
+    ax.set_ylabel(f"win ratio per {block}-game block")
+    ax.set_ylim(0.0, 1.0)
+    ax.grid(True, alpha=0.3)
+    ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:g}k" if x >= 1000 else f"{x:g}")
+
+
+def learning_figure(
+    spec: FigureSpec,
+    bands: Mapping[str, Band],
+    paper_means: Mapping[str, float],
+    missing: Mapping[str, str] | None = None,
+) -> Figure:
+    """One panel per learner of ``spec`` from ``bands`` keyed by experiment (absent: an empty panel)."""
+    fig = Figure(figsize=(5.2 * len(spec.panels), 4.0), layout="constrained")
+    axes: Sequence[Axes] = fig.subplots(1, len(spec.panels), sharey=True, squeeze=False)[0]
+    blocks = {b.block for b in bands.values()}
+    for ax, (experiment, title) in zip(axes, spec.panels):
+        if experiment in bands and len(bands[experiment].games):
+            plot_learning_curve(ax, bands[experiment], title, paper_means.get(experiment))
+        else:
+            reason = (missing or {}).get(experiment, f"no runs of {experiment}")
+            plot_missing(ax, title, reason, min(blocks, default=500))
+    for ax in axes[1:]:
+        ax.set_ylabel("")
+    fig.suptitle(spec.title, fontsize=12)
+    return fig
+
+
+def write_figures(
+    bands: Mapping[str, Band],
+    paper_means: Mapping[str, float],
+    out: Path,
+    missing: Mapping[str, str] | None = None,
+) -> list[Path]:
+    """Save fig3.png, fig4.png and fig5.png to ``out``; returns their paths."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for spec in FIGURES:
+        fig = learning_figure(spec, bands, paper_means, missing)
+        fig.savefig(out / spec.file, dpi=130)
+        paths.append(out / spec.file)
+    return paths

@@ -1,0 +1,352 @@
+"""Table II beside the paper's, the comparisons the paper draws (Sec. IV), and the sweep's wall time.
+
+Writes ``table2.csv`` (one row per experiment) and ``table2.md`` (the table, the comparisons with
+95% intervals, and the wall time and machine from ``sweep.json``); prints the table with rich.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from starcraft_rl.report.stats import WINDOW, Difference, Summary, summarise, welch_difference
+
+LEARNER_ALGO = {"online_sarsa": "sarsa", "nfs": "nfs"}
+"""the paper table's learner column -> our ``algo``"""
+
+
+@dataclass(frozen=True)
+class PaperRow:
+    """One row of the paper's Table II (copied from ../shared/reference/paper-table2.csv)."""
+
+    label: str
+    scenario: str
+    algo: str
+    incremental: bool
+    mean: float
+    std: float
+    best: float
+
+    @property
+    def experiment(self) -> str:
+        """our experiment name, as in experiments/*.yaml and the run folders"""
+        return f"{self.scenario}_{'incremental_' * self.incremental}{self.algo}"
+
+
+def paper_table2() -> dict[str, PaperRow]:
+    """The paper's Table II keyed by our experiment name, in the paper's row order."""
+    text = resources.files("starcraft_rl.report").joinpath("paper_table2.csv").read_text()
+    rows = {}
+    for r in csv.DictReader(text.splitlines()):
+        row = PaperRow(
+            r["experiment"],
+            r["scenario"],
+            LEARNER_ALGO[r["learner"]],
+            r["incremental"] == "true",
+            float(r["mean_win_ratio"]),
+            float(r["std_win_ratio"]),
+            float(r["best_win_ratio"]),
+        )
+        rows[row.experiment] = row
+    return rows
+
+
+COMPARISONS: tuple[tuple[str, str, str], ...] = (
+    # (what the paper compares, a, b): the difference is mean(a) - mean(b)
+    ("NFS vs online Sarsa, 3v3 (Sec. IV-A)", "3v3_nfs", "3v3_sarsa"),
+    ("NFS vs online Sarsa, 6v6 (Sec. IV-A)", "6v6_nfs", "6v6_sarsa"),
+    ("3v3 vs 6v6, online Sarsa (Sec. IV-A)", "3v3_sarsa", "6v6_sarsa"),
+    ("3v3 vs 6v6, NFS (Sec. IV-A)", "3v3_nfs", "6v6_nfs"),
+    ("incremental vs non-incremental 6v6, online Sarsa (Sec. IV-B)", "6v6_incremental_sarsa", "6v6_sarsa"),
+    ("incremental vs non-incremental 6v6, NFS (Sec. IV-B)", "6v6_incremental_nfs", "6v6_nfs"),
+)
+
+
+@dataclass(frozen=True)
+class Row:
+    """One experiment of our Table II."""
+
+    experiment: str
+    label: str
+    summary: Summary
+    """of the per-seed win ratios over the last WINDOW games"""
+    games: tuple[int, ...]
+    """games played by each seed"""
+    complete: int
+    """seeds whose run finished"""
+    paper: PaperRow | None
+
+
+@dataclass(frozen=True)
+class Comparison:
+    label: str
+    a: str
+    b: str
+    ours: Difference
+    paper_diff: float
+    """the same difference of the paper's Table II means (NaN if either is not in it)"""
+
+
+def table_rows(
+    last_window: Mapping[str, np.ndarray], games: Mapping[str, Sequence[int]], complete: Mapping[str, int]
+) -> list[Row]:
+    """One Row per experiment: the paper's six in its order (missing ones too), then any others.
+
+    ``last_window[experiment]``: ``(n_seeds,)`` per-seed win ratios over the last WINDOW games.
+    """
+    paper = paper_table2()
+    names = list(paper) + sorted(set(last_window) - set(paper))
+    rows = []
+    for name in names:
+        values = last_window.get(name, np.array([]))
+        label = paper[name].label if name in paper else name
+        rows.append(
+            Row(
+                name,
+                label,
+                summarise(values),
+                tuple(games.get(name, ())),
+                complete.get(name, 0),
+                paper.get(name),
+            )
+        )
+    return rows
+
+
+def comparisons(last_window: Mapping[str, np.ndarray], confidence: float = 0.95) -> list[Comparison]:
+    """The paper's comparisons as Welch differences of our per-seed values, beside the paper's difference."""
+    paper = paper_table2()
+    out = []
+    for label, a, b in COMPARISONS:
+        ours = welch_difference(
+            last_window.get(a, np.array([])), last_window.get(b, np.array([])), confidence
+        )
+        paper_diff = paper[a].mean - paper[b].mean if a in paper and b in paper else math.nan
+        out.append(Comparison(label, a, b, ours, paper_diff))
+    return out
+
+
+# ---------------------------------------------------------------- formatting
+
+
+def _num(x: float, signed: bool = False) -> str:
+    if x is None or not np.isfinite(x):
+        return "\u2013"
+    return f"{x:+.2f}" if signed else f"{x:.2f}"
+
+
+def _games(games: Sequence[int]) -> str:
+    if not games:
+        return "\u2013"
+    lo, hi = min(games), max(games)
+    return f"{lo}" if lo == hi else f"{lo}\u2013{hi}"
+
+
+CSV_COLUMNS = (
+    "experiment",
+    "paper_label",
+    "seeds",
+    "complete_seeds",
+    "games_min",
+    "games_max",
+    "mean",
+    "std",
+    "best",
+    "paper_mean",
+    "paper_std",
+    "paper_best",
+    "mean_minus_paper",
+    "best_minus_paper",
+)
+
+
+def write_csv(rows: Sequence[Row], path: Path) -> None:
+    """table2.csv: ratios in [0, 1], empty where there is no value."""
+
+    def cell(x: float | None) -> str:
+        return "" if x is None or not np.isfinite(x) else f"{x:.4f}"
+
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(CSV_COLUMNS)
+        for r in rows:
+            p = r.paper
+            s = r.summary
+            w.writerow(
+                [
+                    r.experiment,
+                    p.label if p else "",
+                    s.n,
+                    r.complete,
+                    min(r.games) if r.games else "",
+                    max(r.games) if r.games else "",
+                    cell(s.mean),
+                    cell(s.std),
+                    cell(s.best),
+                    cell(p.mean if p else None),
+                    cell(p.std if p else None),
+                    cell(p.best if p else None),
+                    cell(s.mean - p.mean if p else None),
+                    cell(s.best - p.best if p else None),
+                ]
+            )
+
+
+def markdown_table(rows: Sequence[Row]) -> str:
+    lines = [
+        (
+            "| experiment | seeds | games | mean | std | best | paper mean | paper std | paper best "
+            "| mean \u2212 paper | best \u2212 paper |"
+        ),
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        p, s = r.paper, r.summary
+        seeds = f"{s.n}" if r.complete == s.n else f"{s.n} ({r.complete} finished)"
+        lines.append(
+            f"| {r.label} | {seeds} | {_games(r.games)} | {_num(s.mean)} | {_num(s.std)} | {_num(s.best)} "
+            f"| {_num(p.mean if p else math.nan)} | {_num(p.std if p else math.nan)} | {_num(p.best if p else math.nan)} "
+            f"| {_num(s.mean - p.mean if p else math.nan, True)} | {_num(s.best - p.best if p else math.nan, True)} |"
+        )
+    return "\n".join(lines)
+
+
+def markdown_comparisons(comps: Sequence[Comparison]) -> str:
+    conf = comps[0].ours.confidence if comps else 0.95
+    lines = [
+        f"| comparison | ours: difference of means [{conf:.0%} interval] | seeds | paper's difference |",
+        "|---|---|---:|---:|",
+    ]
+    for c in comps:
+        d = c.ours
+        interval = "" if not np.isfinite(d.low) else f" [{d.low:+.2f}, {d.high:+.2f}]"
+        star = " *" if d.excludes_zero else ""
+        lines.append(
+            f"| {c.label}: `{c.a}` \u2212 `{c.b}` | {_num(d.diff, True)}{interval}{star} "
+            f"| {d.n_a} vs {d.n_b} | {_num(c.paper_diff, True)} |"
+        )
+    return "\n".join(lines)
+
+
+def markdown_sweep(sweep: dict | None) -> str:
+    if not sweep:
+        return "No `sweep.json` beside the runs: wall time and machine unknown."
+    sittings = sweep.get("sittings", [])
+    m = sweep.get("machine", {})
+    total = float(sweep.get("wall_time_s", 0.0))
+    lines = [
+        (
+            f"Wall time of the whole sweep: **{total / 60:.1f} min** ({total:.0f} s) over {len(sittings)} "
+            f"sitting{'s' * (len(sittings) != 1)}."
+        ),
+        "",
+        (
+            f"Machine: {m.get('cpu', '?')}, {m.get('cores', '?')} cores; {m.get('platform', '?')}; Python "
+            f"{m.get('python', '?')}, numpy {m.get('numpy', '?')}, numba {m.get('numba', '?')}, torch {m.get('torch', '?')}."
+        ),
+        "",
+        "| sitting started (UTC) | wall time | runs trained | already finished | failed | workers | games | seeds |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for s in sittings:
+        note = " (interrupted)" if s.get("interrupted") else ""
+        lines.append(
+            f"| {s.get('started', '?')}{note} | {float(s.get('wall_time_s', 0)) / 60:.1f} min "
+            f"| {s.get('runs_trained', '?')} | {s.get('runs_skipped', '?')} | {len(s.get('runs_failed', []))} "
+            f"| {s.get('workers', '?')} | {s.get('games') or 'files'} | {s.get('seeds', '?')} |"
+        )
+    return "\n".join(lines)
+
+
+def write_markdown(
+    rows: Sequence[Row],
+    comps: Sequence[Comparison],
+    sweep: dict | None,
+    path: Path,
+    missing: Sequence[str] = (),
+    notes: Sequence[str] = (),
+) -> None:
+    parts = [
+        "# Table II: win ratio against the scripted opponent over each run's last 1000 games",
+        "",
+        (
+            f"Per seed, the win ratio over its last {WINDOW} games (all of them if it played fewer); then the mean, "
+            "sample standard deviation (ddof=1) and best over seeds. The paper's numbers are its Table II."
+        ),
+        "",
+        markdown_table(rows),
+        "",
+    ]
+    if missing:
+        parts += [f"Missing (no runs yet): {', '.join(f'`{m}`' for m in missing)}.", ""]
+    parts += [
+        "## The paper's comparisons",
+        "",
+        (
+            "Difference of the experiments' mean last-1000 win ratios with a 95% interval from Welch's t "
+            "(unequal variances, seeds as samples; no interval with fewer than two seeds a side). "
+            "`*`: the interval excludes 0."
+        ),
+        "",
+        markdown_comparisons(comps),
+        "",
+        "## Wall time and machine",
+        "",
+        markdown_sweep(sweep),
+        "",
+    ]
+    if notes:
+        parts += ["## Notes", "", *[f"- {n}" for n in notes], ""]
+    Path(path).write_text("\n".join(parts))
+
+
+def rich_table(rows: Sequence[Row]):
+    """Table II as a rich Table for the terminal."""
+    from rich.table import Table
+
+    t = Table(title=f"Table II: win ratio over the last {WINDOW} games (ours vs the paper)")
+    for col, justify in (
+        ("experiment", "left"),
+        ("seeds", "right"),
+        ("games", "right"),
+        ("mean", "right"),
+        ("std", "right"),
+        ("best", "right"),
+        ("paper mean", "right"),
+        ("paper std", "right"),
+        ("paper best", "right"),
+        ("mean \u2212 paper", "right"),
+    ):
+        t.add_column(col, justify=justify)
+    for r in rows:
+        p, s = r.paper, r.summary
+        t.add_row(
+            r.label,
+            str(s.n),
+            _games(r.games),
+            _num(s.mean),
+            _num(s.std),
+            _num(s.best),
+            _num(p.mean if p else math.nan),
+            _num(p.std if p else math.nan),
+            _num(p.best if p else math.nan),
+            _num(s.mean - p.mean if p else math.nan, True),
+        )
+    return t
+
+
+def read_sweep(out: Path, runs: Path) -> dict | None:
+    """``sweep.json`` from ``out`` or beside the runs folder, if there is one."""
+    for candidate in (Path(out) / "sweep.json", Path(runs).parent / "sweep.json"):
+        try:
+            return json.loads(candidate.read_text())
+        except (OSError, ValueError):
+            continue
+    return None

@@ -1,0 +1,260 @@
+"""The report: statistics with numbers checked by hand, then figures and tables from fake run folders."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+from fakeruns import write_fake_run, write_fake_sweep
+from matplotlib.figure import Figure
+
+from starcraft_rl.report import experiment_numbers, figures, report, stats, table2
+from starcraft_rl.report.runs import load_runs
+
+# ---------------------------------------------------------------- stats, by hand
+
+
+def test_block_win_ratios_drop_the_incomplete_last_block():
+    won = np.array([1, 1, 0, 0, 1, 0, 1])
+    assert stats.block_win_ratios(won, block=2).tolist() == [1.0, 0.0, 0.5]
+
+
+def test_500_game_blocks_of_a_run():
+    won = np.r_[np.ones(500), np.zeros(250), np.ones(250), np.zeros(499)]
+    assert stats.block_win_ratios(won).tolist() == [1.0, 0.5]
+
+
+def test_block_size_is_the_papers_500_unless_runs_are_too_short_for_five_points():
+    assert stats.block_size(50_000) == 500
+    assert stats.block_size(2500) == 500
+    assert stats.block_size(2499) == 499
+    assert stats.block_size(60) == 12
+    assert stats.block_size(3) == 1
+
+
+def test_mean_band_is_mean_plus_minus_one_standard_error():
+    # block 1: 0.2, 0.4 -> mean 0.3, sample std 0.1414, s.e. 0.1414/sqrt(2) = 0.1
+    # block 2: 0.4, 0.8 -> mean 0.6, s.e. 0.2
+    band = stats.mean_band(np.array([[0.2, 0.4], [0.4, 0.8]]), block=500)
+    assert band.games.tolist() == [500, 1000]
+    np.testing.assert_allclose(band.mean, [0.3, 0.6])
+    np.testing.assert_allclose(band.low, [0.2, 0.4])
+    np.testing.assert_allclose(band.high, [0.4, 0.8])
+    assert band.n_seeds.tolist() == [2, 2]
+
+
+def test_mean_band_with_a_shorter_seed_and_a_single_seed():
+    blocks = stats.stack_blocks([np.array([0.2, 0.4]), np.array([0.4])])
+    assert np.isnan(blocks[1, 1])
+    band = stats.mean_band(blocks, block=10)
+    np.testing.assert_allclose(band.mean, [0.3, 0.4])
+    assert band.n_seeds.tolist() == [2, 1]
+    # one seed: no spread to measure, the band is the line
+    assert band.low[1] == band.high[1] == 0.4
+
+
+def test_last_window_win_ratio():
+    won = np.r_[np.ones(500), np.zeros(750), np.ones(250)]
+    assert stats.last_window_win_ratio(won) == 0.25  # last 1000: 750 lost, 250 won
+    assert stats.last_window_win_ratio(np.array([1, 0, 1, 1])) == 0.75  # fewer games: all of them
+    assert math.isnan(stats.last_window_win_ratio(np.array([])))
+
+
+def test_summary_mean_sample_std_and_best():
+    s = stats.summarise(np.array([0.6, 0.7, 0.8]))
+    assert s.mean == pytest.approx(0.7)
+    assert s.std == pytest.approx(0.1)  # sqrt((0.01 + 0 + 0.01) / 2)
+    assert s.best == 0.8
+    assert s.n == 3
+    one = stats.summarise(np.array([0.5]))
+    assert one.mean == 0.5 and math.isnan(one.std) and one.best == 0.5
+    assert stats.summarise(np.array([])).n == 0
+
+
+@pytest.mark.parametrize(
+    ("df", "t"),
+    [
+        (1, 12.7062047),
+        (2, 4.3026527),
+        (4, 2.7764451),
+        (10, 2.2281389),
+        (30, 2.0422725),
+        (math.inf, 1.9599640),
+    ],
+)
+def test_student_t_quantile_matches_the_tables(df, t):
+    assert stats.student_t_quantile(0.975, df) == pytest.approx(t, abs=1e-6)
+    assert stats.student_t_quantile(0.025, df) == pytest.approx(-t, abs=1e-6)
+
+
+def test_student_t_cdf_is_symmetric_and_a_half_at_zero():
+    assert stats.student_t_cdf(0.0, 3.5) == pytest.approx(0.5)
+    assert stats.student_t_cdf(1.3, 3.5) + stats.student_t_cdf(-1.3, 3.5) == pytest.approx(1.0)
+
+
+def test_welch_interval_by_hand():
+    # a = [1, 3], b = [0, 2]: diff 1; s^2 = 2 each, se = sqrt(2/2 + 2/2) = sqrt(2);
+    # df = (1 + 1)^2 / (1/1 + 1/1) = 2; t_0.975,2 = 4.302653; half width = 6.084886
+    d = stats.welch_difference(np.array([1.0, 3.0]), np.array([0.0, 2.0]))
+    assert d.diff == pytest.approx(1.0)
+    assert d.df == pytest.approx(2.0)
+    assert d.low == pytest.approx(1.0 - 4.302653 * math.sqrt(2), abs=1e-5)
+    assert d.high == pytest.approx(1.0 + 4.302653 * math.sqrt(2), abs=1e-5)
+    assert not d.excludes_zero
+
+
+def test_welch_unequal_sizes_and_variances():
+    # a = [1, 2, 3]: var 1, /3; b = [4, 5, 6, 7]: var 5/3, /4 -> se^2 = 0.75
+    # df = 0.75^2 / ((1/3)^2 / 2 + (5/12)^2 / 3) = 4.9592
+    d = stats.welch_difference(np.array([1, 2, 3]), np.array([4, 5, 6, 7]))
+    assert d.diff == pytest.approx(-3.5)
+    assert d.df == pytest.approx(0.5625 / (1 / 18 + 25 / 432), rel=1e-9)
+    half = stats.student_t_quantile(0.975, d.df) * math.sqrt(0.75)
+    assert (d.low, d.high) == (pytest.approx(-3.5 - half), pytest.approx(-3.5 + half))
+    assert 2.57 < half / math.sqrt(0.75) < 2.58  # t_0.975 between df 5 (2.571) and df 4.9
+    assert d.excludes_zero
+
+
+def test_welch_without_enough_seeds_has_no_interval():
+    d = stats.welch_difference(np.array([0.5]), np.array([0.2, 0.4]))
+    assert d.diff == pytest.approx(0.2) and math.isnan(d.low) and math.isnan(d.high)
+    assert math.isnan(stats.welch_difference(np.array([]), np.array([0.2, 0.4])).diff)
+
+
+# ---------------------------------------------------------------- reading runs
+
+
+def test_load_runs_reads_seed_folders_and_ignores_the_rest(tmp_path):
+    write_fake_run(tmp_path / "3v3_sarsa" / "seed0", [1, 0, 1])
+    write_fake_run(tmp_path / "3v3_sarsa" / "seed1", [0, 0, 1, 1], complete=False)
+    (tmp_path / ".submitit").mkdir()
+    (tmp_path / "multirun.yaml").write_text("x: 1\n")
+    (tmp_path / "3v3_sarsa" / "notaseed").mkdir()
+    (tmp_path / "3v3_nfs" / "seed0").mkdir(parents=True)  # started, no games.csv yet
+    runs, warnings = load_runs(tmp_path)
+    assert list(runs) == ["3v3_sarsa"]
+    assert runs["3v3_sarsa"][0].won.tolist() == [1, 0, 1] and runs["3v3_sarsa"][0].complete
+    assert runs["3v3_sarsa"][1].n_games == 4 and not runs["3v3_sarsa"][1].complete
+    assert len(warnings) == 1 and "3v3_nfs" in warnings[0]
+
+
+def test_load_run_drops_a_half_written_last_line_and_sorts_games(tmp_path):
+    folder = write_fake_run(tmp_path / "x" / "seed0", [1, 0, 1], complete=False)
+    text = (folder / "games.csv").read_text().splitlines()
+    (folder / "games.csv").write_text("\n".join([text[0], text[3], text[1], text[2], "3,"]) + "\n")
+    runs, _ = load_runs(tmp_path)
+    assert runs["x"][0].won.tolist() == [1, 0, 1]
+
+
+# ---------------------------------------------------------------- tables and figures
+
+
+def test_paper_table2_is_packaged_with_our_experiment_names():
+    paper = table2.paper_table2()
+    assert list(paper) == [
+        "3v3_sarsa",
+        "3v3_nfs",
+        "6v6_sarsa",
+        "6v6_nfs",
+        "6v6_incremental_sarsa",
+        "6v6_incremental_nfs",
+    ]
+    assert (paper["3v3_nfs"].mean, paper["3v3_nfs"].std, paper["3v3_nfs"].best) == (0.75, 0.11, 0.85)
+    assert paper["6v6_incremental_sarsa"].incremental and paper["6v6_incremental_sarsa"].label.startswith(
+        "6v6"
+    )
+
+
+def test_comparisons_are_welch_differences_beside_the_papers():
+    last = {"3v3_nfs": np.array([0.8, 0.9]), "3v3_sarsa": np.array([0.6, 0.7])}
+    comps = {(c.a, c.b): c for c in table2.comparisons(last)}
+    c = comps[("3v3_nfs", "3v3_sarsa")]
+    assert c.ours.diff == pytest.approx(0.2)
+    assert c.paper_diff == pytest.approx(0.05)
+    # a = [.8, .9], b = [.6, .7]: s^2 = .005 each, se = sqrt(.005), df 2
+    assert c.ours.high - c.ours.diff == pytest.approx(4.302653 * math.sqrt(0.005), abs=1e-6)
+    assert math.isnan(comps[("6v6_incremental_nfs", "6v6_nfs")].ours.diff)  # neither ran
+
+
+def test_report_writes_figures_and_tables_from_fake_runs(tmp_path, capsys):
+    write_fake_sweep(tmp_path / "runs", games=3000, seeds=3)
+    (tmp_path / "sweep.json").write_text(
+        json.dumps(
+            {
+                "sittings": [
+                    {
+                        "started": "2025-01-01T00:00:00+00:00",
+                        "wall_time_s": 1800.0,
+                        "runs_trained": 18,
+                        "runs_skipped": 0,
+                        "runs_failed": [],
+                        "workers": 2,
+                        "games": 3000,
+                        "seeds": 3,
+                    }
+                ],
+                "wall_time_s": 1800.0,
+                "machine": {"cpu": "Fake CPU 9000", "cores": 2, "python": "3.11"},
+            }
+        )
+    )
+    report(str(tmp_path / "runs"), str(tmp_path))
+    for name in ("fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"):
+        assert (tmp_path / name).stat().st_size > 0
+    rows = list(csv.DictReader((tmp_path / "table2.csv").read_text().splitlines()))
+    assert [r["experiment"] for r in rows] == list(table2.paper_table2())
+    runs, _ = load_runs(tmp_path / "runs")
+    expected = np.mean([r.won[-1000:].mean() for r in runs["3v3_sarsa"].values()])
+    assert float(rows[0]["mean"]) == pytest.approx(expected, abs=1e-4)
+    assert rows[0]["seeds"] == "3" and rows[0]["games_min"] == "3000" and rows[0]["paper_mean"] == "0.7000"
+    assert float(rows[0]["mean_minus_paper"]) == pytest.approx(float(rows[0]["mean"]) - 0.70, abs=2e-4)
+    md = (tmp_path / "table2.md").read_text()
+    assert "| 3v3 Online Sarsa | 3 | 3000 |" in md
+    assert "incremental vs non-incremental 6v6, NFS" in md and "Welch" in md
+    assert "30.0 min" in md and "Fake CPU 9000" in md
+    out = capsys.readouterr().out
+    assert "Table II" in out and "3v3 Online Sarsa" in out
+
+
+def test_a_missing_experiment_is_reported_not_a_crash(tmp_path, capsys):
+    write_fake_sweep(
+        tmp_path / "runs", games=1200, seeds=2, skip=("6v6_incremental_nfs", "6v6_incremental_sarsa")
+    )
+    report(str(tmp_path / "runs"), str(tmp_path / "out"))
+    assert (tmp_path / "out" / "fig5.png").exists()
+    md = (tmp_path / "out" / "table2.md").read_text()
+    assert "Missing (no runs yet): `6v6_incremental_sarsa`, `6v6_incremental_nfs`" in md
+    assert "| 6v6 Incremental NFS | 0 | \u2013 |" in md
+    assert "240-game blocks" in md  # 1200 games: too short for five 500-game blocks
+    assert "No `sweep.json`" in md
+    assert "missing (no runs yet)" in capsys.readouterr().out
+
+
+def test_report_of_an_empty_folder(tmp_path):
+    report(str(tmp_path / "nothing"), str(tmp_path / "out"))
+    assert (tmp_path / "out" / "fig3.png").exists()
+    assert "Missing (no runs yet)" in (tmp_path / "out" / "table2.md").read_text()
+
+
+def test_experiment_numbers_use_one_block_size_for_all(tmp_path):
+    write_fake_run(tmp_path / "a" / "seed0", np.ones(3000, int))
+    write_fake_run(tmp_path / "b" / "seed0", np.r_[np.zeros(500, int), np.ones(500, int)])
+    bands, last = experiment_numbers(load_runs(tmp_path)[0])
+    assert bands["a"].block == bands["b"].block == 200  # 1000 games / 5 points
+    assert bands["b"].mean.tolist() == [0, 0, 0.5, 1, 1]
+    assert last["b"].tolist() == [0.5]
+
+
+def test_plot_functions_take_an_ax_and_return_it():
+    fig = Figure()
+    ax = fig.subplots()
+    band = stats.mean_band(np.array([[0.2, 0.4, 0.5], [0.4, 0.6, 0.7]]), block=500)
+    assert figures.plot_learning_curve(ax, band, "Online Sarsa", paper_mean=0.7) is ax
+    assert ax.get_ylim() == (0.0, 1.0)
+    assert "500-game block" in ax.get_ylabel()
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert labels == ["68% band (mean \u00b1 s.e.)", "mean of 2 seeds", "paper, Table II: 0.70"]
+    assert figures.plot_missing(fig.subplots(), "NFS") is not None
