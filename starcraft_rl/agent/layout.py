@@ -1,0 +1,70 @@
+"""The network input layout (Sec. II-B1, II-B2), one documented place.
+
+For grid size G (9) and M unit slots a side (``max_units``, 6 by default):
+
+    offset                      size    what (all normalised, Sec. II-B2)
+    0                           G*G     enemy positions: enemies in the cell / enemies at the start
+    G*G                         G*G     ally positions (other allies) / allies at the start
+    2 G*G                       G*G     enemy hit points: sum of hp / hp_max in the cell
+    3 G*G                       G*G     ally hit points (other allies)
+    4 G*G                       G*G     allies' targets: at each enemy's cell, allies attacking it / allies at start
+    5 G*G                       G*G     enemies' targets: at each ally's cell (self too), enemies attacking it / enemies at start
+    6 G*G                       G*G     candidate target's position: 1 in its cell (attack candidates only)
+    7 G*G                       G*G     dangerousness (Fig. 2): min(1, sum of damage per shot of the enemies
+                                        whose reach covers the cell centre / own hit points)
+    8 G*G                       G*G     supported positions: allies whose reach covers the cell / allies at start
+    9 G*G + 0                   1       own hit points / hp_max
+    9 G*G + 1                   1       weapon status: cooldown left / (nominal cooldown + 2)
+    9 G*G + 2                   1       Euclidean distance to the candidate / arena diagonal (attack only)
+    9 G*G + 3                   1       1 if the candidate is the unit's previous target (attack only)
+    9 G*G + 4                   1       allies attacking the candidate / allies at start (attack only)
+    9 G*G + 5                   1       enemies attacking this unit / enemies at start
+    9 G*G + 6                   1       the candidate's hit points / hp_max (attack only)
+    9 G*G + 7                   M - 1   hit points / hp_max of the other allies, nearest first, then zeros
+    9 G*G + 7 + M - 1           M       hit points / hp_max of the enemies, nearest first, then zeros
+
+Size: 9 G^2 + 2 M + 6 = 747 for G = 9, M = 6. The paper reports 671 inputs without their layout; nine
+9x9 grids alone are 729 cells, so its grids cannot all have been 9x9 or not all cells were inputs.
+We keep every cell of every grid. The candidate's own hit points (entry 9 G*G + 6) are our reading of
+"hit points of enemies" for the enemy being evaluated: without it the network must match the
+candidate grid against the hit-point grid cell by cell, which a 50-unit MLP learns slowly. Grids are centred on the unit and turned with its facing: column =
+forward distance, row = distance to the unit's right (y grows downward), both in cells.
+Per-unit slots beyond the scenario's size are zero, so a network for M = 6 plays 3v3 unchanged
+(Sec. III-F). The evade network sees the same vector with the attack-only entries zero.
+"""
+
+from __future__ import annotations
+
+N_GRIDS = 9
+G_ENEMY_POS, G_ALLY_POS, G_ENEMY_HP, G_ALLY_HP, G_ALLY_TARGETS, G_ENEMY_TARGETS, G_CANDIDATE, G_DANGER, G_SUPPORT = range(9)
+GRID_NAMES = (
+    "enemy positions",
+    "ally positions",
+    "enemy hit points",
+    "ally hit points",
+    "allies' targets",
+    "enemies' targets",
+    "candidate target",
+    "dangerousness",
+    "supported positions",
+)
+S_HP, S_WEAPON, S_DIST, S_SAME, S_ALLIES_ON_TARGET, S_ENEMIES_ON_ME, S_TARGET_HP = range(7)
+N_SCALARS = 7
+
+
+def input_size(grid_cells: int = 9, max_units: int = 6) -> int:
+    """Length of the input vector for G = grid_cells and M = max_units."""
+    return N_GRIDS * grid_cells * grid_cells + N_SCALARS + (max_units - 1) + max_units
+
+
+def describe(grid_cells: int = 9, max_units: int = 6) -> list[tuple[int, int, str]]:
+    """(offset, size, name) of every block, in order."""
+    g2 = grid_cells * grid_cells
+    out = [(k * g2, g2, f"grid: {name}") for k, name in enumerate(GRID_NAMES)]
+    base = N_GRIDS * g2
+    names = ["own hit points", "weapon status", "distance to candidate", "same target as before",
+             "allies attacking candidate", "enemies attacking me", "candidate hit points"]
+    out += [(base + k, 1, n) for k, n in enumerate(names)]
+    out.append((base + N_SCALARS, max_units - 1, "ally hit points, nearest first"))
+    out.append((base + N_SCALARS + max_units - 1, max_units, "enemy hit points, nearest first"))
+    return out

@@ -1,0 +1,36 @@
+"""The reward (Sec. III-D): per frame R = damage done - damage received + 60 kills (eq. 5), summed
+over an action with the short-term memory decay (STMR), and the dead-unit and end-of-game rules.
+
+STMR: at the end of an action, r_t = sum_i R_i kappa^(f - i) over the action's frames. We apply
+kappa once per frame (the paper's "when time passes ... decreases by a decaying factor"; the frame
+is the game's unit of time), incrementally: m <- kappa m + R_frame, so r_t = m at the action's end.
+Kills count for the unit whose bullet killed (eq. 5 per unit). A unit that dies receives the mean
+of its living allies' running rewards at that moment (Sec. III-D2; ``dead_reward=own`` keeps its
+own), as a terminal transition; at the game's end every unit's last transition, dead or alive,
+also gets the win or loss reward. All rewards are multiplied by ``reward_scale`` when stored.
+"""
+
+from __future__ import annotations
+
+from numba import njit
+
+from starcraft_rl.agent.params import AP_KAPPA, AP_KILL
+from starcraft_rl.sim.battle import DEALT, KILLS, RECEIVED
+
+
+@njit(cache=True, inline="always")
+def frame_reward(ev, i: int, ap) -> float:
+    """eq. 5 for unit i in the frame just played."""
+    return ev[i, DEALT] - ev[i, RECEIVED] + ap[AP_KILL] * ev[i, KILLS]
+
+
+@njit(cache=True, inline="always")
+def stmr_step(memory: float, r_frame: float, ap) -> float:
+    """One frame of the short-term memory reward: kappa * memory + R."""
+    return ap[AP_KAPPA] * memory + r_frame
+
+
+def stmr(rewards, kappa: float = 0.8) -> float:
+    """r_t = sum_i R_i kappa^(f - i) for per-frame rewards R_0..R_f (a reference for tests)."""
+    f = len(rewards) - 1
+    return float(sum(r * kappa ** (f - i) for i, r in enumerate(rewards)))

@@ -1,0 +1,189 @@
+"""Sensing (Sec. II-B1..3): the input vector of a unit for each candidate action.
+
+The vector's layout is documented in layout.py. The part shared by all candidates is built once
+per decision (``sense_shared``); each attack candidate adds at most four entries
+(``candidate_features``), so a decision over k candidates costs one sensing pass, not k.
+Grids are rotation invariant: every distance is Euclidean and every position is taken relative
+to the unit and its facing.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from starcraft_rl.agent.layout import (
+    G_ALLY_HP, G_ALLY_POS, G_ALLY_TARGETS, G_CANDIDATE, G_DANGER, G_ENEMY_HP, G_ENEMY_POS,
+    G_ENEMY_TARGETS, G_SUPPORT, N_GRIDS, N_SCALARS, S_ALLIES_ON_TARGET, S_DIST, S_ENEMIES_ON_ME, S_HP,
+    S_SAME, S_TARGET_HP, S_WEAPON,
+)
+from starcraft_rl.agent.params import AP_CELL, AP_GRID, AP_MAX_UNITS, AP_REACH_MARGIN
+from starcraft_rl.sim.battle import ALIVE, COOLDOWN, HP, HX, HY, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM, TYPE, X, Y
+from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
+from starcraft_rl.sim.units import DAMAGE, HP_MAX, WEAPON_RANGE
+
+
+@njit(cache=True, inline="always")
+def grid_cell(u, i: int, px: float, py: float, ap) -> int:
+    """Index (row * G + col) of the cell of unit i's grid that holds point (px, py); -1 if outside.
+    Column counts forward along the unit's facing, row to its right."""
+    g = int(ap[AP_GRID])
+    cs = ap[AP_CELL]
+    dx, dy = px - u[i, X], py - u[i, Y]
+    fwd = dx * u[i, HX] + dy * u[i, HY]
+    right = -dx * u[i, HY] + dy * u[i, HX]
+    col = int(math.floor(fwd / cs + g / 2.0))
+    row = int(math.floor(right / cs + g / 2.0))
+    if col < 0 or col >= g or row < 0 or row >= g:
+        return -1
+    return row * g + col
+
+
+@njit(cache=True, inline="always")
+def attackers_of(u, j: int) -> int:
+    """Living units whose order is to attack unit j."""
+    n = 0
+    for k in range(u.shape[0]):
+        if u[k, ALIVE] == 1.0 and u[k, ORDER] == ORDER_ATTACK and int(u[k, ORDER_TARGET]) == j:
+            n += 1
+    return n
+
+
+@njit(cache=True)
+def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf, dist_buf) -> None:
+    """Write into ``x`` (length input_size, overwritten) every entry that does not depend on the
+    candidate. ``order_buf``/``dist_buf`` are scratch arrays of length n_units."""
+    g = int(ap[AP_GRID])
+    g2 = g * g
+    m = int(ap[AP_MAX_UNITS])
+    cs = ap[AP_CELL]
+    margin = ap[AP_REACH_MARGIN]
+    for k in range(x.shape[0]):
+        x[k] = 0.0
+    team = u[i, TEAM]
+    ti = int(u[i, TYPE])
+    hp_i = max(u[i, HP], 1e-9)
+    n = u.shape[0]
+    # unit grids
+    for k in range(n):
+        if u[k, ALIVE] == 0.0:
+            continue
+        c = grid_cell(u, i, u[k, X], u[k, Y], ap)
+        tk = int(u[k, TYPE])
+        hpf = u[k, HP] / table[tk, HP_MAX]
+        if u[k, TEAM] != team:
+            if c >= 0:
+                x[G_ENEMY_POS * g2 + c] += 1.0 / n_enemy0
+                x[G_ENEMY_HP * g2 + c] += hpf
+                x[G_ALLY_TARGETS * g2 + c] += attackers_of(u, k) / n_ally0
+        else:
+            if c >= 0:
+                if k != i:
+                    x[G_ALLY_POS * g2 + c] += 1.0 / n_ally0
+                    x[G_ALLY_HP * g2 + c] += hpf
+                x[G_ENEMY_TARGETS * g2 + c] += attackers_of(u, k) / n_enemy0
+    # reach grids: dangerousness (Fig. 2) and support, at each cell centre
+    for row in range(g):
+        for col in range(g):
+            fwd = (col - g / 2.0 + 0.5) * cs
+            right = (row - g / 2.0 + 0.5) * cs
+            cx = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
+            cy = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
+            danger = 0.0
+            support = 0.0
+            for k in range(n):
+                if u[k, ALIVE] == 0.0 or k == i:
+                    continue
+                tk = int(u[k, TYPE])
+                r = table[tk, WEAPON_RANGE] + margin
+                dx, dy = cx - u[k, X], cy - u[k, Y]
+                if dx * dx + dy * dy > r * r:
+                    continue
+                if u[k, TEAM] != team:
+                    danger += table[tk, DAMAGE]
+                else:
+                    support += 1.0
+            c = row * g + col
+            if danger > 0.0:
+                x[G_DANGER * g2 + c] = min(1.0, danger / hp_i)
+            if support > 0.0:
+                x[G_SUPPORT * g2 + c] = support / n_ally0
+    base = N_GRIDS * g2
+    x[base + S_HP] = u[i, HP] / table[ti, HP_MAX]
+    x[base + S_WEAPON] = u[i, COOLDOWN] / (table[ti, NOMINAL_COOLDOWN] + 2.0)
+    x[base + S_ENEMIES_ON_ME] = attackers_of(u, i) / n_enemy0
+    # hit-point slots, nearest first (insertion sort by Euclidean distance)
+    for side in range(2):
+        cnt = 0
+        for k in range(n):
+            if u[k, ALIVE] == 0.0 or k == i:
+                continue
+            if (u[k, TEAM] == team) != (side == 0):
+                continue
+            dx, dy = u[k, X] - u[i, X], u[k, Y] - u[i, Y]
+            d = dx * dx + dy * dy
+            p = cnt
+            while p > 0 and dist_buf[p - 1] > d:
+                dist_buf[p] = dist_buf[p - 1]
+                order_buf[p] = order_buf[p - 1]
+                p -= 1
+            dist_buf[p] = d
+            order_buf[p] = k
+            cnt += 1
+        slots = m - 1 if side == 0 else m
+        off = base + N_SCALARS + (0 if side == 0 else m - 1)
+        for s in range(min(cnt, slots)):
+            k = order_buf[s]
+            x[off + s] = u[k, HP] / table[int(u[k, TYPE]), HP_MAX]
+
+
+@njit(cache=True)
+def candidate_features(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, diag: float, cidx, cval) -> int:
+    """The attack-only entries for candidate enemy j, as (index, value) pairs in cidx/cval; returns
+    how many (at most 5). They are zero in the shared part, so adding them completes the vector."""
+    g = int(ap[AP_GRID])
+    g2 = g * g
+    base = N_GRIDS * g2
+    n = 0
+    c = grid_cell(u, i, u[j, X], u[j, Y], ap)
+    if c >= 0:
+        cidx[n] = G_CANDIDATE * g2 + c
+        cval[n] = 1.0
+        n += 1
+    dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+    cidx[n] = base + S_DIST
+    cval[n] = math.sqrt(dx * dx + dy * dy) / diag
+    n += 1
+    if u[j, HP] > 0.0:
+        cidx[n] = base + S_TARGET_HP
+        cval[n] = u[j, HP] / table[int(u[j, TYPE]), HP_MAX]
+        n += 1
+    if j == prev_target:
+        cidx[n] = base + S_SAME
+        cval[n] = 1.0
+        n += 1
+    a = 0
+    for k in range(u.shape[0]):
+        if k != i and u[k, ALIVE] == 1.0 and u[k, TEAM] == u[i, TEAM] and u[k, ORDER] == ORDER_ATTACK and int(u[k, ORDER_TARGET]) == j:
+            a += 1
+    if a > 0:
+        cidx[n] = base + S_ALLIES_ON_TARGET
+        cval[n] = a / n_ally0
+        n += 1
+    return n
+
+
+def sense_dense(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, n_enemy0: int, diag: float):
+    """The whole input vector of unit i for candidate j (-1: evade), from Python (tests, tools)."""
+    import numpy as np
+
+    x = np.zeros(int(ap[14]))
+    n = u.shape[0]
+    sense_shared(u, i, table, ap, n_ally0, n_enemy0, x, np.zeros(n, dtype=np.int64), np.zeros(n))
+    if j >= 0:
+        cidx = np.zeros(8, dtype=np.int64)
+        cval = np.zeros(8)
+        k = candidate_features(u, i, j, prev_target, table, ap, n_ally0, diag, cidx, cval)
+        x[cidx[:k]] += cval[:k]
+    return x

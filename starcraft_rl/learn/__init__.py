@@ -1,0 +1,2 @@
+"""The learners: two shared Q-networks (Sec. II-B), Boltzmann exploration (eq. 4), online Sarsa
+(eq. 3) and neural-fitted Sarsa (Algorithm 1)."""

@@ -1,0 +1,127 @@
+"""The Q-network of one action type (Sec. II-B, eq. 1, Fig. 1): input -> tanh(50) -> linear(1).
+
+Two of them (attack, evade) are shared by all units. The hot path uses hand-written compiled
+kernels on sparse inputs (the vision grids are mostly zero); ``QNet`` is the torch reference
+definition, used for checkpoints users can load and to check the kernels' gradients in tests.
+
+Weights as arrays (index 0 = attack network, 1 = evade network):
+    w1: (2, D, H)  input-major, so the row of an active input is contiguous
+    b1: (2, H)
+    w2: (2, H)
+    b2: (2,)
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import torch
+from numba import njit
+
+ATTACK_NET = 0
+EVADE_NET = 1
+NET_NAMES = ("attack", "evade")
+
+
+@njit(cache=True)
+def hidden_pre(w1, b1, net: int, idx, val, start: int, nnz: int, h) -> None:
+    """h = b1 + sum_k w1[idx_k] * val_k over the sparse input idx/val[start:start+nnz]."""
+    hdim = h.shape[0]
+    for j in range(hdim):
+        h[j] = b1[net, j]
+    for k in range(start, start + nnz):
+        i = idx[k]
+        v = val[k]
+        for j in range(hdim):
+            h[j] += w1[net, i, j] * v
+
+
+@njit(cache=True)
+def output_from_pre(w2, b2, net: int, pre, h) -> float:
+    """Q = b2 + w2 . tanh(pre); the activations are written to h."""
+    q = b2[net]
+    for j in range(pre.shape[0]):
+        a = math.tanh(pre[j])
+        h[j] = a
+        q += w2[net, j] * a
+    return q
+
+
+@njit(cache=True)
+def q_value(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, pre, h) -> float:
+    """Q of a sparse input; ``pre``/``h`` are scratch arrays of length H."""
+    hidden_pre(w1, b1, net, idx, val, start, nnz, pre)
+    return output_from_pre(w2, b2, net, pre, h)
+
+
+@njit(cache=True)
+def sgd_step(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, target: float, lr: float, pre, h) -> float:
+    """One gradient step on 0.5 (Q(x) - target)^2 for a sparse input; returns Q before the step.
+
+    This is eq. 3 for a network: Q <- Q + alpha [target - Q] becomes a step of alpha along the
+    gradient of Q, scaled by the TD error.
+    """
+    q = q_value(w1, b1, w2, b2, net, idx, val, start, nnz, pre, h)
+    err = q - target
+    hdim = h.shape[0]
+    # delta of the hidden pre-activations (uses w2 before its update)
+    for j in range(hdim):
+        pre[j] = err * w2[net, j] * (1.0 - h[j] * h[j])
+    for j in range(hdim):
+        w2[net, j] -= lr * err * h[j]
+    b2[net] -= lr * err
+    for j in range(hdim):
+        b1[net, j] -= lr * pre[j]
+    for k in range(start, start + nnz):
+        i = idx[k]
+        v = lr * val[k]
+        for j in range(hdim):
+            w1[net, i, j] -= v * pre[j]
+    return q
+
+
+def init_weights(input_size: int, hidden: int, seed: int, scale: float = 1.0, output_scale: float = 0.0):
+    """Both networks' weights from a generator derived from the run seed only (ours): hidden
+    weights uniform in +-scale/sqrt(fan_in); output weights uniform in +-output_scale/sqrt(hidden),
+    zero by default, so every Q starts at 0 and the first games explore all actions evenly
+    instead of following the random network's arbitrary preferences."""
+    rng = np.random.default_rng([seed, 0x51A7])
+    w1 = rng.uniform(-1, 1, size=(2, input_size, hidden)) * scale / math.sqrt(input_size)
+    b1 = rng.uniform(-1, 1, size=(2, hidden)) * scale / math.sqrt(input_size)
+    w2 = rng.uniform(-1, 1, size=(2, hidden)) * output_scale / math.sqrt(hidden)
+    b2 = np.zeros(2)
+    return w1, b1, w2, b2
+
+
+class QNet(torch.nn.Module):
+    """Reference definition of one action type's network (eq. 1): Linear -> tanh -> Linear(1)."""
+
+    def __init__(self, input_size: int, hidden: int = 50):
+        super().__init__()
+        self.hidden = torch.nn.Linear(input_size, hidden)
+        self.out = torch.nn.Linear(hidden, 1)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.out(torch.tanh(self.hidden(x))).squeeze(-1)
+
+
+def to_torch(w1, b1, w2, b2, net: int) -> QNet:
+    """The torch module holding network ``net`` of the kernel arrays (float64)."""
+    d, h = w1.shape[1], w1.shape[2]
+    m = QNet(d, h).double()
+    with torch.no_grad():
+        m.hidden.weight.copy_(torch.from_numpy(np.ascontiguousarray(w1[net].T)))
+        m.hidden.bias.copy_(torch.from_numpy(b1[net]))
+        m.out.weight.copy_(torch.from_numpy(w2[net][None, :]))
+        m.out.bias.copy_(torch.tensor([b2[net]], dtype=torch.float64))
+    return m
+
+
+def from_torch(nets: list[QNet]):
+    """Kernel arrays from the two torch modules [attack, evade]."""
+    w1 = np.stack([n.hidden.weight.detach().double().numpy().T for n in nets]).copy()
+    b1 = np.stack([n.hidden.bias.detach().double().numpy() for n in nets]).copy()
+    w2 = np.stack([n.out.weight.detach().double().numpy()[0] for n in nets]).copy()
+    b2 = np.array([float(n.out.bias.detach()[0]) for n in nets])
+    return np.ascontiguousarray(w1), b1, w2, b2
