@@ -146,6 +146,40 @@ def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     trainer = Trainer(cfg, run_dir)
+    if progress is None and cfg.progress:
+        with progress_bar(f"{cfg.scenario} {cfg.algo.name} seed {cfg.seed}") as bar:
+            return _train(cfg, run_dir, trainer, bar)
+    return _train(cfg, run_dir, trainer, progress)
+
+
+class progress_bar:
+    """A rich progress bar on stderr: games, win ratio of the last 500, temperature, games/s, time left."""
+
+    def __init__(self, title: str):
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+        self.progress = Progress(
+            TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+            TextColumn("win(500) {task.fields[win]:.3f}  tau {task.fields[tau]:.3f}  {task.fields[gps]:,.0f} games/s"),
+            TimeRemainingColumn(), console=Console(stderr=True), transient=False,
+        )
+        self.title = title
+
+    def __enter__(self):
+        self.progress.start()
+        self.task = self.progress.add_task(self.title, total=None, win=0.0, tau=0.0, gps=0.0)
+        return self
+
+    def __call__(self, done, total, win, tau, gps):
+        self.progress.update(self.task, completed=done, total=total, win=win, tau=tau, gps=gps)
+
+    def __exit__(self, *exc):
+        self.progress.stop()
+        return False
+
+
+def _train(cfg: TrainConfig, run_dir: Path, trainer: "Trainer", progress) -> dict:
     csv = run_dir / "games.csv"
     runlog.truncate_to(csv, trainer.next_game)
     recent: deque[int] = deque(maxlen=500)

@@ -1,0 +1,123 @@
+"""``scrl inspect``: the battlefield at one frame beside the nine vision grids of one unit, in the
+spirit of the paper's Fig. 2."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from starcraft_rl.config import OPPONENTS, InspectConfig
+
+
+def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: str):
+    """The battle matrix of a scripted game after ``frame`` frames (or at its end, if sooner)."""
+    from starcraft_rl.sim.battle import BLUE, N_EVENTS, N_FIELDS, RED
+    from starcraft_rl.sim.geometry import update_geometry
+    from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
+    from starcraft_rl.sim.rules import count_alive, tick
+    from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
+    from starcraft_rl.sim.scripts import MEM_FIELDS, run_script, script_index
+    from starcraft_rl.sim.units import unit_table
+
+    scn = make_scenario(scenario)
+    sc = scenario_array(scn)
+    table = unit_table()
+    n = scn.n_units
+    u = np.zeros((n, N_FIELDS))
+    ev = np.zeros((n, N_EVENTS))
+    reach, dist = np.zeros((n, n)), np.zeros((n, n))
+    mem_b, mem_r = np.zeros((n, MEM_FIELDS)), np.zeros((n, MEM_FIELDS))
+    mem_b[:, 0] = mem_r[:, 0] = -1
+    rng, rb, rr = (new_state(seed, game, s) for s in (SIM_STREAM, BLUE_STREAM, RED_STREAM))
+    reset_battle(u, sc, table, rng)
+    update_geometry(u, table, reach, dist)
+    b, r = script_index(blue), script_index(red)
+    f = 0
+    while f < frame and count_alive(u, BLUE) and count_alive(u, RED):
+        run_script(b, u, ev, BLUE, table, reach, dist, mem_b, rb, f)
+        run_script(r, u, ev, RED, table, reach, dist, mem_r, rr, f)
+        tick(u, ev, table, reach, dist, sc[2], sc[3], rng)
+        f += 1
+    return u, scn, table, f
+
+
+def draw_battle(ax, u, scn, table, highlight: int = -1):
+    """Units (boxes, facing arrows, hit-point bars), weapon ranges and attack lines on ``ax``."""
+    from matplotlib.patches import Circle, Rectangle
+
+    from starcraft_rl.sim.battle import ALIVE, HP, HX, HY, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM, X, Y
+
+    ax.set_xlim(0, scn.width)
+    ax.set_ylim(scn.height, 0)
+    ax.set_aspect("equal")
+    ax.set_facecolor("#f4f1e8")
+    for i in range(u.shape[0]):
+        alive = u[i, ALIVE] == 1.0
+        colour = "tab:blue" if u[i, TEAM] == 0 else "tab:red"
+        x, y = u[i, X], u[i, Y]
+        ax.add_patch(Rectangle((x - 8, y - 9), 17, 20, color=colour, alpha=0.9 if alive else 0.2, lw=0))
+        if not alive:
+            continue
+        ax.add_patch(Circle((x, y), 128 + 17, fill=False, color=colour, alpha=0.25, lw=0.8))
+        ax.arrow(x, y, 14 * u[i, HX], 14 * u[i, HY], width=1.2, color="k", length_includes_head=True)
+        ax.add_patch(Rectangle((x - 10, y - 16), 20 * u[i, HP] / 40, 3, color="tab:green"))
+        if u[i, ORDER] == ORDER_ATTACK:
+            j = int(u[i, ORDER_TARGET])
+            ax.plot([x, u[j, X]], [y, u[j, Y]], color=colour, alpha=0.5, lw=0.8)
+        ax.text(x + 10, y + 14, str(i), fontsize=7)
+        if i == highlight:
+            ax.add_patch(Circle((x, y), 16, fill=False, color="k", lw=1.5))
+    ax.set_title("battlefield (px); circles: weapon reach")
+    return ax
+
+
+def inspect(cfg: InspectConfig) -> Path:
+    """Write the figure to ``cfg.out`` and return its path."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from starcraft_rl.agent.layout import GRID_NAMES, N_GRIDS
+    from starcraft_rl.agent.params import agent_params
+    from starcraft_rl.agent.sensing import sense_dense
+    from starcraft_rl.sim.battle import ALIVE, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM
+
+    for key in ("blue", "red"):
+        if getattr(cfg, key) not in OPPONENTS:
+            raise ValueError(f"{key}='{getattr(cfg, key)}' is not one of {', '.join(OPPONENTS)}")
+    u, scn, table, f = battle_at(cfg.scenario, cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red)
+    if not 0 <= cfg.unit < scn.n_units:
+        raise ValueError(f"unit={cfg.unit} must lie in 0..{scn.n_units - 1} for scenario {cfg.scenario}")
+    ap = agent_params(cfg.agent)
+    i = cfg.unit
+    own = u[i, TEAM]
+    enemies = [k for k in range(scn.n_units) if u[k, TEAM] != own and u[k, ALIVE] == 1.0]
+    cand = int(u[i, ORDER_TARGET]) if u[i, ORDER] == ORDER_ATTACK else (enemies[0] if enemies else -1)
+    n_ally0 = scn.n_blue if own == 0 else scn.n_red
+    n_enemy0 = scn.n_red if own == 0 else scn.n_blue
+    diag = float(np.hypot(scn.width, scn.height))
+    x = sense_dense(u, i, cand, -1, table, ap, n_ally0, n_enemy0, diag)
+    g = cfg.agent.grid_cells
+    fig = plt.figure(figsize=(15, 6.5))
+    gs = fig.add_gridspec(3, 6)
+    ax = fig.add_subplot(gs[:, :3])
+    draw_battle(ax, u, scn, table, highlight=i)
+    ax.set_title(f"{cfg.scenario}, seed {cfg.seed}, game {cfg.game}, frame {f}; unit {i} ringed")
+    for k in range(N_GRIDS):
+        a = fig.add_subplot(gs[k // 3, 3 + k % 3])
+        grid = x[k * g * g:(k + 1) * g * g].reshape(g, g)
+        # rows = to the unit's right, columns = forward: show forward as up
+        a.imshow(np.rot90(grid, 1), cmap="magma", vmin=0, vmax=max(1e-9, float(grid.max()) or 1.0))
+        a.set_title(GRID_NAMES[k] + (f" (enemy {cand})" if k == 6 else ""), fontsize=8)
+        a.set_xticks([])
+        a.set_yticks([])
+    fig.suptitle("vision grids of the unit, turned with its facing (forward is up), 9x9 cells of "
+                 f"{cfg.agent.cell_size:.0f} px", fontsize=10)
+    fig.tight_layout()
+    out = Path(cfg.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
