@@ -1,0 +1,27 @@
+# scrl report runs=runs out=results
+# Keys and types: starcraft_rl.config.ReportConfig.
+defaults:
+  - report_schema
+  - _self_
+  # report writes only under out=...: no log file, no outputs/ folder, no .hydra/ copy of the config
+  - override hydra/job_logging: disabled
+  - override hydra/hydra_logging: disabled
+
+hydra:
+  run:
+    dir: .
+  output_subdir: null
+  job:
+    name: report
+  help:
+    app_name: scrl report
+    header: "scrl report: tables and figures from finished runs"
+    footer: "example: scrl report runs=runs out=results"
+    template: |-
+      ${hydra.help.header}
+
+      usage: scrl report [key=value ...] [--cfg job]
+
+      == Config (defaults) ==
+      $CONFIG
+      ${hydra.help.footer}

@@ -1,0 +1,316 @@
+"""``scrl <command> key=value ...``: thin Hydra entry points for every command.
+
+Each command is a Hydra app whose primary config is ``conf/<command>.yaml`` over the structured
+config of config.py (registered in Hydra's ConfigStore as ``<command>_schema``, so Hydra checks
+every key and type). Before Hydra runs, the overrides are checked here (validate.py), so bad input
+gives one line on stderr and exit status 2, and no run folder is made. Each command function
+converts its DictConfig to the dataclass once and calls a plain function that tests call too.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from starcraft_rl import config
+from starcraft_rl.validate import UsageError
+
+USAGE_EXIT = 2
+
+
+@dataclass(frozen=True)
+class Command:
+    schema: type
+    summary: str
+    example: str
+
+
+COMMANDS: dict[str, Command] = {
+    "duel": Command(
+        config.DuelConfig,
+        "play scripted players against each other; win rate with a 95% interval, games per second",
+        "scrl duel scenario=3v3 blue=attack_closest red=focus_fire games=10000 seed=0",
+    ),
+    "train": Command(
+        config.TrainConfig,
+        "train the agent with online Sarsa or neural-fitted Sarsa (run folder: runs/SCENARIO/ALGO/seedN)",
+        "scrl train algo=nfs scenario=3v3 seed=0",
+    ),
+    "evaluate": Command(
+        config.EvaluateConfig,
+        "play a trained run's greedy agent against a scripted player; win rate with a 95% interval",
+        "scrl evaluate run=runs/3v3/nfs/seed0 games=1000 opponent=builtin",
+    ),
+    "inspect": Command(
+        config.InspectConfig,
+        "draw one unit's vision grids at one frame of a scripted game",
+        "scrl inspect scenario=3v3 seed=0 frame=120 unit=0 out=grids.png",
+    ),
+    "report": Command(
+        config.ReportConfig,
+        "tables and figures from finished runs",
+        "scrl report runs=runs out=results",
+    ),
+    "replay": Command(
+        config.ReplayConfig,
+        "record one game and render it",
+        "scrl replay scenario=3v3 blue=focus_fire red=builtin seed=0 game=0 out=replay.gif",
+    ),
+}
+
+
+# --- the commands: DictConfig -> dataclass once, then the plain function ----------------------
+def _to_object(cfg):
+    from omegaconf import OmegaConf
+
+    return OmegaConf.to_object(cfg)
+
+
+def duel_command(cfg) -> None:
+    from starcraft_rl.duel import print_duel, run_duel
+
+    duel_cfg = _to_object(cfg)
+    print_duel(run_duel(duel_cfg), duel_cfg)
+
+
+def _user_errors(call, *args):
+    """``call(*args)``, its input errors (ValueError naming the value, a bad checkpoint) as UsageError."""
+    from starcraft_rl.checkpoint import CheckpointError
+
+    try:
+        return call(*args)
+    except (ValueError, CheckpointError) as e:
+        raise UsageError(str(e).splitlines()[0] if str(e) else type(e).__name__) from e
+
+
+def train_command(cfg) -> None:
+    from hydra.core.hydra_config import HydraConfig
+
+    from starcraft_rl.train import train
+
+    run_dir = Path(HydraConfig.get().runtime.output_dir)
+    _user_errors(train, _to_object(cfg), run_dir)
+
+
+def evaluate_command(cfg) -> None:
+    from starcraft_rl.duel import format_text
+    from starcraft_rl.evaluate import evaluate
+
+    eval_cfg = _to_object(cfg)
+    summary = _user_errors(evaluate, eval_cfg)
+    print(json.dumps(summary) if eval_cfg.format == "json" else format_text(summary))
+
+
+def inspect_command(cfg) -> None:
+    from starcraft_rl.agent.inspect import inspect
+
+    print(inspect(_to_object(cfg)))
+
+
+def report_command(cfg) -> None:
+    from starcraft_rl.report import report
+
+    report_cfg = _to_object(cfg)
+    report(report_cfg.runs, report_cfg.out)
+
+
+def replay_command(cfg) -> None:
+    from starcraft_rl.replay import replay
+
+    print(replay(_to_object(cfg)))
+
+
+TASKS: dict[str, Callable] = {
+    "duel": duel_command,
+    "train": train_command,
+    "evaluate": evaluate_command,
+    "inspect": inspect_command,
+    "report": report_command,
+    "replay": replay_command,
+}
+
+
+# --- configuration ------------------------------------------------------------------------------
+def conf_dir() -> Path:
+    """The ``conf/`` folder: beside the package in a checkout or an editable install."""
+    here = Path(__file__).resolve().parent
+    for candidate in (here.parent / "conf", here / "conf"):
+        if (candidate / "duel.yaml").is_file():
+            return candidate
+    raise UsageError(
+        f"cannot find the config folder conf/ beside {here}: run from a checkout (pip install -e .)"
+    )
+
+
+def algo_choices() -> tuple[str, ...]:
+    """The learners: one file each in conf/algo/."""
+    return tuple(sorted(p.stem for p in (conf_dir() / "algo").glob("*.yaml")))
+
+
+def register_configs() -> None:
+    from hydra.core.config_store import ConfigStore
+
+    store = ConfigStore.instance()
+    for name, command in COMMANDS.items():
+        store.store(name=f"{name}_schema", node=command.schema)
+
+
+def groups_of(command: str) -> dict[str, tuple[str, ...]]:
+    return {"algo": algo_choices()} if command == "train" else {}
+
+
+# --- checking the command line before Hydra runs ----------------------------------------------
+def parse_hydra_args(argv: list[str]):
+    """Hydra's own argument parser, raising UsageError instead of printing a usage block."""
+    from hydra._internal.utils import get_args_parser
+
+    parser = get_args_parser()
+
+    def fail(message: str):
+        raise UsageError(message)
+
+    parser.error = fail  # type: ignore[method-assign]
+    return parser.parse_args(argv)
+
+
+def preflight(command: str, argv: list[str]) -> None:
+    """Check the overrides of ``scrl <command> argv``: keys, types, then every value (composing
+    the config as Hydra will). Raises UsageError with one line."""
+    import itertools
+
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+    from hydra.errors import HydraException
+    from omegaconf import OmegaConf
+    from omegaconf.errors import MissingMandatoryValue, OmegaConfBaseException
+
+    from starcraft_rl.validate import MAX_SWEEP_JOBS, check_override, one_line, validate
+
+    args = parse_hydra_args(argv)
+    if args.help or args.hydra_help or args.shell_completion or args.info:
+        return  # Hydra prints help; nothing runs
+    schema = COMMANDS[command].schema
+    groups = groups_of(command)
+    try:
+        overrides = OverridesParser.create().parse_overrides(args.overrides)
+    except HydraException as e:
+        raise UsageError(one_line(e)) from None
+    if any(o.is_sweep_override() for o in overrides) and not args.multirun:
+        sweep = next(o for o in overrides if o.is_sweep_override())
+        raise UsageError(f"{sweep.input_line}: a list of values runs several jobs; add --multirun (-m)")
+    for override in overrides:
+        check_override(command, schema, groups, override)
+    # every job of a sweep (the first MAX_SWEEP_JOBS) is composed and checked
+    choices = [
+        [f"{o.get_key_element()}={v}" for v in o.sweep_string_iterator()]
+        if o.is_sweep_override()
+        else [o.input_line]
+        for o in overrides
+    ]
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3", job_name=command):
+        for job in itertools.islice(itertools.product(*choices), MAX_SWEEP_JOBS):
+            try:
+                cfg = compose(config_name=command, overrides=list(job))
+                obj = OmegaConf.to_object(cfg)
+            except MissingMandatoryValue as e:
+                key = getattr(e, "full_key", "") or "a key"
+                raise UsageError(f"{key} is required: give {key}=...") from None
+            except (HydraException, OmegaConfBaseException) as e:
+                raise UsageError(one_line(e)) from None
+            validate(obj)
+    GlobalHydra.instance().clear()
+
+
+# --- entry point --------------------------------------------------------------------------------
+def usage() -> str:
+    width = max(len(n) for n in COMMANDS)
+    lines = [
+        "usage: scrl <command> [key=value ...] [--cfg job] [--help]",
+        "",
+        "Reproduction of Shantia, Begue & Wiering (2011): Sarsa and neural-fitted Sarsa for StarCraft marine",
+        "micro, on a Brood War combat simulator. Settings are Hydra overrides; `scrl <command> --help` lists",
+        "a command's keys and defaults, `scrl <command> --cfg job` prints its config.",
+        "",
+        "commands:",
+    ]
+    for name, command in COMMANDS.items():
+        lines.append(f"  {name:<{width}}  {command.summary}")
+        lines.append(f"  {'':<{width}}    e.g. {command.example}")
+    return "\n".join(lines)
+
+
+def fail(message: str) -> int:
+    print(f"error: {message}", file=sys.stderr)
+    return USAGE_EXIT
+
+
+class _Abort(BaseException):
+    """A UsageError raised inside a Hydra job, carried past Hydra (which reports an Exception
+    with an extra line of its own) to ``main``."""
+
+
+def run_hydra(command: str, argv: list[str]) -> None:
+    """Run ``TASKS[command]`` as a Hydra app, with ``argv`` as its command line."""
+    import functools
+
+    import hydra
+
+    task = TASKS[command]
+
+    @functools.wraps(task)
+    def guarded(cfg) -> None:
+        try:
+            task(cfg)
+        except UsageError as e:
+            raise _Abort(str(e)) from None
+
+    app = hydra.main(version_base="1.3", config_path=str(conf_dir()), config_name=command)(guarded)
+    saved = sys.argv
+    sys.argv = [f"scrl {command}", *argv]
+    try:
+        app()
+    finally:
+        sys.argv = saved
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if not argv:
+        return fail(f"no command given; commands: {', '.join(COMMANDS)} (scrl --help for examples)")
+    if argv[0] in ("-h", "--help", "help"):
+        print(usage())
+        return 0
+    command, rest = argv[0], argv[1:]
+    if command not in COMMANDS:
+        return fail(
+            f"unknown command {command!r}; commands: {', '.join(COMMANDS)} (scrl --help for examples)"
+        )
+    # Hydra re-raises instead of printing its multi-line reports, so that they are condensed below
+    os.environ["HYDRA_FULL_ERROR"] = "1"
+    from hydra.errors import HydraException
+    from omegaconf.errors import OmegaConfBaseException
+
+    from starcraft_rl.validate import one_line
+
+    try:
+        register_configs()
+        preflight(command, rest)
+        run_hydra(command, rest)
+    except (UsageError, _Abort) as e:
+        return fail(str(e))
+    except (HydraException, OmegaConfBaseException) as e:
+        return fail(one_line(e))
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

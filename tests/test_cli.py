@@ -1,0 +1,226 @@
+"""``scrl``: bad input gives one clear line and exit 2 (no traceback, no files); good input runs;
+every config file composes. Most checks call the plain functions; a few run the real command."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import subprocess
+import sys
+
+import pytest
+from omegaconf import OmegaConf
+
+from starcraft_rl import cli
+from starcraft_rl.config import DuelConfig, TrainConfig
+from starcraft_rl.duel import SUMMARY_FIELDS, run_duel
+from starcraft_rl.validate import UsageError, validate
+
+
+def scrl(*args: str, cwd) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "starcraft_rl.cli", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+
+
+def finished_run(folder):
+    """A folder that looks like a finished run to the checks (its checkpoint is a stand-in)."""
+    (folder / "checkpoints").mkdir(parents=True)
+    (folder / "checkpoints" / "last.pt").write_bytes(b"")
+    return folder
+
+
+# --- the real command, in a subprocess ------------------------------------------------------------
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        (["duel", "scenario=foo"], "foo"),
+        (["duel", "games=-3"], "games=-3"),
+        (["duel", "games=many"], "many"),
+        (["duel", "red=nobody"], "nobody"),
+        (["train", "colour=blue"], "colour"),
+    ],
+)
+def test_bad_input_gives_one_line_exit_2_and_no_files(tmp_path, args, named):
+    result = scrl(*args, cwd=tmp_path)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and named in lines[0], result.stderr
+    assert "Traceback" not in result.stderr + result.stdout and result.stdout == ""
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_duel_json_is_one_object_and_writes_nothing(tmp_path):
+    result = scrl(
+        "duel",
+        "scenario=3v3",
+        "blue=attack_closest",
+        "red=focus_fire",
+        "games=300",
+        "format=json",
+        cwd=tmp_path,
+    )
+    assert result.returncode == 0, result.stderr
+    summary = json.loads(result.stdout)
+    assert tuple(summary) == SUMMARY_FIELDS and summary["games"] == 300
+    assert summary["wins"] + summary["draws"] + summary["losses"] == 300
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_scrl_help_lists_every_command_with_an_example(tmp_path):
+    result = scrl("--help", cwd=tmp_path)
+    assert result.returncode == 0
+    for name in ("duel", "train", "evaluate", "inspect", "report", "replay"):
+        assert f"\n  {name} " in result.stdout and f"e.g. scrl {name}" in result.stdout
+
+
+# --- in process: cli.main and the plain functions ----------------------------------------------
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        (["duel", "scenario=0v3"], "0v3"),
+        (["duel", "scenario=3v65"], "3v65"),
+        (["duel", "blue=foo"], "focus_fire, builtin"),
+        (["duel", "games=1.5"], "games=1.5"),
+        (["duel", "workers=0"], "workers=0"),
+        (["duel", "progress=perhaps"], "perhaps"),
+        (["duel", "nonsense=1"], "allowed: blue"),
+        (["duel", "+nonsense=1"], "nonsense"),
+        (["duel", "seed=0,1"], "--multirun"),
+        (["duel", "--cfg", "everything"], "everything"),
+        (["train", "algo=dqn"], "nfs, sarsa"),
+        (["train", "opponent=foo"], "opponent='foo'"),
+        (["train", "algo.hidden=0"], "algo.hidden=0"),
+        (["train", "algo.colour=1"], "algo.colour"),
+        (["train", "agent.stmr_decay=2"], "agent.stmr_decay"),
+        (["train", "-m", "seed=0,1", "scenario=1v0"], "1v0"),
+        (["train", "scenario=12v12"], "agent.max_units=6"),
+        (["train", "init=/"], "holds no checkpoint"),
+        (["evaluate"], "run is required"),
+        (["evaluate", "run=/no/such/run"], "/no/such/run"),
+        (["inspect", "unit=6"], "unit=6"),
+        (["nonsense"], "commands: duel"),
+        ([], "no command"),
+    ],
+)
+def test_main_rejects_bad_input_with_one_line(capsys, args, named):
+    assert cli.main(args) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.strip().splitlines()) == 1 and named in err, err
+
+
+def test_duel_prints_its_config_as_hydra_does(capsys):
+    assert cli.main(["duel", "scenario=6v6", "games=7", "--cfg", "job"]) == 0
+    printed = OmegaConf.create(capsys.readouterr().out)
+    assert printed.scenario == "6v6" and printed.games == 7 and printed.blue == "attack_closest"
+
+
+def test_train_runs_in_a_folder_named_by_scenario_algo_and_seed(capsys):
+    assert cli.main(["train", "algo=nfs", "scenario=6v6", "seed=7", "--cfg", "all", "--resolve"]) == 0
+    assert "dir: runs/6v6/nfs/seed7" in capsys.readouterr().out
+    assert cli.main(["train", "hydra.run.dir=/tmp/elsewhere", "--cfg", "all", "--resolve"]) == 0
+    assert "dir: /tmp/elsewhere" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"games": -1}, "games=-1"),
+        ({"games": 0}, "games=0"),
+        ({"scenario": "3x3"}, "3x3"),
+        ({"blue": "foo"}, "blue='foo'"),
+        ({"format": "xml"}, "format='xml'"),
+        ({"time_limit": 0}, "time_limit=0"),
+        ({"seed": -1}, "seed=-1"),
+    ],
+)
+def test_run_duel_rejects_bad_config(change, message):
+    with pytest.raises(UsageError, match=message.replace("(", r"\(")):
+        run_duel(dataclasses.replace(DuelConfig(progress=False), **change))
+
+
+def test_run_duel_summary_adds_up():
+    s = run_duel(DuelConfig(games=500, seed=1, progress=False))
+    assert tuple(s) == SUMMARY_FIELDS
+    assert s["wins"] + s["draws"] + s["losses"] == s["games"] == 500
+    assert s["win_rate_low"] <= s["win_rate"] == s["wins"] / 500 <= s["win_rate_high"]
+    assert 0 < s["mean_frames"] < 2400 and s["games_per_second"] > 0
+
+
+# --- every config file composes into its dataclass ------------------------------------------------
+def compose(command: str, overrides: list[str]):
+    from hydra import compose as hydra_compose
+    from hydra import initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    cli.register_configs()
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(cli.conf_dir()), version_base="1.3"):
+        return OmegaConf.to_object(hydra_compose(config_name=command, overrides=overrides))
+
+
+@pytest.mark.parametrize("command", sorted(cli.COMMANDS))
+def test_every_command_config_composes_into_its_dataclass(command, tmp_path):
+    overrides = {"evaluate": [f"run={finished_run(tmp_path)}"], "report": [f"runs={tmp_path}"]}.get(
+        command, []
+    )
+    obj = compose(command, overrides)
+    assert type(obj) is cli.COMMANDS[command].schema
+    validate(obj)  # the defaults are valid
+
+
+@pytest.mark.parametrize("algo", cli.algo_choices())
+def test_every_algo_file_selects_its_learner(algo):
+    cfg = compose("train", [f"algo={algo}"])
+    assert isinstance(cfg, TrainConfig) and cfg.algo.name == algo
+    validate(cfg)
+
+
+# --- the thin wrappers hand the typed config to the plain functions ----------------------------
+def test_train_gets_its_typed_config_and_hydras_run_folder(tmp_path, monkeypatch, capsys):
+    import types
+
+    calls = []
+    fake = types.ModuleType("starcraft_rl.train")
+    fake.train = lambda cfg, run_dir: calls.append((cfg, run_dir)) or {}
+    monkeypatch.setitem(sys.modules, "starcraft_rl.train", fake)
+    run_dir = tmp_path / "run"
+    assert cli.main(["train", "algo=nfs", "seed=3", "games=10", f"hydra.run.dir={run_dir}"]) == 0
+    ((cfg, given),) = calls
+    assert isinstance(cfg, TrainConfig) and cfg.algo.name == "nfs" and cfg.seed == 3 and cfg.games == 10
+    assert given == run_dir and (run_dir / ".hydra" / "config.yaml").is_file()
+
+
+def test_evaluate_prints_the_plain_functions_summary(tmp_path, monkeypatch, capsys):
+    import types
+
+    fake = types.ModuleType("starcraft_rl.evaluate")
+    fake.evaluate = lambda cfg: {"games": cfg.games, "opponent": cfg.opponent}
+    monkeypatch.setitem(sys.modules, "starcraft_rl.evaluate", fake)
+    run = finished_run(tmp_path / "run")
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["evaluate", f"run={run}", "games=12", "format=json"]) == 0
+    assert json.loads(capsys.readouterr().out) == {"games": 12, "opponent": "builtin"}
+    assert list(tmp_path.iterdir()) == [run]
+
+
+def test_an_input_error_inside_a_command_is_one_line_too(tmp_path, monkeypatch, capsys):
+    import types
+
+    def evaluate(cfg):
+        raise ValueError("scenario '12v12' needs more unit slots than the run's networks have (6 a side)")
+
+    fake = types.ModuleType("starcraft_rl.evaluate")
+    fake.evaluate = evaluate
+    monkeypatch.setitem(sys.modules, "starcraft_rl.evaluate", fake)
+    assert cli.main(["evaluate", f"run={finished_run(tmp_path)}", "scenario=12v12"]) == 2
+    out, err = capsys.readouterr()
+    assert (
+        out == ""
+        and err == "error: scenario '12v12' needs more unit slots than the run's networks have (6 a side)\n"
+    )
