@@ -573,7 +573,13 @@ def main(
 
     console.print(
         f"[bold]Plan[/]: {len(runs)} runs ({len(experiments)} experiments x {args.seeds} seeds), "
-        f"{args.workers} at a time, launcher {args.launcher}; each run logs to <run folder>/train.log"
+        + (
+            f"{args.workers} at a time here"
+            if args.launcher == "local"
+            else f"through Hydra's {args.launcher}"
+        )
+        + "; each run logs to <run folder>/train.log",
+        soft_wrap=True,
     )
     for i, run in enumerate(runs, 1):
         mark = "  [dim](finished: skipped)[/]" if is_finished(run.folder, run.games) else ""

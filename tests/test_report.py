@@ -253,7 +253,8 @@ def test_plot_functions_take_an_ax_and_return_it():
     ax = fig.subplots()
     band = stats.mean_band(np.array([[0.2, 0.4, 0.5], [0.4, 0.6, 0.7]]), block=500)
     assert figures.plot_learning_curve(ax, band, "Online Sarsa", paper_mean=0.7) is ax
-    assert ax.get_ylim() == (0.0, 1.0)
+    assert ax.get_ylim() == (-0.02, 1.02)
+    assert ax.get_xlim()[0] == 0
     assert "500-game block" in ax.get_ylabel()
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert labels == ["68% band (mean \u00b1 s.e.)", "mean of 2 seeds", "paper, Table II: 0.70"]

@@ -101,7 +101,8 @@ def _style(ax: Axes, title: str, block: int) -> None:
     ax.set_title(title, fontsize=11)
     ax.set_xlabel("games played")
     ax.set_ylabel(f"win ratio per {block}-game block")
-    ax.set_ylim(0.0, 1.0)
+    ax.set_ylim(-0.02, 1.02)  # a little room, so a curve at 0 or 1 is not hidden by the frame
+    ax.set_xlim(left=0)
     ax.grid(True, alpha=0.3)
     ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:g}k" if x >= 1000 else f"{x:g}")
 
