@@ -75,7 +75,8 @@ def test_every_command_passes_scrl_trains_own_checks(path, tmp_path):
     for run in sweep.plan(experiments, seeds=2, out=tmp_path, trainer=("scrl",)):
         if run.experiment != exp.name:
             continue
-        if run.after:
-            (tmp_path / "runs" / run.after).mkdir(parents=True, exist_ok=True)  # init must be a folder
+        if run.after:  # init must look like a finished run: its final networks are there
+            (tmp_path / "runs" / run.after / "checkpoints").mkdir(parents=True, exist_ok=True)
+            (tmp_path / "runs" / run.after / "checkpoints" / "last.pt").touch()
         assert run.command[:2] == ("scrl", "train")
         cli.preflight("train", list(run.command[2:]))
