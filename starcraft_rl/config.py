@@ -52,6 +52,9 @@ class AgentConfig:
     """rewards are multiplied by this before learning (ours: 1/60, a kill is worth 1) to keep the
     targets in the tanh network's comfortable range; the Boltzmann temperature stays in the paper's
     raw reward units (eq. 4 is applied to Q / reward_scale), so exploration is the paper's"""
+    temperature_units: str = "raw"
+    """what eq. 4's temperature divides: ``raw`` Q in the paper's reward units (Q / reward_scale) or
+    ``scaled`` Q as the networks hold it (a kill = 1)"""
     dead_reward: str = "mean_living"
     """reward of a unit that dies mid-action: ``mean_living`` (the mean reward of its living allies'
     actions under way, Sec. III-D2) or ``own`` (its own STMR)"""

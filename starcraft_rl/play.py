@@ -18,7 +18,7 @@ from starcraft_rl.agent.actions import (
     ACT_ATTACK, ACT_EVADE, ACT_HOLD, ACT_NONE, ACT_RULE, action_finished, enemy_near, evade_point, rule_target,
 )
 from starcraft_rl.agent.params import AP_DEAD_MEAN, AP_INPUT_SIZE, AP_LOSS, AP_SCALE, AP_WIN
-from starcraft_rl.agent.reward import frame_reward, stmr_step
+from starcraft_rl.agent.reward import dead_unit_reward, frame_reward, stmr_step
 from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.learn.exploration import choose
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, hidden_pre, output_from_pre
@@ -92,6 +92,8 @@ def play_agent_game(seed: int, game: int, sc, table, ap, opp_script: int, policy
     A = np.full((n_b, N_A), -1, dtype=np.int64)
     A[:, A_START] = 0
     F = np.zeros((n_b, N_F))
+    open_mask = np.zeros(n_b, dtype=np.bool_)
+    alive_mask = np.zeros(n_b, dtype=np.bool_)
     scale = ap[AP_SCALE]
     decisions = 0
     blue_reward = 0.0
@@ -201,15 +203,10 @@ def play_agent_game(seed: int, game: int, sc, table, ap, opp_script: int, policy
             if ev[i, DIED] == 0.0:
                 continue
             if A[i, A_OPEN] >= 0:
-                r = F[i, F_STMR]
-                if ap[AP_DEAD_MEAN] > 0.5:
-                    s, c = 0.0, 0
-                    for a in range(n_b):
-                        if u[a, ALIVE] == 1.0 and A[a, A_OPEN] >= 0:
-                            s += F[a, F_STMR]
-                            c += 1
-                    if c > 0:
-                        r = s / c
+                for a in range(n_b):
+                    open_mask[a] = A[a, A_OPEN] >= 0
+                    alive_mask[a] = u[a, ALIVE] == 1.0
+                r = dead_unit_reward(F[:, F_STMR], open_mask, alive_mask, i, ap[AP_DEAD_MEAN] > 0.5)
                 _close(R, A[i, A_OPEN], r, scale)
                 blue_reward += r * scale
                 A[i, A_OPEN] = -1

@@ -88,6 +88,8 @@ class Trainer:
             self.weights, _ = checkpoint.weights_from_run(Path(cfg.init), d, h)
         else:
             self.weights = init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale)
+        # eq. 4's temperature applies to Q in the units named by agent.temperature_units
+        self.tau_units = cfg.agent.reward_scale if cfg.agent.temperature_units == "raw" else 1.0
         self.pre = np.zeros(h)
         self.hbuf = np.zeros(h)
         self.result = np.zeros(N_RESULTS)
@@ -114,7 +116,7 @@ class Trainer:
         first = int(cnt[0])
         T, R, P_idx, P_val, decisions, reward = play_agent_game(
             # the networks learn scaled rewards; eq. 4's temperature is in the paper's raw reward units
-            self.cfg.seed, game, self.sc, self.table, self.ap, self.opp, POLICY_BOLTZMANN, tau * self.cfg.agent.reward_scale, True,
+            self.cfg.seed, game, self.sc, self.table, self.ap, self.opp, POLICY_BOLTZMANN, tau * self.tau_units, True,
             w1, b1, w2, b2, T, R, P_idx, P_val, cnt, self.cfg.time_limit, self.result, EMPTY_RECORD,
         )
         if a.name == "sarsa":

@@ -30,6 +30,21 @@ def stmr_step(memory: float, r_frame: float, ap) -> float:
     return ap[AP_KAPPA] * memory + r_frame
 
 
+@njit(cache=True)
+def dead_unit_reward(memory, open_mask, alive_mask, i: int, use_mean: bool) -> float:
+    """Reward of unit i, which died this frame (Sec. III-D2): the mean running reward of the living
+    allies with an action under way, or its own if none (or if ``use_mean`` is off)."""
+    if use_mean:
+        s, c = 0.0, 0
+        for a in range(memory.shape[0]):
+            if alive_mask[a] and open_mask[a]:
+                s += memory[a]
+                c += 1
+        if c > 0:
+            return s / c
+    return memory[i]
+
+
 def stmr(rewards, kappa: float = 0.8) -> float:
     """r_t = sum_i R_i kappa^(f - i) for per-frame rewards R_0..R_f (a reference for tests)."""
     f = len(rewards) - 1
