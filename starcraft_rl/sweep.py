@@ -24,7 +24,7 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
@@ -379,7 +379,7 @@ def record_sitting(out: Path, sitting: Sitting) -> dict:
         record = json.loads(path.read_text())
     except (OSError, ValueError):
         record = {"sittings": []}
-    record["sittings"].append(sitting.__dict__)
+    record["sittings"].append(asdict(sitting))
     record["wall_time_s"] = round(sum(s["wall_time_s"] for s in record["sittings"]), 1)
     record["machine"] = sitting.machine
     path.parent.mkdir(parents=True, exist_ok=True)
