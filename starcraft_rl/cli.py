@@ -77,6 +77,18 @@ def duel_command(cfg) -> None:
     print_duel(run_duel(duel_cfg), duel_cfg)
 
 
+def _entry_point(module: str, name: str):
+    """``module.name``, imported now; a command whose module does not exist yet fails in one line."""
+    import importlib
+
+    try:
+        return getattr(importlib.import_module(module), name)
+    except ModuleNotFoundError as e:
+        if e.name is not None and (module == e.name or module.startswith(e.name + ".")):
+            raise UsageError(f"this command is not available yet: {module} is missing") from None
+        raise
+
+
 def _user_errors(call, *args):
     """``call(*args)``, its input errors (ValueError naming the value, a bad checkpoint) as UsageError."""
     from starcraft_rl.checkpoint import CheckpointError
@@ -90,7 +102,7 @@ def _user_errors(call, *args):
 def train_command(cfg) -> None:
     from hydra.core.hydra_config import HydraConfig
 
-    from starcraft_rl.train import train
+    train = _entry_point("starcraft_rl.train", "train")
 
     run_dir = Path(HydraConfig.get().runtime.output_dir)
     _user_errors(train, _to_object(cfg), run_dir)
@@ -98,7 +110,8 @@ def train_command(cfg) -> None:
 
 def evaluate_command(cfg) -> None:
     from starcraft_rl.duel import format_text
-    from starcraft_rl.evaluate import evaluate
+
+    evaluate = _entry_point("starcraft_rl.evaluate", "evaluate")
 
     eval_cfg = _to_object(cfg)
     summary = _user_errors(evaluate, eval_cfg)
@@ -106,20 +119,20 @@ def evaluate_command(cfg) -> None:
 
 
 def inspect_command(cfg) -> None:
-    from starcraft_rl.agent.inspect import inspect
+    inspect = _entry_point("starcraft_rl.agent.inspect", "inspect")
 
     print(inspect(_to_object(cfg)))
 
 
 def report_command(cfg) -> None:
-    from starcraft_rl.report import report
+    report = _entry_point("starcraft_rl.report", "report")
 
     report_cfg = _to_object(cfg)
     report(report_cfg.runs, report_cfg.out)
 
 
 def replay_command(cfg) -> None:
-    from starcraft_rl.replay import replay
+    replay = _entry_point("starcraft_rl.replay", "replay")
 
     print(replay(_to_object(cfg)))
 

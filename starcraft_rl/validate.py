@@ -156,11 +156,9 @@ def validate_train(cfg: TrainConfig) -> None:
     at_least("games", cfg.games, 1, "a count of games")
     one_of("opponent", cfg.opponent, OPPONENTS)
     if cfg.init is not None:
+        # a folder is enough: a sweep checks its commands before the 3v3 runs have written their
+        # networks; train() itself rejects a folder without a checkpoint (one line, via the CLI)
         existing_folder("init", cfg.init, "a run folder whose networks start this run")
-        if not (Path(cfg.init) / "checkpoints" / "last.pt").is_file():  # see checkpoint.final_weights_path
-            raise UsageError(
-                f"init={cfg.init!r}: holds no checkpoint (checkpoints/last.pt); is it a finished run?"
-            )
     at_least("time_limit", cfg.time_limit, 1, "frames")
     at_least("checkpoint_every", cfg.checkpoint_every, 1, "games")
 

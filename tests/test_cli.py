@@ -100,7 +100,6 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["train", "agent.stmr_decay=2"], "agent.stmr_decay"),
         (["train", "-m", "seed=0,1", "scenario=1v0"], "1v0"),
         (["train", "scenario=12v12"], "agent.max_units=6"),
-        (["train", "init=/"], "holds no checkpoint"),
         (["evaluate"], "run is required"),
         (["evaluate", "run=/no/such/run"], "/no/such/run"),
         (["inspect", "unit=6"], "unit=6"),
