@@ -32,7 +32,7 @@ from starcraft_rl.config import (
 
 DEAD_REWARDS = ("mean_living", "own")
 MAX_WORKERS = 256
-MAX_SWEEP_JOBS = 1000  # a multirun sweep larger than this is checked only for its first jobs
+MAX_SWEEP_JOBS = 200  # a multirun sweep larger than this is checked only for its first jobs
 
 
 class UsageError(ValueError):
