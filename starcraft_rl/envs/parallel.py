@@ -1,0 +1,321 @@
+"""The battle as a PettingZoo ``ParallelEnv``: one agent per blue marine, a scripted red side.
+
+Agents: ``marine_0`` ... ``marine_{n_blue-1}`` (blue unit rows 0..n_blue-1). An agent leaves
+``env.agents`` in the step in which its unit dies (terminated) or the game ends.
+
+Observation of an agent: ``{"observation": float32 (1 + M, D), "action_mask": int8 (1 + M,)}``
+with M = ``agent_config.max_units`` and D = ``layout.input_size(grid_cells, M)`` (747 by default):
+
+    row 0       the paper's input for "evade" (Sec. II-B; the attack-only entries are zero)
+    row 1 + k   the input for "attack enemy k" (red unit k, row n_blue + k of the battle):
+                the same vector plus the candidate's entries (layout.py documents every column)
+    rows of dead enemies, and of enemy slots beyond the scenario's n_red, are zero and masked
+
+The paper evaluates one network per candidate action on exactly these vectors, so a learner that
+scores each row (one Q value per row) is the paper's agent. The mask is part of the observation,
+as in PettingZoo's classic environments; evade is always allowed. A dead agent's last observation
+has its evade row only.
+
+Actions: ``Discrete(1 + M)``: 0 evade (Sec. III-B: walk away from the enemies, or hold still when
+surrounded), 1 + k attack enemy k. A masked action is replaced by evade (``info["invalid_action"]``).
+
+Decision timing. ``decision_interval=None`` (default) keeps the paper's action-completion steps
+(Sec. III-C): an env step plays frames until at least one living agent's action has finished
+(attack: a shot of its own has landed on the target, or the target died; evade: arrived; hold:
+``evade_hold_frames``; any action: ``action_time_limit`` frames) or the game ends. Every agent is
+in each step's dicts, but only the agents whose action finished must decide: ``info["busy"]`` is
+False for them. A busy agent's unit carries on with its action and its entry in ``actions`` is
+ignored (it may be omitted); a non-busy agent must have one. So each agent sees exactly the
+paper's decision points, and a learner that skips its busy steps sees the paper's transitions.
+Agents that must decide in the same frame decide simultaneously, on that frame's observations
+(play.py decides them one after another, each seeing the orders its allies have just given); with
+one learning unit the env plays play.py's games exactly (tests/test_envs.py).
+``decision_interval=N`` instead makes every step N frames: every living agent decides at every step
+(the last order stands between steps: an attack goes on attacking, an evade point once reached is
+kept; action completion and ``action_time_limit`` play no part).
+
+Phase one (Sec. II-B3): with ``phase_one="rule"`` (default) an agent with no enemy within
+``near_distance`` is driven by the paper's simple rule inside the env (attack the enemy with the
+fewest hit points) and is busy; it decides from the first frame an enemy is near, as in play.py.
+``reset`` plays the opening walk until the first agent must decide. ``phase_one="agent"``: the
+agents decide from the first frame.
+
+Rewards (Sec. III-D, the same rules as play.py, times ``agent_config.reward_scale``): per frame
+R = damage dealt - damage received + kill_reward x kills (eq. 5; a kill is credited to the unit
+whose bullet killed), summed over the agent's action with the short-term memory decay kappa
+(m <- kappa m + R each frame) and paid in the step in which the action finishes (decision_interval:
+at the end of each step); a step in which no action of an agent ends pays it 0. A unit that dies is paid, in that step, the mean running
+reward of its living allies' actions under way (``dead_reward="own"``: its own). At the game's end
+every agent still in ``env.agents`` at the start of the last step (so including those that die in
+it) is also paid win_reward if blue won, loss_reward otherwise (loss, draw, timeout). Departure from
+play.py: there a unit that died earlier gets the end-of-game reward on its last transition too; an
+agent that has left a PettingZoo env can be paid nothing more. Frames in phase one pay nothing.
+
+Episode end: ``terminated`` when a side has no units left (and for each agent whose unit dies);
+``truncated`` for the living agents when ``time_limit`` frames have been played with both sides alive.
+
+Seeding: ``seed`` is the run seed; episode k of a run uses the random streams of (seed, k), as game
+k of ``scrl train``/``duel`` does, so its start positions, engine dice and opponent dice are those
+games'. ``reset(seed=s)`` starts run s at episode 0, ``reset()`` goes on to the next episode, and
+``reset(options={"game": k})`` plays episode k. The env draws nothing else: exploration is yours.
+
+``state()`` is the whole battle matrix, shape (n_blue + n_red, battle.N_FIELDS) float32, columns as
+in sim/battle.py, for centralised critics.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import gymnasium
+import numpy as np
+from pettingzoo import ParallelEnv
+
+from starcraft_rl.agent.params import AP_INPUT_SIZE, AP_LOSS, AP_SCALE, AP_WIN, agent_params
+from starcraft_rl.config import OPPONENTS, AgentConfig
+from starcraft_rl.envs.loop import (
+    A_READY,
+    GAME_OVER,
+    N_A,
+    advance,
+    issue_actions,
+    observe,
+    reset_agents,
+    settle,
+)
+from starcraft_rl.sim.battle import ALIVE, HP, N_EVENTS, N_FIELDS, N_RESULTS, R_OUTCOME, R_TIMEOUT, X, Y
+from starcraft_rl.sim.geometry import update_geometry
+from starcraft_rl.sim.rng import RED_STREAM, SIM_STREAM, seed_stream
+from starcraft_rl.sim.rules import clear_events
+from starcraft_rl.sim.scenarios import Scenario, make_scenario, reset_battle, scenario_array
+from starcraft_rl.sim.scripts import MEM_FIELDS, script_index
+from starcraft_rl.sim.units import unit_table
+
+PHASE_ONE = ("rule", "agent")
+
+
+class MarineParallelEnv(ParallelEnv):
+    """N marines against a scripted side; see the module docstring for the whole contract."""
+
+    metadata: ClassVar[dict] = {"name": "starcraft_marines_v0", "render_modes": ["ansi"], "is_parallelizable": True}
+
+    def __init__(self, scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
+                 decision_interval: int | None = None, agent_config: AgentConfig | None = None,
+                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule"):
+        self.scenario = scenario if isinstance(scenario, Scenario) else make_scenario(scenario)
+        n_b, n_r = self.scenario.n_blue, self.scenario.n_red
+        if opponent not in OPPONENTS:
+            raise ValueError(f"opponent='{opponent}' is not one of {', '.join(OPPONENTS)}")
+        if decision_interval is not None and int(decision_interval) < 1:
+            raise ValueError(f"decision_interval={decision_interval} must be a positive number of frames or None")
+        if int(time_limit) < 1:
+            raise ValueError(f"time_limit={time_limit} must be a positive number of frames")
+        if int(seed) < 0:
+            raise ValueError(f"seed={seed} must be a non-negative integer")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode='{render_mode}' is not one of None, {', '.join(self.metadata['render_modes'])}")
+        if phase_one not in PHASE_ONE:
+            raise ValueError(f"phase_one='{phase_one}' is not one of {', '.join(PHASE_ONE)}")
+        # max_units fixes the input layout; by default 6 (the paper's networks) or the larger side
+        self.agent_config = agent_config or AgentConfig(max_units=max(6, n_b, n_r))
+        m = self.agent_config.max_units
+        if n_r > m:
+            raise ValueError(f"scenario '{self.scenario.name}' has {n_r} enemies but agent_config.max_units={m}: "
+                             "the action space has one attack action per enemy slot; raise max_units")
+        self.opponent = opponent
+        self.decision_interval = None if decision_interval is None else int(decision_interval)
+        self.time_limit = int(time_limit)
+        self.render_mode = render_mode
+        self.phase_one = phase_one
+
+        self._sc = scenario_array(self.scenario)
+        self._table = unit_table()
+        self._ap = agent_params(self.agent_config)
+        self._opp = script_index(opponent)
+        self._n_b, self._n_r = n_b, n_r
+        self._n_actions = 1 + m
+        self._d = int(self._ap[AP_INPUT_SIZE])
+        self._diag = math.sqrt(self.scenario.width ** 2 + self.scenario.height ** 2)
+        n = n_b + n_r
+        self._u = np.zeros((n, N_FIELDS))
+        self._ev = np.zeros((n, N_EVENTS))
+        self._reach = np.zeros((n, n))
+        self._dist = np.zeros((n, n))
+        self._mem_r = np.zeros((n, MEM_FIELDS))
+        self._rng = np.zeros(1, dtype=np.uint64)
+        self._rng_r = np.zeros(1, dtype=np.uint64)
+        self._A = np.zeros((n_b, N_A), dtype=np.int64)
+        self._stmr = np.zeros(n_b)
+        self._reward = np.zeros(n_b)
+        self._open_mask = np.zeros(n_b, dtype=np.bool_)
+        self._alive_mask = np.zeros(n_b, dtype=np.bool_)
+        self._result = np.zeros(N_RESULTS)
+        self._actions = np.full(n_b, -1, dtype=np.int64)
+        # observe() scratch
+        self._x = np.zeros(self._d)
+        self._order_buf = np.zeros(n, dtype=np.int64)
+        self._dist_buf = np.zeros(n)
+        self._cidx = np.zeros(8, dtype=np.int64)
+        self._cval = np.zeros(8)
+
+        self.possible_agents = [f"marine_{i}" for i in range(n_b)]
+        self.agents: list[str] = []
+        self._index = {a: i for i, a in enumerate(self.possible_agents)}
+        # every entry is a sum of fractions of at most one side's units (layout.py)
+        high = float(max(1, n_b, n_r))
+        self._obs_space = gymnasium.spaces.Dict({
+            "observation": gymnasium.spaces.Box(0.0, high, (self._n_actions, self._d), np.float32),
+            "action_mask": gymnasium.spaces.Box(0, 1, (self._n_actions,), np.int8),
+        })
+        self.observation_spaces = {a: self._obs_space for a in self.possible_agents}
+        self.action_spaces = {a: gymnasium.spaces.Discrete(self._n_actions) for a in self.possible_agents}
+        self.state_space = gymnasium.spaces.Box(-np.inf, np.inf, (n, N_FIELDS), np.float32)
+        self._seed = int(seed)
+        self._game = -1
+        self._frame = 0
+        self._over = False
+        self._mask = np.zeros((n_b, self._n_actions), dtype=np.int8)
+
+    # --- spaces --------------------------------------------------------------------------------
+    def observation_space(self, agent: str) -> gymnasium.spaces.Space:
+        return self.observation_spaces[agent]
+
+    def action_space(self, agent: str) -> gymnasium.spaces.Space:
+        return self.action_spaces[agent]
+
+    # --- the episode ---------------------------------------------------------------------------
+    @property
+    def game(self) -> int:
+        """Index k of the current episode: its random streams are those of (seed, k)."""
+        return self._game
+
+    @property
+    def frame(self) -> int:
+        return self._frame
+
+    def reset(self, seed: int | None = None, options: dict[str, Any] | None = None):
+        if seed is not None:
+            if int(seed) < 0:
+                raise ValueError(f"seed={seed} must be a non-negative integer")
+            self._seed = int(seed)
+            self._game = -1
+        options = options or {}
+        self._game = int(options["game"]) if "game" in options else self._game + 1
+        u, ev = self._u, self._ev
+        seed_stream(self._rng, self._seed, self._game, SIM_STREAM)
+        seed_stream(self._rng_r, self._seed, self._game, RED_STREAM)
+        reset_battle(u, self._sc, self._table, self._rng)
+        update_geometry(u, self._table, self._reach, self._dist)
+        clear_events(ev)
+        self._mem_r[:] = 0.0
+        self._mem_r[:, 0] = -1.0
+        reset_agents(self._A, self._stmr)
+        self._reward[:] = 0.0
+        self._frame = 0
+        self._over = False
+        rule = self.phase_one == "rule"
+        if not settle(u, ev, self._dist, self._sc, self._ap, self._A, 0, rule):
+            # the opening walk: the rule moves everyone until the first agent must decide
+            self._frame, why = self._advance(interval=0)
+            self._over = why == GAME_OVER  # only with a time limit shorter than the walk
+        self.agents = [a for a in self.possible_agents if self._u[self._index[a], ALIVE] == 1.0]
+        obs = self._observe(self.agents)
+        infos = {a: self._info(a, False) for a in self.agents}
+        return obs, infos
+
+    def step(self, actions: dict[str, Any]):
+        if not self.agents:
+            return {}, {}, {}, {}, {}
+        present = list(self.agents)
+        self._actions[:] = -1
+        invalid = set()
+        for a in present:
+            i = self._index[a]
+            if not self._A[i, A_READY]:
+                continue
+            if a not in actions:
+                raise ValueError(f"{a} must act in this step (info['busy'] is False) but has no action")
+            k = int(actions[a])
+            if not (0 <= k < self._n_actions and self._mask[i, k]):
+                k = 0  # masked: evade, which is always allowed
+                invalid.add(a)
+            self._actions[i] = k
+        self._reward[:] = 0.0
+        if self._over:
+            why = GAME_OVER
+        else:
+            issue_actions(self._u, self._table, self._ap, self._sc, self._A, self._stmr, self._actions, self._frame)
+            self._frame, why = self._advance(interval=self.decision_interval or 0)
+        over = why == GAME_OVER
+        timeout = over and self._result[R_TIMEOUT] > 0.5
+        if over:
+            self._over = True
+            won = self._result[R_OUTCOME] > 0.5
+            bonus = self._ap[AP_WIN] if won else self._ap[AP_LOSS]
+            for a in present:
+                self._reward[self._index[a]] += bonus * self._ap[AP_SCALE]
+        obs = self._observe(present)
+        rewards, terminations, truncations, infos = {}, {}, {}, {}
+        for a in present:
+            i = self._index[a]
+            alive = bool(self._u[i, ALIVE] == 1.0)
+            rewards[a] = float(self._reward[i])
+            terminations[a] = (not alive) or (over and not timeout)
+            truncations[a] = alive and timeout
+            infos[a] = self._info(a, a in invalid)
+            if over:
+                infos[a]["outcome"] = int(self._result[R_OUTCOME])
+        self.agents = [a for a in present if not (terminations[a] or truncations[a])]
+        return obs, rewards, terminations, truncations, infos
+
+    def _advance(self, interval: int):
+        frame, why = advance(self._u, self._ev, self._table, self._reach, self._dist, self._sc, self._ap, self._opp,
+                             self._mem_r, self._rng, self._rng_r, self._A, self._stmr, self._reward,
+                             self._open_mask, self._alive_mask, self._frame, self.time_limit, interval,
+                             self.phase_one == "rule", self._result)
+        return int(frame), int(why)
+
+    def _observe(self, agents: list[str]) -> dict[str, dict[str, np.ndarray]]:
+        which = np.zeros(self._n_b, dtype=np.bool_)
+        for a in agents:
+            which[self._index[a]] = True
+        # fresh arrays every step: the dicts handed out are never overwritten later
+        out = np.zeros((self._n_b, self._n_actions, self._d), dtype=np.float32)
+        mask = np.zeros((self._n_b, self._n_actions), dtype=np.int8)
+        observe(self._u, self._table, self._ap, self._sc, self._diag, self._A, which, out, mask,
+                self._x, self._order_buf, self._dist_buf, self._cidx, self._cval)
+        self._mask = mask
+        return {a: {"observation": out[self._index[a]], "action_mask": mask[self._index[a]]} for a in agents}
+
+    def _info(self, agent: str, invalid: bool) -> dict[str, Any]:
+        i = self._index[agent]
+        busy = not (self._A[i, A_READY] or self._over)
+        return {"busy": bool(busy and self._u[i, ALIVE] == 1.0), "invalid_action": invalid, "frame": self._frame}
+
+    # --- views -----------------------------------------------------------------------------------
+    def state(self) -> np.ndarray:
+        return self._u.astype(np.float32)
+
+    def render(self) -> str | None:
+        if self.render_mode is None:
+            return None
+        lines = [f"frame {self._frame}  game {self._game}"]
+        for i in range(self._n_b + self._n_r):
+            side = "blue" if i < self._n_b else "red "
+            name = self.possible_agents[i] if i < self._n_b else f"enemy_{i - self._n_b}"
+            u = self._u[i]
+            lines.append(f"{side} {name:>10}  hp {u[HP]:4.0f}  at ({u[X]:6.1f}, {u[Y]:6.1f})"
+                         + ("" if u[ALIVE] == 1.0 else "  dead"))
+        return "\n".join(lines)
+
+    def close(self) -> None:
+        pass
+
+
+def parallel_env(scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
+                 decision_interval: int | None = None, agent_config: AgentConfig | None = None,
+                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule") -> MarineParallelEnv:
+    """The battle as a PettingZoo ParallelEnv (see this module's docstring)."""
+    return MarineParallelEnv(scenario, opponent, seed, decision_interval, agent_config, time_limit, render_mode,
+                             phase_one)

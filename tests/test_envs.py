@@ -1,0 +1,231 @@
+"""The PettingZoo and Gymnasium environments (issue 7): PettingZoo's own API and seeding tests, random
+agents through hundreds of games, the same games as play.py for the same decisions, determinism."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pettingzoo")
+pytest.importorskip("gymnasium")
+
+from gymnasium.utils.env_checker import check_env
+from pettingzoo.test import parallel_api_test, parallel_seed_test
+
+from starcraft_rl.agent.layout import input_size
+from starcraft_rl.agent.params import AP_LOSS, AP_SCALE, AP_WIN
+from starcraft_rl.agent.sensing import sense_dense
+from starcraft_rl.config import AgentConfig
+from starcraft_rl.envs import gym_env, parallel_env
+from starcraft_rl.envs.loop import A_PREV_TARGET
+from starcraft_rl.learn.exploration import POLICY_GREEDY
+from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, init_weights
+from starcraft_rl.learn.transitions import new_store
+from starcraft_rl.play import play_agent_game
+from starcraft_rl.sim.battle import ALIVE, N_RESULTS, R_OUTCOME
+from starcraft_rl.sim.scripts import script_index
+
+
+def random_actions(env, obs, rng) -> dict[str, int]:
+    return {a: int(rng.choice(np.flatnonzero(obs[a]["action_mask"]))) for a in env.agents}
+
+
+def test_pettingzoo_parallel_api():
+    parallel_api_test(parallel_env("3v3"), num_cycles=1000)
+    parallel_api_test(parallel_env("2v3", opponent="kiter", decision_interval=6), num_cycles=1000)
+
+
+def test_pettingzoo_seeding():
+    parallel_seed_test(lambda: parallel_env("3v3", opponent="random"), num_cycles=200)
+
+
+def test_spaces_follow_the_documented_layout():
+    env = parallel_env("3v3")
+    assert env.possible_agents == ["marine_0", "marine_1", "marine_2"]
+    space = env.observation_space("marine_0")
+    assert space["observation"].shape == (7, input_size(9, 6)) == (7, 747)
+    assert space["action_mask"].shape == (7,)
+    assert env.action_space("marine_1").n == 7
+    obs, infos = env.reset(seed=0)
+    for a in env.agents:
+        assert obs[a] in space
+        assert obs[a]["action_mask"].tolist() == [1, 1, 1, 1, 0, 0, 0]  # evade, 3 enemies, 3 empty slots
+        assert not obs[a]["observation"][4:].any()
+    assert not all(info["busy"] for info in infos.values())  # reset stops at the first decision
+    assert env.state() in env.state_space
+    assert parallel_env("12v12").action_space("marine_0").n == 13  # max_units grows to fit by default
+    with pytest.raises(ValueError, match="max_units"):
+        parallel_env("3v8", agent_config=AgentConfig(max_units=6))
+
+
+def test_observation_rows_are_the_paper_inputs():
+    env = parallel_env("3v3", opponent="attack_closest")
+    obs, _ = env.reset(seed=4)
+    rng = np.random.default_rng(0)
+    for _ in range(8):
+        obs, *_ = env.step(random_actions(env, obs, rng))
+    u, ap, n_b = env._u, env._ap, 3
+    for a in env.agents:
+        i = env._index[a]
+        want = sense_dense(u, i, -1, -1, env._table, ap, 3, 3, env._diag)
+        np.testing.assert_array_equal(obs[a]["observation"][0], want.astype(np.float32))
+        for k in range(3):
+            row = obs[a]["observation"][1 + k]
+            if u[n_b + k, ALIVE] == 1.0:
+                prev = int(env._A[i, A_PREV_TARGET])
+                want = sense_dense(u, i, n_b + k, prev, env._table, ap, 3, 3, env._diag)
+                np.testing.assert_array_equal(row, want.astype(np.float32))
+            else:
+                assert not row.any() and obs[a]["action_mask"][1 + k] == 0
+
+
+def test_random_agents_through_hundreds_of_games():
+    rng = np.random.default_rng(1)
+    for scenario, opponent, interval, games in [("3v3", "focus_fire", None, 250), ("6v6", "builtin", None, 30),
+                                                 ("4v3", "random", 12, 30)]:
+        env = parallel_env(scenario, opponent=opponent, seed=7, decision_interval=interval)
+        space = env.observation_space("marine_0")
+        outcomes = set()
+        for _ in range(games):
+            obs, infos = env.reset()
+            left = set(env.agents)
+            frame = env.frame
+            for _ in range(10_000):
+                obs, rewards, terms, truncs, infos = env.step(random_actions(env, obs, rng))
+                assert set(obs) == set(rewards) == set(terms) == set(infos) == left
+                assert all(math.isfinite(r) for r in rewards.values())
+                assert all(o in space for o in obs.values())
+                assert env.frame > frame
+                if interval:
+                    assert env.frame - frame == interval or not env.agents
+                frame = env.frame
+                assert set(env.agents) == {a for a in left if not (terms[a] or truncs[a])}
+                assert set(env.agents) <= left  # the agent set only shrinks, and only as units die
+                for a in set(left) - set(env.agents):
+                    assert terms[a] or truncs[a]
+                    assert env._u[env._index[a], ALIVE] == 0.0 or not env.agents  # dead, or the game is over
+                left = set(env.agents)
+                if not env.agents:
+                    outcomes.add(next(iter(infos.values()))["outcome"])
+                    break
+                # in action-completion steps someone always decides
+                assert interval or not all(infos[a]["busy"] for a in env.agents)
+            else:
+                pytest.fail("an episode did not end")
+            assert env.frame <= env.time_limit
+        assert outcomes <= {-1, 0, 1}
+
+
+def test_same_seed_same_trajectory():
+    def trajectory(env, episodes: int, seed: int | None = 3):
+        rng = np.random.default_rng(5)
+        out = []
+        for e in range(episodes):
+            obs, _ = env.reset(seed=seed if e == 0 else None)
+            while env.agents:
+                acts = random_actions(env, obs, rng)
+                obs, rewards, *_ = env.step(acts)
+                out.append((env.frame, sorted(acts.items()), sorted(rewards.items()),
+                            sum(float(o["observation"].sum()) for o in obs.values())))
+        return out
+
+    first = trajectory(parallel_env("3v3", opponent="random"), 3)
+    assert first == trajectory(parallel_env("3v3", opponent="random"), 3)
+    assert first != trajectory(parallel_env("3v3", opponent="random"), 3, seed=4)
+    env = parallel_env("3v3", opponent="random", seed=3)  # the constructor's seed, episodes 0, 1, 2
+    assert first == trajectory(env, 3, seed=None)
+    env.reset(options={"game": 2})
+    assert env.game == 2
+
+
+@pytest.mark.parametrize("scenario", ["1v1", "1v2", "1v3"])
+def test_the_same_decisions_play_the_same_game_as_play_py(scenario):
+    """A greedy network policy in the env gives play.py's game: result, decisions and rewards.
+    With one learning unit: where several decide in the same frame, play.py lets each see the
+    orders its allies have just given, the parallel env shows them all the frame before anyone acts."""
+    w1, b1, w2, b2 = init_weights(input_size(9, 6), 50, seed=2, output_scale=1.0)
+    for game in range(6):
+        env = parallel_env(scenario, opponent="focus_fire", seed=11)
+        obs, infos = env.reset(options={"game": game})
+        decisions, decided, total = 0, set(), 0.0
+        while env.agents:
+            acts = {}
+            for a in env.agents:
+                if infos[a]["busy"]:
+                    continue
+                x = obs[a]["observation"].astype(np.float64)
+                q = [float(w2[EVADE_NET] @ np.tanh(b1[EVADE_NET] + x[0] @ w1[EVADE_NET]) + b2[EVADE_NET])]
+                for k in range(1, 7):
+                    h = np.tanh(b1[ATTACK_NET] + x[k] @ w1[ATTACK_NET])
+                    q.append(float(w2[ATTACK_NET] @ h + b2[ATTACK_NET]) if obs[a]["action_mask"][k] else -np.inf)
+                acts[a] = int(np.argmax(q))
+                decisions += 1
+                decided.add(a)
+            last = set(env.agents)
+            obs, rewards, _, _, infos = env.step(acts)
+            total += sum(rewards.values())
+        won = next(iter(infos.values()))["outcome"] == 1
+        bonus = (env._ap[AP_WIN] if won else env._ap[AP_LOSS]) * env._ap[AP_SCALE]
+
+        T, R, P_idx, P_val, cnt = new_store(64, 4096)
+        result = np.zeros(N_RESULTS)
+        T, R, P_idx, P_val, n_dec, _ = play_agent_game(
+            11, game, env._sc, env._table, env._ap, script_index("focus_fire"), POLICY_GREEDY, 1.0, True,
+            w1, b1, w2, b2, T, R, P_idx, P_val, cnt, 2400, result, np.zeros((0, 0, 0)))
+        np.testing.assert_array_equal(result, env._result)
+        assert n_dec == decisions
+        # play.py pays the end-of-game reward to every unit that ever decided; the env to the last step's
+        assert math.isclose(total - bonus * len(last), R[: cnt[0]].sum() - bonus * len(decided), abs_tol=1e-9)
+        assert won == (result[R_OUTCOME] == 1.0)
+
+
+def test_decision_interval_steps_every_agent():
+    env = parallel_env("3v3", decision_interval=8, opponent="attack_weakest")
+    obs, infos = env.reset(seed=0)
+    rng = np.random.default_rng(2)
+    start = env.frame
+    obs, _, _, _, infos = env.step(random_actions(env, obs, rng))
+    assert env.frame == start + 8
+    assert not any(info["busy"] for info in infos.values())  # the fight has begun: no one is in phase one
+
+
+def test_masked_actions_evade_and_missing_actions_fail():
+    env = parallel_env("3v3")
+    _, infos = env.reset(seed=0)
+    ready = [a for a in env.agents if not infos[a]["busy"]]
+    acts = {a: 6 for a in env.agents}  # enemy slot 5 does not exist in 3v3
+    _, _, _, _, infos = env.step(acts)
+    assert all(infos[a]["invalid_action"] for a in ready)
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="must act"):
+        env.step({})
+
+
+def test_time_limit_truncates_with_the_loss_reward():
+    env = parallel_env("3v3", opponent="kiter", time_limit=30, phase_one="agent")
+    env.reset(seed=0)
+    while env.agents:
+        _, rewards, terms, truncs, infos = env.step({a: 0 for a in env.agents})  # everyone evades
+    assert all(truncs.values()) and not any(terms.values())
+    assert env.frame == 30 and next(iter(infos.values()))["outcome"] == 0
+    # nobody was within reach in 30 frames, so the last step pays the loss (or draw) reward alone
+    assert all(r == env._ap[AP_LOSS] * env._ap[AP_SCALE] for r in rewards.values())
+
+
+def test_gym_wrapper_controls_the_blue_side():
+    env = gym_env("3v3", opponent="focus_fire")
+    check_env(env, skip_render_check=True)
+    obs, info = env.reset(seed=1)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        done = False
+        while not done:
+            action = [int(rng.choice(np.flatnonzero(m))) for m in obs["action_mask"]]
+            obs, reward, terminated, truncated, info = env.step(action)
+            assert obs in env.observation_space and math.isfinite(reward)
+            assert math.isclose(reward, info["rewards"].sum())
+            done = terminated or truncated
+        assert info["outcome"] in (-1, 0, 1)
+        obs, info = env.reset()
