@@ -134,7 +134,7 @@ def report_command(cfg) -> None:
 def replay_command(cfg) -> None:
     replay = _entry_point("starcraft_rl.replay", "replay")
 
-    print(replay(_to_object(cfg)))
+    print(_user_errors(replay, _to_object(cfg)))
 
 
 TASKS: dict[str, Callable] = {

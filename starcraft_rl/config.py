@@ -177,3 +177,15 @@ class ReplayConfig:
     """game index: with the seed, fixes the game's random streams"""
     time_limit: int = 2400
     out: str = "replay.gif"
+    """.gif, .mp4 (needs ffmpeg on PATH) or .html (a self-contained player); the recording goes beside
+    it as .npz (out=*.npz writes the recording only)"""
+    opponent: Optional[str] = None
+    """the red script under the name `scrl evaluate` uses; when given it replaces ``red``"""
+    file: Optional[str] = None
+    """a recording (.npz) to render again; no game is played"""
+    fps: float = 12.0
+    """drawn frames a second of playback; 12 with skip=2 is real time at Fastest (23.81 frames/s)"""
+    skip: int = 2
+    """draw every skip-th frame (shots and hits in between are still shown)"""
+    grids_of: Optional[int] = None
+    """a unit row whose nine vision grids are drawn beside the arena"""

@@ -1,0 +1,272 @@
+"""Recording one game frame by frame, and the recording's file format.
+
+A recording holds the battle matrix of every frame (battle.py columns, orders included: the action
+each unit chose) and the event matrix of every frame (shots, hits, deaths), frame 0 being the start
+before anyone acts and frame f the state after the f-th tick. On disk it is one compressed ``.npz``:
+
+    header   JSON text: format, package version, scenario (name, arena size, start gap, jitter,
+             mirror), seed, game, players, time limit, the agent settings (for vision grids),
+             column names of both matrices, frames
+    battle   float64 (frames + 1, units, N_FIELDS)
+    events   float64 (frames + 1, units, N_EVENTS)
+    result   float64 (N_RESULTS,): the game's result row (battle.R_*)
+
+A scripted game is played here, frame by frame, with the simulator's compiled pieces in the order
+of ``sim.play.play_scripted_games``; a trained run's game is played by ``play.play_agent_game``,
+which records the battle matrix only, so its events are rebuilt from consecutive frames
+(``events_from_battle``; a test checks the rebuilt events against the simulator's own).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from starcraft_rl import __version__
+from starcraft_rl.config import AgentConfig
+from starcraft_rl.sim import battle as B
+from starcraft_rl.sim.scenarios import Scenario, make_scenario, reset_battle, scenario_array
+from starcraft_rl.sim.units import BULLET_DELAY, unit_table
+
+FORMAT = 1
+FIELD_NAMES = (
+    "x", "y", "hx", "hy", "hp", "alive", "team", "type", "cooldown", "windup", "lock", "order",
+    "order_target", "order_x", "order_y", "shot_target", "bullet_target", "bullet_timer", "in_range",
+)
+EVENT_NAMES = ("dealt", "received", "kills", "shots", "died", "hit_by", "hit_on")
+assert len(FIELD_NAMES) == B.N_FIELDS and len(EVENT_NAMES) == B.N_EVENTS
+
+
+class RecordingError(ValueError):
+    """A recording that does not exist, is damaged, or is not one of ours (one-line message)."""
+
+
+@dataclass
+class Recording:
+    """One recorded game. ``battle``: (frames + 1, units, N_FIELDS); ``events``: (frames + 1, units,
+    N_EVENTS); ``result``: (N_RESULTS,); ``header``: the JSON header as a dict."""
+
+    header: dict
+    battle: np.ndarray
+    events: np.ndarray
+    result: np.ndarray
+
+    @property
+    def frames(self) -> int:
+        """Ticks played (the recording holds frames + 1 states)."""
+        return self.battle.shape[0] - 1
+
+    @property
+    def scenario(self) -> Scenario:
+        s = self.header["scenario"]
+        return Scenario(s["n_blue"], s["n_red"], s["width"], s["height"], s["start_gap"], s["jitter"], s["mirror"])
+
+    @property
+    def agent(self) -> AgentConfig:
+        return AgentConfig(**self.header["agent"])
+
+
+def _header(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_limit: int, agent: AgentConfig,
+            frames: int) -> dict:
+    return {
+        "format": FORMAT,
+        "version": __version__,
+        "scenario": {"name": scn.name, "n_blue": scn.n_blue, "n_red": scn.n_red, "width": scn.width,
+                     "height": scn.height, "start_gap": scn.start_gap, "jitter": scn.jitter, "mirror": scn.mirror},
+        "seed": int(seed),
+        "game": int(game),
+        "players": {"blue": blue, "red": red},
+        "time_limit": int(time_limit),
+        "frames_per_second": 23.81,  # game frames a game second at Fastest
+        "agent": dataclasses.asdict(agent),
+        "fields": list(FIELD_NAMES),
+        "events": list(EVENT_NAMES),
+        "frames": int(frames),
+    }
+
+
+def player_label(player: dict) -> str:
+    """``focus_fire`` for a script, ``greedy agent (runs/3v3/nfs/seed0)`` for a run."""
+    if player.get("kind") == "run":
+        return f"{player.get('policy', 'greedy')} agent ({player.get('run', '?')})"
+    return str(player.get("name", "?"))
+
+
+# --- playing and recording ----------------------------------------------------------------------
+def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, time_limit: int = 2400,
+                    agent: AgentConfig | None = None) -> Recording:
+    """Play game ``game`` of ``seed`` between two scripts, recording every frame. The loop is
+    ``sim.play.play_scripted_games``'s, step for step, so the result is the same game."""
+    from starcraft_rl.sim.geometry import update_geometry
+    from starcraft_rl.sim.play import game_result
+    from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
+    from starcraft_rl.sim.rules import clear_events, count_alive, tick
+    from starcraft_rl.sim.scripts import MEM_FIELDS, SCRIPTS, run_script, script_index
+
+    for key, name in (("blue", blue), ("red", red)):
+        if name not in SCRIPTS:
+            raise ValueError(f"{key}={name!r} is not one of {', '.join(SCRIPTS)}")
+    scn = make_scenario(scenario)
+    sc = scenario_array(scn)
+    table = unit_table()
+    n = scn.n_units
+    battle = np.zeros((time_limit + 1, n, B.N_FIELDS))
+    events = np.zeros((time_limit + 1, n, B.N_EVENTS))
+    u = np.zeros((n, B.N_FIELDS))
+    ev = np.zeros((n, B.N_EVENTS))
+    reach, dist = np.zeros((n, n)), np.zeros((n, n))
+    mem_b, mem_r = np.zeros((n, MEM_FIELDS)), np.zeros((n, MEM_FIELDS))
+    mem_b[:, 0] = mem_r[:, 0] = -1.0
+    rng, rng_b, rng_r = (new_state(seed, game, s) for s in (SIM_STREAM, BLUE_STREAM, RED_STREAM))
+    reset_battle(u, sc, table, rng)
+    update_geometry(u, table, reach, dist)
+    clear_events(ev)
+    battle[0], events[0] = u, ev
+    b, r = script_index(blue), script_index(red)
+    result = np.zeros(B.N_RESULTS)
+    frame = 0
+    while True:
+        run_script(b, u, ev, B.BLUE, table, reach, dist, mem_b, rng_b, frame)
+        run_script(r, u, ev, B.RED, table, reach, dist, mem_r, rng_r, frame)
+        tick(u, ev, table, reach, dist, sc[2], sc[3], rng)
+        frame += 1
+        battle[frame], events[frame] = u, ev
+        if count_alive(u, B.BLUE) == 0 or count_alive(u, B.RED) == 0:
+            game_result(u, frame, False, result)
+            break
+        if frame >= time_limit:
+            game_result(u, frame, True, result)
+            break
+    header = _header(scn, seed, game, {"kind": "script", "name": blue}, {"kind": "script", "name": red},
+                     time_limit, agent or AgentConfig(), frame)
+    return Recording(header, battle[: frame + 1].copy(), events[: frame + 1].copy(), result)
+
+
+def load_run(run: str | Path):
+    """(weights, AgentConfig, checkpoint blob) of a run folder's final networks; CheckpointError
+    (one line) for a folder without a checkpoint or a damaged one."""
+    from starcraft_rl import checkpoint
+
+    blob = checkpoint.load(checkpoint.final_weights_path(Path(run)))
+    agent = AgentConfig(**blob["config"]["agent"])
+    weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+    return weights, agent, blob
+
+
+def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int, game: int,
+                 time_limit: int = 2400, run_label: str = "") -> Recording:
+    """Play game ``game`` of ``seed`` with the networks ``weights`` as blue (greedy policy, no
+    learning) against the script ``red``, recording every frame (``play.play_agent_game``)."""
+    from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
+    from starcraft_rl.learn.exploration import POLICY_GREEDY
+    from starcraft_rl.learn.transitions import new_store
+    from starcraft_rl.play import play_agent_game
+    from starcraft_rl.sim.rng import SIM_STREAM, new_state
+    from starcraft_rl.sim.scripts import SCRIPTS, script_index
+
+    if red not in SCRIPTS:
+        raise ValueError(f"red={red!r} is not one of {', '.join(SCRIPTS)}")
+    scn = make_scenario(scenario)
+    if max(scn.n_blue, scn.n_red) > agent.max_units:
+        raise ValueError(f"scenario '{scenario}' needs more unit slots than the run's networks have "
+                         f"({agent.max_units} a side)")
+    ap = agent_params(agent)
+    if int(ap[AP_INPUT_SIZE]) != weights[0].shape[1]:
+        raise ValueError(f"the networks have {weights[0].shape[1]} inputs; the run's agent settings need "
+                         f"{int(ap[AP_INPUT_SIZE])}")
+    sc = scenario_array(scn)
+    table = unit_table()
+    n = scn.n_units
+    start = np.zeros((n, B.N_FIELDS))
+    reset_battle(start, sc, table, new_state(seed, game, SIM_STREAM))  # play_agent_game's own start
+    record = np.zeros((time_limit, n, B.N_FIELDS))
+    result = np.zeros(B.N_RESULTS)
+    T, R, P_idx, P_val, cnt = new_store(16, 16)
+    play_agent_game(seed, game, sc, table, ap, script_index(red), POLICY_GREEDY, 1.0, False, *weights,
+                    T, R, P_idx, P_val, cnt, time_limit, result, record)
+    frames = int(result[B.R_FRAMES])
+    battle = np.concatenate([start[None], record[:frames]])
+    blue = {"kind": "run", "run": run_label, "policy": "greedy"}
+    header = _header(scn, seed, game, blue, {"kind": "script", "name": red}, time_limit, agent, frames)
+    return Recording(header, battle, events_from_battle(battle, table), result)
+
+
+def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:
+    """The event matrices (frames + 1, units, N_EVENTS) of a game, rebuilt from its battle matrices.
+
+    A shot fired in frame f leaves a bullet with the full flight time at f's end; a bullet with one
+    frame left at the end of f - 1 lands in f, in row order, on a target still alive with hit
+    points left (as ``rules.land_bullets``, whose damage rule ``hit_damage`` this calls).
+    """
+    from starcraft_rl.sim.rules import hit_damage
+
+    n_frames, n, _ = battle.shape
+    ev = np.zeros((n_frames, n, B.N_EVENTS))
+    ev[:, :, B.HIT_BY] = -1.0
+    ev[:, :, B.HIT_ON] = -1.0
+    for f in range(1, n_frames):
+        prev, now, e = battle[f - 1], battle[f], ev[f]
+        hp = prev[:, B.HP].copy()
+        for i in range(n):
+            j = int(prev[i, B.BULLET_TARGET])
+            if j < 0 or prev[i, B.BULLET_TIMER] != 1.0:
+                continue
+            if prev[j, B.ALIVE] == 0.0 or hp[j] <= 0.0:
+                continue
+            dmg = min(hit_damage(table, int(prev[i, B.TYPE]), int(prev[j, B.TYPE])), hp[j])
+            hp[j] -= dmg
+            e[i, B.DEALT] += dmg
+            e[j, B.RECEIVED] += dmg
+            e[j, B.HIT_BY] = i
+            e[i, B.HIT_ON] = j
+            if hp[j] <= 0.0:
+                e[i, B.KILLS] += 1.0
+        types = now[:, B.TYPE].astype(np.int64)
+        e[:, B.SHOTS] = (now[:, B.BULLET_TARGET] >= 0) & (now[:, B.BULLET_TIMER] == table[types, BULLET_DELAY])
+        e[:, B.DIED] = (prev[:, B.ALIVE] == 1.0) & (now[:, B.ALIVE] == 0.0)
+    return ev
+
+
+# --- the file -----------------------------------------------------------------------------------
+def save(rec: Recording, path: str | Path) -> Path:
+    """Write ``rec`` to ``path`` (compressed .npz; the suffix is added if missing)."""
+    path = Path(path)
+    if path.suffix != ".npz":
+        path = path.with_name(path.name + ".npz")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    header = dict(rec.header, frames=rec.frames)
+    np.savez_compressed(path, header=np.array(json.dumps(header)), battle=rec.battle, events=rec.events,
+                        result=rec.result)
+    return path
+
+
+def load(path: str | Path) -> Recording:
+    """The recording in ``path``; RecordingError (one line) if it is missing, damaged or not ours."""
+    path = Path(path)
+    if not path.is_file():
+        raise RecordingError(f"recording '{path}' does not exist")
+    bad = f"recording '{path}' is damaged or not a starcraft_rl replay recording"
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            header = json.loads(str(z["header"][()]))
+            battle, events, result = z["battle"], z["events"], z["result"]
+    except (zipfile.BadZipFile, OSError, ValueError, KeyError, EOFError, zipfile.LargeZipFile) as e:
+        raise RecordingError(f"{bad} ({type(e).__name__})") from None
+    if not isinstance(header, dict) or header.get("format") != FORMAT:
+        raise RecordingError(f"{bad} (not format {FORMAT})")
+    try:
+        s = header["scenario"]
+        n = int(s["n_blue"]) + int(s["n_red"])
+        frames = int(header["frames"])
+        AgentConfig(**header["agent"])
+    except (KeyError, TypeError, ValueError) as e:
+        raise RecordingError(f"{bad} (header: {type(e).__name__} {e})") from None
+    if (battle.shape != (frames + 1, n, B.N_FIELDS) or events.shape != (frames + 1, n, B.N_EVENTS)
+            or result.shape != (B.N_RESULTS,)):
+        raise RecordingError(f"{bad} (arrays do not match the header: {frames + 1} frames of {n} units)")
+    return Recording(header, battle, events, result)
