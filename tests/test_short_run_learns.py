@@ -1,5 +1,5 @@
 """A short run learns (issue 4): after a few thousand 3v3 games the greedy policy beats the
-uniform-random choice among the same actions by a clear margin. Slow: about a minute."""
+uniform-random choice among the same actions by a clear margin (about 25 s; seeded, so not flaky)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,6 @@ from starcraft_rl.sim.battle import R_OUTCOME, R_RED_ALIVE
 from starcraft_rl.train import train
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("algo", ["sarsa", "nfs"])
 def test_short_run_beats_random_policy(tmp_path, algo):
     cfg = TrainConfig(scenario="3v3", algo=LearnerConfig(name=algo), games=4000, seed=0, opponent="builtin",
