@@ -198,13 +198,24 @@ def validate_report(cfg: ReportConfig) -> None:
 def validate_replay(cfg: ReplayConfig) -> None:
     if cfg.run is not None:
         existing_folder("run", cfg.run, "the run folder of a `scrl train`")
-    scenario_sides(cfg.scenario)
+    if cfg.file is not None and not Path(str(cfg.file)).is_file():
+        raise UsageError(f"file={cfg.file!r}: the recording (.npz) to render does not exist")
+    n_blue, n_red = scenario_sides(cfg.scenario)
     script("blue", cfg.blue)
     script("red", cfg.red)
+    if cfg.opponent is not None:
+        script("opponent", cfg.opponent)
     seed(cfg.seed)
     at_least("game", cfg.game, 0, "a game index")
     at_least("time_limit", cfg.time_limit, 1, "frames")
     output_file("out", cfg.out)
+    above("fps", cfg.fps, 0, "drawn frames a second")
+    at_least("skip", cfg.skip, 1, "draw every skip-th frame")
+    # a recording's own scenario is checked when it is read
+    if cfg.grids_of is not None and cfg.file is None and not 0 <= cfg.grids_of < n_blue + n_red:
+        raise UsageError(
+            f"grids_of={cfg.grids_of!r}: scenario {cfg.scenario} has units 0 to {n_blue + n_red - 1}"
+        )
 
 
 VALIDATORS = {
