@@ -2,6 +2,7 @@
 # make test-slow   every test, the slow ones too
 # make bench       simulator (and other) benchmarks, one core
 # make lint        ruff
+# make reproduce-table2   the paper's experiments and Table II (GAMES= SEEDS= WORKERS= OUT= OPPONENT=)
 VENV ?= .venv
 PYTHON ?= python3
 PY := $(VENV)/bin/python
@@ -32,4 +33,14 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(VENV)/bin/ruff check starcraft_rl tests benchmarks
 
-# reproduce-table2: the paper's Table II (written by the developer of the experiments; not here yet)
+# make reproduce-table2 [GAMES= SEEDS= WORKERS= OUT= OPPONENT=]: the paper's six experiments x seeds on all
+# cores, then the report (figures and Table II in OUT). Rerun after an interruption: finished runs are
+# skipped and partial runs resume from their checkpoints. Quick version: make reproduce-table2 GAMES=3000 SEEDS=2
+GAMES ?= 50000
+SEEDS ?= 5
+WORKERS ?= $(shell nproc 2>/dev/null || echo 2)
+OUT ?= results
+OPPONENT ?=
+.PHONY: reproduce-table2
+reproduce-table2: $(STAMP)
+	$(PY) -m starcraft_rl.sweep --games $(GAMES) --seeds $(SEEDS) --workers $(WORKERS) --out $(OUT) $(if $(OPPONENT),--opponent $(OPPONENT))
