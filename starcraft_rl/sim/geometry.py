@@ -82,7 +82,7 @@ def boxes_overlap(ax: float, ay: float, bx: float, by: float, table, ta: int, tb
     return -dy < table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def update_geometry(u, table, reach, dist) -> None:
     """Refresh the per-frame cache: ``reach[i, j]`` is 1.0 if unit i (alive) can shoot unit j (alive)
     now, ``dist[i, j]`` the centre ``xy_length`` between them. Shapes (n_units, n_units).
