@@ -18,38 +18,44 @@ import numpy as np
 GAMES = 2000
 
 
-def decision_cost(scenario: str, games: int = 300) -> dict:
-    """Greedy play with random networks: microseconds a decision, decisions a game."""
+def decision_cost(scenario: str, repeats: int = 20000) -> dict:
+    """Microseconds to score every candidate of one decision (sensing + both networks), timed on
+    mid-battle positions of scripted games (frames 30..90 of game 0), random networks."""
+    from numba import njit
+
+    from starcraft_rl.agent.inspect import battle_at
     from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
     from starcraft_rl.config import AgentConfig
-    from starcraft_rl.learn.exploration import POLICY_GREEDY
     from starcraft_rl.learn.qnet import init_weights
-    from starcraft_rl.learn.transitions import new_store
-    from starcraft_rl.play import play_agent_game
-    from starcraft_rl.sim.battle import N_RESULTS
-    from starcraft_rl.sim.play import play_scripted_games
-    from starcraft_rl.sim.scenarios import make_scenario, scenario_array
-    from starcraft_rl.sim.units import unit_table
+    from starcraft_rl.play import score_candidates
+
+    @njit(cache=False)
+    def loop(u, table, ap, n_b, diag, w1, b1, w2, b2, repeats):
+        n = u.shape[0]
+        d, h = w1.shape[1], w1.shape[2]
+        x, nz_idx, nz_val = np.zeros(d), np.zeros(d, dtype=np.int64), np.zeros(d)
+        q, cand = np.zeros(n + 1), np.zeros(n + 1, dtype=np.int64)
+        h0, pre, hb = np.zeros(h), np.zeros(h), np.zeros(h)
+        cidx, cval = np.zeros(8, dtype=np.int64), np.zeros(8)
+        ob, db = np.zeros(n, dtype=np.int64), np.zeros(n)
+        s = 0.0
+        for r in range(repeats):
+            nc, nnz = score_candidates(u, r % n_b, table, ap, n_b, diag, -1, w1, b1, w2, b2,
+                                       x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval, ob, db)
+            s += q[0] + nnz
+        return s
 
     ap = agent_params(AgentConfig())
-    sc, table = scenario_array(make_scenario(scenario)), unit_table()
     w = [np.ascontiguousarray(a) for a in init_weights(int(ap[AP_INPUT_SIZE]), 50, 0, 1.0, 1.0)]
-    store = new_store()
-    res, rec = np.zeros(N_RESULTS), np.zeros((0, 0, 0))
-    play_agent_game(0, 0, sc, table, ap, 0, POLICY_GREEDY, 1.0, False, *w, *store, 2400, res, rec)
-    t0 = time.perf_counter()
-    decisions = frames = 0
-    for g in range(games):
-        out = play_agent_game(0, g, sc, table, ap, 0, POLICY_GREEDY, 1.0, False, *w, *store, 2400, res, rec)
-        decisions += out[4]
-        frames += res[1]
-    total = time.perf_counter() - t0
-    # the same games' frames without the agent, to subtract the simulator's share
-    t1 = time.perf_counter()
-    play_scripted_games(0, np.arange(games, dtype=np.int64), sc, table, 0, 0, 2400)
-    sim_per_frame = (time.perf_counter() - t1) / max(1, games) / max(1.0, frames / games)
-    agent_time = max(total - sim_per_frame * frames, 0.0)
-    return {"decisions/game": decisions / games, "us/decision": 1e6 * agent_time / max(decisions, 1)}
+    times = []
+    for frame in (30, 60, 90):
+        u, scn, table, _ = battle_at(scenario, 0, 0, frame, "focus_fire", "focus_fire")
+        diag = float(np.hypot(scn.width, scn.height))
+        loop(u, table, ap, scn.n_blue, diag, *w, 10)
+        t0 = time.perf_counter()
+        loop(u, table, ap, scn.n_blue, diag, *w, repeats)
+        times.append((time.perf_counter() - t0) / repeats)
+    return {"us/decision": 1e6 * float(np.mean(times))}
 
 
 def training_rate(scenario: str, algo: str, games: int) -> float:
@@ -68,10 +74,10 @@ def training_rate(scenario: str, algo: str, games: int) -> float:
 def main(argv: list[str] | None = None) -> None:
     argv = sys.argv[1:] if argv is None else argv
     games = int(argv[0]) if argv else GAMES
-    print("decision cost (sensing all candidates + forward passes; simulator time subtracted)")
+    print("decision cost (sensing + both networks for evade and every enemy, mid-battle positions)")
     for scen in ("3v3", "6v6"):
         c = decision_cost(scen)
-        print(f"  {scen}: {c['us/decision']:6.1f} us/decision, {c['decisions/game']:5.1f} decisions/game")
+        print(f"  {scen}: {c['us/decision']:6.1f} us per decision, all candidates scored")
     print(f"training games per second (first {games} games of a run vs focus_fire; a run's speed changes as it learns)")
     print(f"  {'scenario':8s} {'algo':6s} {'games/s':>9s} {'50k-game run':>13s}")
     for scen in ("3v3", "6v6"):

@@ -45,6 +45,45 @@ def _close(R, k: int, reward: float, scale: float) -> None:
 
 
 @njit(cache=True)
+def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: int, w1, b1, w2, b2,
+                     x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval, order_buf, dist_buf):
+    """Q of every candidate of blue unit i: q[0] evade (cand[0] = -1), q[k] attack cand[k].
+
+    Senses the candidate-independent input once (its non-zeros go to nz_idx/nz_val), runs the evade
+    network on it, and the attack network's hidden layer once; each enemy then adds only its few
+    candidate entries. Returns (number of candidates, number of shared non-zeros).
+    """
+    n = u.shape[0]
+    d_in = x.shape[0]
+    hdim = h0.shape[0]
+    sense_shared(u, i, table, ap, n_b, n - n_b, x, order_buf, dist_buf)
+    nnz = 0
+    for k in range(d_in):
+        if x[k] != 0.0:
+            nz_idx[nnz] = k
+            nz_val[nnz] = x[k]
+            nnz += 1
+    hidden_pre(w1, b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre)
+    q[0] = output_from_pre(w2, b2, EVADE_NET, pre, hb)
+    cand[0] = -1
+    hidden_pre(w1, b1, ATTACK_NET, nz_idx, nz_val, 0, nnz, h0)
+    nc = 1
+    for j in range(n_b, n):
+        if u[j, ALIVE] == 0.0:
+            continue
+        m = candidate_features(u, i, j, prev_target, table, ap, n_b, diag, cidx, cval)
+        for c in range(hdim):
+            pre[c] = h0[c]
+        for e in range(m):
+            for c in range(hdim):
+                pre[c] += w1[ATTACK_NET, cidx[e], c] * cval[e]
+        q[nc] = output_from_pre(w2, b2, ATTACK_NET, pre, hb)
+        cand[nc] = j
+        nc += 1
+    return nc, nnz
+
+
+@njit(cache=True)
 def play_agent_game(seed: int, game: int, sc, table, ap, opp_script: int, policy: int, tau: float, learn: bool,
                     w1, b1, w2, b2, T, R, P_idx, P_val, cnt, time_limit: int, result, record):
     """Play game ``game`` of run ``seed``; write its result row (battle.R_*) to ``result``.
@@ -118,30 +157,8 @@ def play_agent_game(seed: int, game: int, sc, table, ap, opp_script: int, policy
                 A[i, A_ACT] = ACT_RULE
                 continue
             # phase two: evaluate evade and every living enemy with the networks
-            sense_shared(u, i, table, ap, n_b, n_r, x, order_buf, dist_buf)
-            nnz = 0
-            for k in range(d_in):
-                if x[k] != 0.0:
-                    nz_idx[nnz] = k
-                    nz_val[nnz] = x[k]
-                    nnz += 1
-            hidden_pre(w1, b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre)
-            q[0] = output_from_pre(w2, b2, EVADE_NET, pre, hb)
-            cand[0] = -1
-            hidden_pre(w1, b1, ATTACK_NET, nz_idx, nz_val, 0, nnz, h0)
-            nc = 1
-            for j in range(n_b, n):
-                if u[j, ALIVE] == 0.0:
-                    continue
-                m = candidate_features(u, i, j, A[i, A_PREV_TARGET], table, ap, n_b, diag, cidx, cval)
-                for c in range(hdim):
-                    pre[c] = h0[c]
-                for e in range(m):
-                    for c in range(hdim):
-                        pre[c] += w1[ATTACK_NET, cidx[e], c] * cval[e]
-                q[nc] = output_from_pre(w2, b2, ATTACK_NET, pre, hb)
-                cand[nc] = j
-                nc += 1
+            nc, nnz = score_candidates(u, i, table, ap, n_b, diag, A[i, A_PREV_TARGET], w1, b1, w2, b2,
+                                       x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval, order_buf, dist_buf)
             k = choose(q, nc, tau, policy, rng_b, probs)
             j = cand[k]
             decisions += 1
