@@ -1,0 +1,6 @@
+- scenario=6v6
+- algo=sarsa
+- seed=2
+- games=50000
+- opponent=focus_fire
+- init=/work/main/results/runs/3v3_sarsa/seed2
