@@ -15,7 +15,14 @@ import numpy as np
 from numba import njit
 
 from starcraft_rl.agent.actions import (
-    ACT_ATTACK, ACT_EVADE, ACT_HOLD, ACT_NONE, ACT_RULE, action_finished, enemy_near, evade_point, rule_target,
+    ACT_ATTACK,
+    ACT_EVADE,
+    ACT_HOLD,
+    ACT_RULE,
+    action_finished,
+    enemy_near,
+    evade_point,
+    rule_target,
 )
 from starcraft_rl.agent.params import AP_DEAD_MEAN, AP_INPUT_SIZE, AP_LOSS, AP_SCALE, AP_WIN
 from starcraft_rl.agent.reward import dead_unit_reward, frame_reward, stmr_step
@@ -23,14 +30,23 @@ from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.learn.exploration import choose
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, hidden_pre, output_from_pre
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, reserve
-from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, N_EVENTS, N_FIELDS, N_RESULTS, R_OUTCOME, RED, TEAM
+from starcraft_rl.sim.battle import (
+    ALIVE,
+    BLUE,
+    DIED,
+    N_EVENTS,
+    N_FIELDS,
+    ORDER,
+    ORDER_STOP,
+    R_OUTCOME,
+    RED,
+)
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.play import game_result
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream
 from starcraft_rl.sim.rules import clear_events, count_alive, tick
 from starcraft_rl.sim.scenarios import reset_battle
 from starcraft_rl.sim.scripts import MEM_FIELDS, attack, move, run_script
-from starcraft_rl.sim.battle import ORDER, ORDER_STOP
 
 # per-unit agent state columns (int64 matrix A) and float state (F)
 A_ACT, A_TARGET, A_START, A_OPEN, A_PEND, A_LAST, A_PREV_TARGET = range(7)

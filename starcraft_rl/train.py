@@ -181,7 +181,7 @@ class progress_bar:
         return False
 
 
-def _train(cfg: TrainConfig, run_dir: Path, trainer: "Trainer", progress) -> dict:
+def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress) -> dict:
     csv = run_dir / "games.csv"
     runlog.truncate_to(csv, trainer.next_game)
     recent: deque[int] = deque(maxlen=500)

@@ -14,8 +14,24 @@ from starcraft_rl.agent.reward import dead_unit_reward, frame_reward, stmr, stmr
 from starcraft_rl.agent.sensing import sense_dense
 from starcraft_rl.config import AgentConfig
 from starcraft_rl.sim.battle import (
-    DEALT, HIT_ON, HP, HX, HY, KILLS, ORDER, ORDER_ATTACK, ORDER_MOVE, ORDER_STOP, ORDER_TARGET, ORDER_X,
-    ORDER_Y, RECEIVED, X, Y, empty_events, place_units,
+    DEALT,
+    HIT_ON,
+    HP,
+    HX,
+    HY,
+    KILLS,
+    ORDER,
+    ORDER_ATTACK,
+    ORDER_MOVE,
+    ORDER_STOP,
+    ORDER_TARGET,
+    ORDER_X,
+    ORDER_Y,
+    RECEIVED,
+    X,
+    Y,
+    empty_events,
+    place_units,
 )
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.rng import new_state

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import math
-import shutil
 
 import numpy as np
 import pandas as pd
@@ -12,7 +10,7 @@ import pytest
 import torch
 
 from starcraft_rl import checkpoint
-from starcraft_rl.config import AgentConfig, EvaluateConfig, LearnerConfig, TrainConfig
+from starcraft_rl.config import AgentConfig, LearnerConfig, TrainConfig
 from starcraft_rl.learn.exploration import boltzmann, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import init_weights, q_value, sgd_step, to_torch

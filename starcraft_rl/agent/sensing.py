@@ -14,12 +14,40 @@ import math
 from numba import njit
 
 from starcraft_rl.agent.layout import (
-    G_ALLY_HP, G_ALLY_POS, G_ALLY_TARGETS, G_CANDIDATE, G_DANGER, G_ENEMY_HP, G_ENEMY_POS,
-    G_ENEMY_TARGETS, G_SUPPORT, N_GRIDS, N_SCALARS, S_ALLIES_ON_TARGET, S_DIST, S_ENEMIES_ON_ME, S_HP,
-    S_SAME, S_TARGET_HP, S_WEAPON,
+    G_ALLY_HP,
+    G_ALLY_POS,
+    G_ALLY_TARGETS,
+    G_CANDIDATE,
+    G_DANGER,
+    G_ENEMY_HP,
+    G_ENEMY_POS,
+    G_ENEMY_TARGETS,
+    G_SUPPORT,
+    N_GRIDS,
+    N_SCALARS,
+    S_ALLIES_ON_TARGET,
+    S_DIST,
+    S_ENEMIES_ON_ME,
+    S_HP,
+    S_SAME,
+    S_TARGET_HP,
+    S_WEAPON,
 )
 from starcraft_rl.agent.params import AP_CELL, AP_GRID, AP_MAX_UNITS, AP_REACH_MARGIN
-from starcraft_rl.sim.battle import ALIVE, COOLDOWN, HP, HX, HY, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM, TYPE, X, Y
+from starcraft_rl.sim.battle import (
+    ALIVE,
+    COOLDOWN,
+    HP,
+    HX,
+    HY,
+    ORDER,
+    ORDER_ATTACK,
+    ORDER_TARGET,
+    TEAM,
+    TYPE,
+    X,
+    Y,
+)
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 from starcraft_rl.sim.units import DAMAGE, HP_MAX, WEAPON_RANGE
 

@@ -10,8 +10,21 @@ import numpy as np
 from numba import njit
 
 from starcraft_rl.sim.battle import (
-    ALIVE, BLUE, HP, N_EVENTS, N_FIELDS, N_RESULTS, R_BLUE_ALIVE, R_BLUE_HP, R_FRAMES, R_OUTCOME,
-    R_RED_ALIVE, R_RED_HP, R_TIMEOUT, RED, TEAM,
+    ALIVE,
+    BLUE,
+    HP,
+    N_EVENTS,
+    N_FIELDS,
+    N_RESULTS,
+    R_BLUE_ALIVE,
+    R_BLUE_HP,
+    R_FRAMES,
+    R_OUTCOME,
+    R_RED_ALIVE,
+    R_RED_HP,
+    R_TIMEOUT,
+    RED,
+    TEAM,
 )
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream

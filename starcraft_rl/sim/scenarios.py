@@ -13,7 +13,22 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from starcraft_rl.sim.battle import ALIVE, BLUE, BULLET_TARGET, HP, HX, HY, N_FIELDS, ORDER_TARGET, RED, SHOT_TARGET, TEAM, TYPE, X, Y
+from starcraft_rl.sim.battle import (
+    ALIVE,
+    BLUE,
+    BULLET_TARGET,
+    HP,
+    HX,
+    HY,
+    N_FIELDS,
+    ORDER_TARGET,
+    RED,
+    SHOT_TARGET,
+    TEAM,
+    TYPE,
+    X,
+    Y,
+)
 from starcraft_rl.sim.rng import uniform
 from starcraft_rl.sim.units import HP_MAX
 
