@@ -1,0 +1,5 @@
+- scenario=3v3
+- algo=sarsa
+- seed=2
+- games=50000
+- opponent=builtin
