@@ -15,14 +15,11 @@ import numpy as np
 from numba import njit
 
 from starcraft_rl.agent.actions import (
-    ACT_ATTACK,
-    ACT_EVADE,
-    ACT_HOLD,
     ACT_RULE,
     action_finished,
     enemy_near,
-    evade_point,
     rule_target,
+    start_action,
 )
 from starcraft_rl.agent.params import AP_DEAD_MEAN, AP_INPUT_SIZE, AP_LOSS, AP_SCALE, AP_WIN
 from starcraft_rl.agent.reward import dead_unit_reward, frame_reward, stmr_step
@@ -36,8 +33,6 @@ from starcraft_rl.sim.battle import (
     DIED,
     N_EVENTS,
     N_FIELDS,
-    ORDER,
-    ORDER_STOP,
     R_OUTCOME,
     RED,
 )
@@ -46,7 +41,7 @@ from starcraft_rl.sim.play import game_result
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream
 from starcraft_rl.sim.rules import clear_events, count_alive, tick
 from starcraft_rl.sim.scenarios import reset_battle
-from starcraft_rl.sim.scripts import MEM_FIELDS, attack, move, run_script
+from starcraft_rl.sim.scripts import MEM_FIELDS, attack, run_script
 
 # per-unit agent state columns (int64 matrix A) and float state (F)
 A_ACT, A_TARGET, A_START, A_OPEN, A_PEND, A_LAST, A_PREV_TARGET = range(7)
@@ -206,20 +201,10 @@ def play_agent_game(seed: int, game: int, sc, table, ap, opp_script: int, policy
                 A[i, A_LAST] = t
             F[i, F_STMR] = 0.0
             A[i, A_START] = frame
+            A[i, A_ACT] = start_action(u, i, j, table, ap, width, height)
+            A[i, A_TARGET] = j
             if j >= 0:
-                attack(u, i, j)
-                A[i, A_ACT] = ACT_ATTACK
-                A[i, A_TARGET] = j
                 A[i, A_PREV_TARGET] = j
-            else:
-                px, py, surrounded = evade_point(u, i, table, ap, width, height)
-                if surrounded:
-                    u[i, ORDER] = ORDER_STOP
-                    A[i, A_ACT] = ACT_HOLD
-                else:
-                    move(u, i, px, py)
-                    A[i, A_ACT] = ACT_EVADE
-                A[i, A_TARGET] = -1
         # (2) the opponent
         run_script(opp_script, u, ev, RED, table, reach, dist, mem_r, rng_r, frame)
         # (3) the simulator

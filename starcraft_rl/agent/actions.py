@@ -18,6 +18,7 @@ from numba import njit
 
 from starcraft_rl.agent.params import AP_HOLD, AP_NEAR, AP_SURROUNDED, AP_TIME_LIMIT
 from starcraft_rl.sim.battle import ALIVE, HIT_ON, HP, ORDER, ORDER_STOP, ORDER_X, ORDER_Y, TEAM, TYPE, X, Y
+from starcraft_rl.sim.scripts import attack, move
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SIGHT_RANGE, WEAPON_RANGE
 
 ACT_NONE = -1
@@ -103,3 +104,18 @@ def action_finished(u, ev, i: int, act: int, target: int, start: int, frame: int
         dx, dy = u[i, ORDER_X] - u[i, X], u[i, ORDER_Y] - u[i, Y]
         return dx * dx + dy * dy < 1.0
     return elapsed >= ap[AP_HOLD]  # ACT_HOLD
+
+
+@njit(cache=True)
+def start_action(u, i: int, j: int, table, ap, width: float, height: float) -> int:
+    """Give unit i the order of its chosen action (j >= 0: attack enemy row j; j < 0: evade) and
+    return the action's ACT_* code: an evading unit that is surrounded or cornered holds still."""
+    if j >= 0:
+        attack(u, i, j)
+        return ACT_ATTACK
+    px, py, surrounded = evade_point(u, i, table, ap, width, height)
+    if surrounded:
+        u[i, ORDER] = ORDER_STOP
+        return ACT_HOLD
+    move(u, i, px, py)
+    return ACT_EVADE

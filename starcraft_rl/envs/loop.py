@@ -8,23 +8,20 @@ from __future__ import annotations
 from numba import njit
 
 from starcraft_rl.agent.actions import (
-    ACT_ATTACK,
-    ACT_EVADE,
-    ACT_HOLD,
     ACT_NONE,
     ACT_RULE,
     action_finished,
     enemy_near,
-    evade_point,
     rule_target,
+    start_action,
 )
 from starcraft_rl.agent.params import AP_DEAD_MEAN, AP_SCALE
 from starcraft_rl.agent.reward import dead_unit_reward, frame_reward, stmr_step
 from starcraft_rl.agent.sensing import candidate_features, sense_shared
-from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, ORDER, ORDER_STOP, RED
+from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, RED
 from starcraft_rl.sim.play import game_result
 from starcraft_rl.sim.rules import count_alive, tick
-from starcraft_rl.sim.scripts import attack, move, run_script
+from starcraft_rl.sim.scripts import attack, run_script
 
 # per-unit agent state, int64 matrix (n_blue, N_A)
 A_ACT = 0  # ACT_* of actions.py
@@ -67,21 +64,11 @@ def issue_actions(u, table, ap, sc, A, stmr, actions, frame: int) -> None:
         A[i, A_START] = frame
         A[i, A_OPEN] = 1
         A[i, A_READY] = 0
-        if a > 0:
-            j = n_b + a - 1
-            attack(u, i, j)
-            A[i, A_ACT] = ACT_ATTACK
-            A[i, A_TARGET] = j
+        j = n_b + a - 1 if a > 0 else -1
+        A[i, A_ACT] = start_action(u, i, j, table, ap, sc[2], sc[3])
+        A[i, A_TARGET] = j
+        if j >= 0:
             A[i, A_PREV_TARGET] = j
-        else:
-            px, py, surrounded = evade_point(u, i, table, ap, sc[2], sc[3])
-            if surrounded:
-                u[i, ORDER] = ORDER_STOP
-                A[i, A_ACT] = ACT_HOLD
-            else:
-                move(u, i, px, py)
-                A[i, A_ACT] = ACT_EVADE
-            A[i, A_TARGET] = -1
 
 
 @njit(cache=True, inline="always")
