@@ -10,25 +10,25 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
-from starcraft_rl.sim.battle import ALIVE, TYPE, X, Y
+from starcraft_rl.sim.battle import ALIVE, DIED, TEAM, TYPE, X, Y
+from starcraft_rl.sim.jit import inline_kernel
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, WEAPON_RANGE
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def xy_length(x: int, y: int) -> int:
     """The engine's integer approximation of sqrt(x^2 + y^2) (OpenBW ``xy_length``)."""
-    x = abs(x)
-    y = abs(y)
-    if x < y:
-        x, y = y, x
-    if x // 4 < y:
-        x = x - x // 16 + 3 * y // 8 - x // 64 + 3 * y // 256
-    return x
+    a = abs(x)
+    b = abs(y)
+    x = max(a, b)
+    y = min(a, b)
+    # x, y >= 0 here, so the engine's divisions by powers of two are shifts (numba's // on a
+    # signed int would add the floor correction for negatives); written without branches
+    v = x - (x >> 4) + ((3 * y) >> 3) - (x >> 6) + ((3 * y) >> 8)
+    return v if (x >> 2) < y else x
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def box_gap(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int):
     """Gap in whole pixels between the bounding boxes of two units (0 where they touch or overlap).
 
@@ -37,55 +37,81 @@ def box_gap(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int)
     """
     dx = int(bx - ax)  # truncation toward zero: whole pixels of difference
     dy = int(by - ay)
-    if dx >= 0:
-        gx = dx - int(table[ta, BOX_RIGHT] + table[tb, BOX_LEFT] + 1.0)
-    else:
-        gx = -dx - int(table[ta, BOX_LEFT] + table[tb, BOX_RIGHT] + 1.0)
-    if dy >= 0:
-        gy = dy - int(table[ta, BOX_DOWN] + table[tb, BOX_UP] + 1.0)
-    else:
-        gy = -dy - int(table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0)
-    return max(gx, 0), max(gy, 0)
+    # b right of a: dx - (a's right + b's left + 1); b left of a: -dx - (a's left + b's right + 1).
+    # The term for the other side is negative, so the max of both and 0 needs no branch.
+    gx = max(dx - int(table[ta, BOX_RIGHT] + table[tb, BOX_LEFT] + 1.0),
+             -dx - int(table[ta, BOX_LEFT] + table[tb, BOX_RIGHT] + 1.0), 0)
+    gy = max(dy - int(table[ta, BOX_DOWN] + table[tb, BOX_UP] + 1.0),
+             -dy - int(table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0), 0)
+    return gx, gy
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def box_distance(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int) -> int:
     """Edge-to-edge distance the engine uses for weapon and acquisition ranges (``units_distance``)."""
     gx, gy = box_gap(ax, ay, bx, by, table, ta, tb)
     return xy_length(gx, gy)
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def in_weapon_range(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int) -> bool:
     """Whether a unit of type ``ta`` at (ax, ay) can shoot one of type ``tb`` at (bx, by)."""
     return box_distance(ax, ay, bx, by, table, ta, tb) <= int(table[ta, WEAPON_RANGE])
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def centre_distance(ax: float, ay: float, bx: float, by: float) -> int:
     """Centre-to-centre ``xy_length``: what the engine's "closest target" compares."""
     return xy_length(int(bx - ax), int(by - ay))
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def boxes_overlap(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int) -> bool:
     """Whether two bounding boxes share a pixel (the collision test of the movement rule)."""
     dx = bx - ax
     dy = by - ay
-    if dx >= 0.0:
-        if dx >= table[ta, BOX_RIGHT] + table[tb, BOX_LEFT] + 1.0:
-            return False
-    elif -dx >= table[ta, BOX_LEFT] + table[tb, BOX_RIGHT] + 1.0:
+    # b right of a overlaps if dx < a's right + b's left + 1, b left of a if -dx < a's left +
+    # b's right + 1; the test for the other side always holds (box extents are >= 0), so both
+    # sides are tested at once: one well-predicted branch (most units are far apart) per axis.
+    if (dx >= table[ta, BOX_RIGHT] + table[tb, BOX_LEFT] + 1.0) | (-dx >= table[ta, BOX_LEFT] + table[tb, BOX_RIGHT] + 1.0):
         return False
-    if dy >= 0.0:
-        return dy < table[ta, BOX_DOWN] + table[tb, BOX_UP] + 1.0
-    return -dy < table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0
+    return (dy < table[ta, BOX_DOWN] + table[tb, BOX_UP] + 1.0) & (-dy < table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0)
 
 
-@njit(cache=True, inline="always")
+MASK_ROWS = 63  # rows that fit in the int64 bit mask of movers (refresh_geometry)
+
+
+@inline_kernel
+def _measure_pair(u, table, reach, dist, i: int, j: int) -> None:
+    """``dist`` and ``reach`` both ways for units i and j of opposing teams (see update_geometry)."""
+    dx = int(u[j, X] - u[i, X])  # truncation toward zero: whole pixels of difference
+    dy = int(u[j, Y] - u[i, Y])
+    d = float(xy_length(dx, dy))
+    dist[i, j] = d
+    dist[j, i] = d
+    if not (u[i, ALIVE] == 1.0 and u[j, ALIVE] == 1.0):
+        reach[i, j] = 0.0
+        reach[j, i] = 0.0
+        return
+    ti = int(u[i, TYPE])
+    tj = int(u[j, TYPE])
+    # box_gap both ways round; box extents are whole pixels (units.unit_table checks), so the
+    # sums of box_gap are sums of integers
+    gx = max(dx - int(table[ti, BOX_RIGHT]) - int(table[tj, BOX_LEFT]) - 1,
+             -dx - int(table[ti, BOX_LEFT]) - int(table[tj, BOX_RIGHT]) - 1, 0)
+    gy = max(dy - int(table[ti, BOX_DOWN]) - int(table[tj, BOX_UP]) - 1,
+             -dy - int(table[ti, BOX_UP]) - int(table[tj, BOX_DOWN]) - 1, 0)
+    gap = xy_length(gx, gy)
+    reach[i, j] = 1.0 if gap <= int(table[ti, WEAPON_RANGE]) else 0.0
+    reach[j, i] = 1.0 if gap <= int(table[tj, WEAPON_RANGE]) else 0.0
+
+
+@inline_kernel
 def update_geometry(u, table, reach, dist) -> None:
-    """Refresh the per-frame cache: ``reach[i, j]`` is 1.0 if unit i (alive) can shoot unit j (alive)
-    now, ``dist[i, j]`` the centre ``xy_length`` between them. Shapes (n_units, n_units).
+    """Refresh the per-frame cache for every pair of opposing units: ``reach[i, j]`` is 1.0 if
+    unit i (alive) can shoot unit j (alive) now, ``dist[i, j]`` the centre ``xy_length`` between
+    them. Shapes (n_units, n_units). Entries for two units of one team are 0: no rule or script
+    reads them (units shoot enemies), and leaving them out halves the work.
 
     Computed once a frame after movement, so that scripts, weapons and sensing agree and no pair
     is measured twice.
@@ -94,24 +120,51 @@ def update_geometry(u, table, reach, dist) -> None:
     for i in range(n):
         reach[i, i] = 0.0
         dist[i, i] = 0.0
-        ai = u[i, ALIVE] == 1.0
-        ti = int(u[i, TYPE])
         for j in range(i + 1, n):
-            d = float(centre_distance(u[i, X], u[i, Y], u[j, X], u[j, Y]))
-            dist[i, j] = d
-            dist[j, i] = d
-            if not (ai and u[j, ALIVE] == 1.0):
+            if u[j, TEAM] == u[i, TEAM]:
                 reach[i, j] = 0.0
                 reach[j, i] = 0.0
+                dist[i, j] = 0.0
+                dist[j, i] = 0.0
+            else:
+                _measure_pair(u, table, reach, dist, i, j)
+
+
+@inline_kernel
+def refresh_geometry(u, table, reach, dist, movers: int) -> None:
+    """The cache after the units in bit mask ``movers`` moved (-1: any may have, or so many that
+    measuring every pair is cheaper): only their pairs change. Pairs of two movers are measured
+    once. The same numbers as update_geometry."""
+    n = u.shape[0]
+    if movers < 0:  # every opposing pair (entries of allies stay 0, as update_geometry left them)
+        for i in range(n):
+            for j in range(i + 1, n):
+                if u[j, TEAM] != u[i, TEAM]:
+                    _measure_pair(u, table, reach, dist, i, j)
+        return
+    for i in range(min(n, MASK_ROWS)):
+        if (movers >> i) & 1 == 0:
+            continue
+        for j in range(n):
+            if j == i or u[j, TEAM] == u[i, TEAM] or (j < i and (movers >> j) & 1 == 1):
                 continue
-            tj = int(u[j, TYPE])
-            gx, gy = box_gap(u[i, X], u[i, Y], u[j, X], u[j, Y], table, ti, tj)
-            gap = xy_length(gx, gy)
-            reach[i, j] = 1.0 if gap <= int(table[ti, WEAPON_RANGE]) else 0.0
-            reach[j, i] = 1.0 if gap <= int(table[tj, WEAPON_RANGE]) else 0.0
+            _measure_pair(u, table, reach, dist, i, j)
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
+def drop_dead_from_geometry(u, ev, reach) -> None:
+    """The cache after deaths alone (nobody moved): units that died this frame reach nobody and
+    are reached by nobody; distances do not change."""
+    n = u.shape[0]
+    for d in range(n):
+        if ev[d, DIED] == 0.0:
+            continue
+        for k in range(n):
+            reach[d, k] = 0.0
+            reach[k, d] = 0.0
+
+
+@inline_kernel
 def turn_toward(hx: float, hy: float, ux: float, uy: float, cos_rate: float, sin_rate: float):
     """Turn unit heading (hx, hy) at most the turn rate toward unit direction (ux, uy).
 

@@ -2,6 +2,11 @@
 
 Each game draws from its own streams, derived from (run seed, game index), so its result does not
 depend on which batch or process plays it.
+
+Two exact shortcuts make the loop fast without changing any result (a test plays every pair of
+scripts with and without them): a pure script (scripts.PURE_SCRIPTS) is not called again while
+nothing it reads has changed, and when both sides are pure the frames in which only timers count
+down are played in one step (rules.quiet_ticks). ``shortcuts=False`` plays every frame in full.
 """
 
 from __future__ import annotations
@@ -27,13 +32,31 @@ from starcraft_rl.sim.battle import (
     TEAM,
 )
 from starcraft_rl.sim.geometry import update_geometry
+from starcraft_rl.sim.jit import kernel
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream
-from starcraft_rl.sim.rules import clear_events, count_alive, tick
+from starcraft_rl.sim.rules import (
+    CH_ALIVE,
+    CH_ALL,
+    CH_HP_BLUE,
+    CH_HP_RED,
+    CH_ORDER,
+    CH_POS,
+    clear_events,
+    count_alive,
+    quiet_ticks,
+    skip_quiet_ticks,
+    tick,
+)
 from starcraft_rl.sim.scenarios import reset_battle
-from starcraft_rl.sim.scripts import MEM_FIELDS, run_script
+from starcraft_rl.sim.scripts import MEM_FIELDS, is_pure, run_script
+
+# what a pure script of each side reads (positions, who lives, orders, the enemy's hit points):
+# it must run again after a tick that changed one of these
+BLUE_INPUTS = CH_POS | CH_ALIVE | CH_ORDER | CH_HP_RED
+RED_INPUTS = CH_POS | CH_ALIVE | CH_ORDER | CH_HP_BLUE
 
 
-@njit(cache=True)
+@kernel
 def game_result(u, frame: int, timeout: bool, out) -> None:
     """Write one game's result row (see battle.R_*)."""
     nb = count_alive(u, BLUE)
@@ -55,19 +78,29 @@ def game_result(u, frame: int, timeout: bool, out) -> None:
 
 
 @njit(cache=True)
-def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_script: int, time_limit: int):
-    """Play game indices ``games`` (int64[n]) of scenario array ``sc``; returns results (n, N_RESULTS)."""
+def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_script: int, time_limit: int,
+                        shortcuts: bool = True):
+    """Play game indices ``games`` (int64[n]) of scenario array ``sc``; returns results (n, N_RESULTS).
+
+    ``shortcuts`` (default) uses the exact shortcuts of the module docstring; False plays every
+    frame in full, for tests and for measuring what they save."""
     n_units = int(sc[0]) + int(sc[1])
-    u = np.zeros((n_units, N_FIELDS))
-    ev = np.zeros((n_units, N_EVENTS))
-    mem_b = np.zeros((n_units, MEM_FIELDS))
-    mem_r = np.zeros((n_units, MEM_FIELDS))
-    reach = np.zeros((n_units, n_units))
-    dist = np.zeros((n_units, n_units))
-    rng = np.zeros(1, dtype=np.uint64)
-    rng_b = np.zeros(1, dtype=np.uint64)
-    rng_r = np.zeros(1, dtype=np.uint64)
     out = np.zeros((games.shape[0], N_RESULTS))
+    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts,
+                np.zeros((n_units, N_FIELDS)), np.zeros((n_units, N_EVENTS)),
+                np.zeros((n_units, MEM_FIELDS)), np.zeros((n_units, MEM_FIELDS)),
+                np.zeros((n_units, n_units)), np.zeros((n_units, n_units)),
+                np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), out)
+    return out
+
+
+@kernel
+def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts,
+                u, ev, mem_b, mem_r, reach, dist, rng, rng_b, rng_r, out) -> None:
+    """The loop of play_scripted_games, over buffers it allocated (a kernel cannot allocate)."""
+    skip_b = shortcuts and is_pure(blue_script)
+    skip_r = shortcuts and is_pure(red_script)
+    jump = skip_b and skip_r
     for g in range(games.shape[0]):
         seed_stream(rng, seed, games[g], SIM_STREAM)
         seed_stream(rng_b, seed, games[g], BLUE_STREAM)
@@ -75,20 +108,39 @@ def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_scrip
         reset_battle(u, sc, table, rng)
         update_geometry(u, table, reach, dist)
         clear_events(ev)
-        mem_b[:, :] = 0.0
-        mem_r[:, :] = 0.0
-        mem_b[:, 0] = -1.0
-        mem_r[:, 0] = -1.0
+        for i in range(u.shape[0]):
+            for k in range(MEM_FIELDS):
+                mem_b[i, k] = 0.0
+                mem_r[i, k] = 0.0
+            mem_b[i, 0] = -1.0
+            mem_r[i, 0] = -1.0
         frame = 0
+        changed = CH_ALL
+        jumped = False
         while True:
-            run_script(blue_script, u, ev, BLUE, table, reach, dist, mem_b, rng_b, frame)
-            run_script(red_script, u, ev, RED, table, reach, dist, mem_r, rng_r, frame)
-            tick(u, ev, table, reach, dist, sc[2], sc[3], rng)
+            if not (skip_b and changed & BLUE_INPUTS == 0):
+                run_script(blue_script, u, ev, BLUE, table, reach, dist, mem_b, rng_b, frame)
+            if not (skip_r and changed & RED_INPUTS == 0):
+                run_script(red_script, u, ev, RED, table, reach, dist, mem_r, rng_r, frame)
+            # quiet ticks, if the last tick did not move anyone (after a move, the next tick
+            # nearly always moves or turns someone, so the check would be wasted; skipping it
+            # changes nothing but speed)
+            if jump and not jumped and changed & CH_POS == 0:
+                k = quiet_ticks(u, table, reach, time_limit - frame)
+                if k > 0:
+                    changed = skip_quiet_ticks(u, ev, table, reach, k, rng)
+                    frame += k
+                    jumped = True
+                    if frame >= time_limit:
+                        game_result(u, frame, True, out[g])
+                        break
+                    continue
+            jumped = False
+            changed = tick(u, ev, table, reach, dist, sc[2], sc[3], rng)
             frame += 1
-            if count_alive(u, BLUE) == 0 or count_alive(u, RED) == 0:
+            if changed & CH_ALIVE and (count_alive(u, BLUE) == 0 or count_alive(u, RED) == 0):
                 game_result(u, frame, False, out[g])
                 break
             if frame >= time_limit:
                 game_result(u, frame, True, out[g])
                 break
-    return out

@@ -9,7 +9,8 @@ mixed; small, fast in numba, and good enough for game dice.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from starcraft_rl.sim.jit import inline_kernel, kernel
 
 GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 MIX1 = np.uint64(0xBF58476D1CE4E5B9)
@@ -21,14 +22,14 @@ BLUE_STREAM = 1  # blue's controller (a script's dice, or the learner's explorat
 RED_STREAM = 2  # red's controller
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def _mix(z):
     z = (z ^ (z >> np.uint64(30))) * MIX1
     z = (z ^ (z >> np.uint64(27))) * MIX2
     return z ^ (z >> np.uint64(31))
 
 
-@njit(cache=True)
+@kernel
 def seed_stream(state, seed: int, game: int, stream: int) -> None:
     """Set ``state`` (uint64[1]) to the start of stream ``stream`` of game ``game`` of run ``seed``."""
     z = _mix(np.uint64(seed) + GOLDEN)
@@ -37,20 +38,20 @@ def seed_stream(state, seed: int, game: int, stream: int) -> None:
     state[0] = z
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def next_u64(state):
     z = state[0] + GOLDEN
     state[0] = z
     return _mix(z)
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def uniform(state) -> float:
     """A float in [0, 1)."""
     return float(next_u64(state) >> np.uint64(11)) * (1.0 / 9007199254740992.0)
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def randint(state, n: int) -> int:
     """An int in [0, n)."""
     return int(next_u64(state) % np.uint64(n))

@@ -2,6 +2,11 @@
 
     tick = cool_down -> land_bullets -> fire_weapons -> move_units -> update_geometry
 
+Each rule returns what it changed (the CH_* bits below); ``tick`` returns their union, refreshes
+the geometry only when a unit moved or died, and so lets a caller skip work that depends only on
+what did not change (see scripts.PURE_SCRIPTS). ``quiet_ticks`` / ``skip_quiet_ticks`` are the
+exact shortcut over frames in which only timers count down.
+
 Each rule works on the battle matrix (see battle.py) in place and is compiled with numba; the
 rules are inlined into the tick (numba IR inlining: same arithmetic, no call overhead, about
 10% faster per frame). The
@@ -15,10 +20,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 from starcraft_rl.sim.battle import (
     ALIVE,
+    BLUE,
     BULLET_TARGET,
     BULLET_TIMER,
     COOLDOWN,
@@ -48,7 +53,14 @@ from starcraft_rl.sim.battle import (
     X,
     Y,
 )
-from starcraft_rl.sim.geometry import boxes_overlap, turn_toward, update_geometry
+from starcraft_rl.sim.geometry import (
+    MASK_ROWS,
+    boxes_overlap,
+    drop_dead_from_geometry,
+    refresh_geometry,
+    turn_toward,
+)
+from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import next_u64
 from starcraft_rl.sim.units import (
     ARMOR,
@@ -69,8 +81,18 @@ from starcraft_rl.sim.units import (
 )
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 
+# what a tick changed (bits of tick's return value)
+CH_POS = 1  # a unit moved
+CH_HP_BLUE = 2  # a blue unit lost hit points
+CH_HP_RED = 4  # a red unit lost hit points
+CH_HP = CH_HP_BLUE | CH_HP_RED
+CH_ALIVE = 8  # a unit died
+CH_ORDER = 16  # a rule changed an order (ORDER_STOP on arrival or on a dead target)
+CH_EVENTS = 32  # an event was written (shot, hit)
+CH_ALL = 63
 
-@njit(cache=True, inline="always")
+
+@inline_kernel
 def clear_events(ev) -> None:
     for i in range(ev.shape[0]):
         for k in range(ev.shape[1]):
@@ -79,7 +101,7 @@ def clear_events(ev) -> None:
         ev[i, HIT_ON] = -1.0
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def cool_down(u) -> None:
     """Weapon cooldown and the movement lock after a shot count down one frame."""
     for i in range(u.shape[0]):
@@ -89,14 +111,14 @@ def cool_down(u) -> None:
             u[i, LOCK] -= 1.0
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def hit_damage(table, attacker: int, defender: int) -> float:
     """max(damage - armor, 0) x size factor (1: normal damage), at least 0.5 (OpenBW weapon_deal_damage)."""
     return max(table[attacker, DAMAGE] - table[defender, ARMOR], 0.5)
 
 
-@njit(cache=True, inline="always")
-def land_bullets(u, ev, table) -> None:
+@inline_kernel
+def land_bullets(u, ev, table) -> int:
     """Bullets whose flight time is over hit their target, all in the same instant.
 
     A bullet lands even if its shooter died after firing (bullets are independent in the engine).
@@ -105,6 +127,7 @@ def land_bullets(u, ev, table) -> None:
     A bullet at a target that died earlier is wasted. Hit points never fall below zero.
     """
     n = u.shape[0]
+    changed = 0
     for i in range(n):
         if u[i, BULLET_TARGET] < 0.0:
             continue
@@ -121,6 +144,7 @@ def land_bullets(u, ev, table) -> None:
         ev[j, RECEIVED] += dmg
         ev[j, HIT_BY] = i
         ev[i, HIT_ON] = j
+        changed |= (CH_HP_BLUE if u[j, TEAM] == BLUE else CH_HP_RED) | CH_EVENTS
         if u[j, HP] <= 0.0:
             u[j, HP] = 0.0
             ev[i, KILLS] += 1.0
@@ -130,9 +154,11 @@ def land_bullets(u, ev, table) -> None:
             ev[j, DIED] = 1.0
             u[j, WINDUP] = 0.0
             u[j, ORDER] = ORDER_STOP
+            changed |= CH_ALIVE | CH_ORDER
+    return changed
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def _turn_unit(u, i: int, tx: float, ty: float, table, t: int) -> float:
     """Turn unit i toward point (tx, ty); return the cosine of the angle left."""
     dx, dy = tx - u[i, X], ty - u[i, Y]
@@ -145,8 +171,8 @@ def _turn_unit(u, i: int, tx: float, ty: float, table, t: int) -> float:
     return c
 
 
-@njit(cache=True, inline="always")
-def fire_weapons(u, ev, table, reach, rng) -> None:
+@inline_kernel
+def fire_weapons(u, ev, table, reach, rng) -> int:
     """Attacking units in weapon range stand, turn to face their target and shoot.
 
     An attack starts when the weapon is ready and the unit faces its target within the weapon's
@@ -156,6 +182,7 @@ def fire_weapons(u, ev, table, reach, rng) -> None:
     (no moving or turning), and launches a bullet that lands ``bullet_delay`` frames later. A target
     that leaves range or dies cancels the attack under way.
     """
+    changed = 0
     for i in range(u.shape[0]):
         u[i, IN_RANGE] = 0.0
         if u[i, ALIVE] == 0.0:
@@ -167,22 +194,27 @@ def fire_weapons(u, ev, table, reach, rng) -> None:
         if j < 0 or u[j, ALIVE] == 0.0:
             u[i, WINDUP] = 0.0
             u[i, ORDER] = ORDER_STOP
+            changed |= CH_ORDER
             continue
         if reach[i, j] == 0.0:
             u[i, WINDUP] = 0.0
             continue
         u[i, IN_RANGE] = 1.0
         t = int(u[i, TYPE])
-        if u[i, LOCK] == 0.0:
+        locked = u[i, LOCK] != 0.0
+        facing = 1.0
+        if not locked:
             facing = _turn_unit(u, i, u[j, X], u[j, Y], table, t)
-        else:
-            dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
-            facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
         if u[i, WINDUP] > 0.0:
             u[i, WINDUP] -= 1.0
             if u[i, WINDUP] > 0.0:
                 continue
-        elif u[i, COOLDOWN] == 0.0 and facing >= table[t, COS_ATTACK_ANGLE]:
+        elif u[i, COOLDOWN] == 0.0:
+            if locked:  # facing without turning (only needed here, so computed only here)
+                dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+                facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+            if not facing >= table[t, COS_ATTACK_ANGLE]:
+                continue
             u[i, WINDUP] = table[t, REPEAT_ATTACK_DELAY] if u[i, SHOT_TARGET] == j else table[t, FIRST_ATTACK_DELAY]
             continue
         else:
@@ -195,9 +227,11 @@ def fire_weapons(u, ev, table, reach, rng) -> None:
         u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
         u[i, SHOT_TARGET] = j
         ev[i, SHOTS] += 1.0
+        changed |= CH_EVENTS
+    return changed
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def _free_at(u, i: int, x: float, y: float, table, t: int) -> bool:
     for k in range(u.shape[0]):
         if k != i and u[k, ALIVE] == 1.0 and boxes_overlap(x, y, u[k, X], u[k, Y], table, t, int(u[k, TYPE])):
@@ -205,8 +239,8 @@ def _free_at(u, i: int, x: float, y: float, table, t: int) -> bool:
     return True
 
 
-@njit(cache=True, inline="always")
-def move_units(u, table, width: float, height: float) -> None:
+@inline_kernel
+def move_units(u, table, width: float, height: float):
     """Units that are not standing to shoot turn toward their goal and walk.
 
     A unit turns at most ``turn_rate`` a frame and stands while its heading is ``move_angle`` or more
@@ -217,7 +251,13 @@ def move_units(u, table, width: float, height: float) -> None:
     one at a time in row order; a step that would make two boxes overlap is tried along x alone,
     then along y alone, and otherwise not taken. So units never overlap, but a crowd can jam where
     the engine would have pushed units aside.
+
+    Returns (what changed, the rows that moved as a bit mask (-1 if a row >= MASK_ROWS moved),
+    how many moved).
     """
+    changed = 0
+    movers = 0
+    n_moved = 0
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, LOCK] > 0.0:
             continue
@@ -234,6 +274,7 @@ def move_units(u, table, width: float, height: float) -> None:
         if dist < 1e-9:
             if order == ORDER_MOVE:
                 u[i, ORDER] = ORDER_STOP
+                changed |= CH_ORDER
             continue
         t = int(u[i, TYPE])
         hx, hy, facing = turn_toward(u[i, HX], u[i, HY], dx / dist, dy / dist, table[t, COS_TURN], table[t, SIN_TURN])
@@ -260,21 +301,192 @@ def move_units(u, table, width: float, height: float) -> None:
             u[i, X] = nx
             u[i, Y] = ny
             u[i, SHOT_TARGET] = -1.0  # a unit that moved starts its next attack afresh
+            changed |= CH_POS
+            movers = movers | (1 << i) if i < MASK_ROWS and movers >= 0 else -1
+            n_moved += 1
+    return changed, movers, n_moved
 
 
-@njit(cache=True)
-def tick(u, ev, table, reach, dist, width: float, height: float, rng) -> None:
+NEVER = 1 << 40  # a tick number beyond any game
+
+
+@inline_kernel
+def _steps_while_positive(v: float) -> int:
+    """How many times ``v -= 1`` runs before ``v > 0`` fails: ceil(v), or 0."""
+    return math.ceil(v) if v > 0.0 else 0
+
+
+@inline_kernel
+def _after(v: float, k: int) -> float:
+    """A timer after k ticks of ``if v > 0: v -= 1`` (cool_down)."""
+    return v - min(k, _steps_while_positive(v))
+
+
+@inline_kernel
+def _attack_plan(u, i: int, j: int, table, facing_free: float):
+    """For unit i attacking j, in reach, while nothing moves: (t0, ts, last). t0 is the tick in
+    which its next attack starts (0: one is under way; NEVER: none will), ts the tick in which it
+    fires (NEVER: not foreseen), last the last tick this plan is sure of. ``facing_free`` is the
+    facing that turning reports (the heading no longer changes). Follows fire_weapons exactly."""
+    t = int(u[i, TYPE])
+    w = u[i, WINDUP]
+    if w > 0.0:
+        ts = _steps_while_positive(w)  # WINDUP -= 1 a tick, fires when it reaches <= 0
+        return 0, ts, ts
+    c = u[i, COOLDOWN]
+    if c == 0.0:
+        t0 = 1
+    elif c > 0.0 and c == math.floor(c):
+        t0 = int(c)  # COOLDOWN (counted down first in each tick) reaches exactly 0 in tick c
+    else:
+        return NEVER, NEVER, NEVER  # COOLDOWN never equals 0: no attack starts
+    if _after(u[i, LOCK], t0) != 0.0:  # locked in tick t0: facing without turning
+        dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+        facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+    else:
+        facing = facing_free
+    if not facing >= table[t, COS_ATTACK_ANGLE]:
+        return NEVER, NEVER, t0 - 1  # not foreseen: stop before tick t0
+    delay = table[t, REPEAT_ATTACK_DELAY] if u[i, SHOT_TARGET] == j else table[t, FIRST_ATTACK_DELAY]
+    if not delay > 0.0:
+        return NEVER, NEVER, t0 - 1
+    ts = t0 + _steps_while_positive(delay)
+    return t0, ts, ts
+
+
+@inline_kernel
+def _facing_if_settled(u, i: int, j: int, table) -> float:
+    """If turning unit i toward j leaves its heading as it is, the facing turning reports; else -2."""
+    dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+    d = math.sqrt(dx * dx + dy * dy)
+    if d < 1e-9:
+        return 1.0  # _turn_unit neither turns nor measures
+    t = int(u[i, TYPE])
+    hx, hy, c = turn_toward(u[i, HX], u[i, HY], dx / d, dy / d, table[t, COS_TURN], table[t, SIN_TURN])
+    if hx != u[i, HX] or hy != u[i, HY]:
+        return -2.0
+    return c
+
+
+@kernel
+def quiet_ticks(u, table, reach, limit: int) -> int:
+    """How many of the next ticks (at most ``limit``) ``skip_quiet_ticks`` can play at once, with
+    the orders as they stand: ticks in which timers count down and attacks start and fire, but no
+    bullet lands, nobody moves or turns and no order changes. The last of them may hold shots (the
+    next tick then lands them). 0 if the next tick does more.
+
+    Per unit, for every tick t <= k:
+    - a bullet in flight is still in flight (``BULLET_TIMER - t > 0``);
+    - attacking a living target in reach: it already faces the target exactly (turning changes
+      nothing); when its attack starts and fires follows from WINDUP, COOLDOWN and LOCK
+      (``_attack_plan``), and the window ends at its shot at the latest;
+    - ordered to move, or attacking a target out of reach: it is locked after a shot
+      (``LOCK - t > 0``) and has no attack under way;
+    - stopped, or dead: no attack under way.
+    Positions do not change in these ticks, so neither do ``reach`` and ``dist``.
+    """
+    k = limit
+    for i in range(u.shape[0]):
+        if u[i, BULLET_TARGET] >= 0.0:
+            k = min(k, _steps_while_positive(u[i, BULLET_TIMER]) - 1)
+            if k <= 0:
+                return 0
+        if u[i, ALIVE] == 0.0:
+            if u[i, WINDUP] != 0.0:
+                return 0
+            continue
+        order = u[i, ORDER]
+        if order == ORDER_ATTACK:
+            j = int(u[i, ORDER_TARGET])
+            if j < 0 or u[j, ALIVE] == 0.0:
+                return 0
+            if reach[i, j] == 1.0:
+                facing = _facing_if_settled(u, i, j, table)
+                if facing == -2.0:
+                    return 0
+                _, _, last = _attack_plan(u, i, j, table, facing)
+                k = min(k, last)
+                if k <= 0:
+                    return 0
+                continue
+        elif order == ORDER_STOP:
+            if u[i, WINDUP] != 0.0:
+                return 0
+            continue
+        # moving, or attacking out of reach
+        if u[i, WINDUP] != 0.0:
+            return 0
+        k = min(k, _steps_while_positive(u[i, LOCK]) - 1)
+        if k <= 0:
+            return 0
+    return max(k, 0)
+
+
+@kernel
+def skip_quiet_ticks(u, ev, table, reach, k: int, rng) -> int:
+    """Play the ``k`` ticks that ``quiet_ticks`` allowed: exactly what k calls of ``tick`` would do
+    (timers count down, attacks start, shots in the last tick fire in row order and draw their
+    cooldown jitter, the events are those of the last tick, IN_RANGE as fire_weapons sets it), at
+    the cost of about one. Returns what changed (CH_EVENTS if a shot fired)."""
+    clear_events(ev)
+    changed = 0
+    for i in range(u.shape[0]):
+        t0, ts = NEVER, NEVER
+        u[i, IN_RANGE] = 0.0
+        if u[i, ALIVE] == 1.0 and u[i, ORDER] == ORDER_ATTACK:
+            j = int(u[i, ORDER_TARGET])
+            if reach[i, j] == 1.0:
+                u[i, IN_RANGE] = 1.0
+                # from the state before these ticks; quiet_ticks found the heading settled and
+                # the facing sufficient for any attack that starts within them
+                t0, ts, _ = _attack_plan(u, i, j, table, 1.0)
+        u[i, COOLDOWN] = _after(u[i, COOLDOWN], k)
+        u[i, LOCK] = _after(u[i, LOCK], k)
+        if u[i, BULLET_TARGET] >= 0.0:
+            u[i, BULLET_TIMER] -= k
+        if t0 > k:
+            continue  # no attack starts or winds down within these ticks
+        j = int(u[i, ORDER_TARGET])
+        t = int(u[i, TYPE])
+        if t0 > 0:  # the attack starts in tick t0 and winds down in each tick after it
+            delay = table[t, REPEAT_ATTACK_DELAY] if u[i, SHOT_TARGET] == j else table[t, FIRST_ATTACK_DELAY]
+            u[i, WINDUP] = delay - (k - t0)
+        else:
+            u[i, WINDUP] -= k
+        if ts != k:
+            continue
+        # the shot fires in the last tick (as in fire_weapons)
+        jitter = float(next_u64(rng) & np.uint64(3)) - 1.0
+        u[i, COOLDOWN] = table[t, NOMINAL_COOLDOWN] + jitter
+        u[i, LOCK] = table[t, MOVE_LOCK]
+        u[i, BULLET_TARGET] = j
+        u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
+        u[i, SHOT_TARGET] = j
+        ev[i, SHOTS] += 1.0
+        changed |= CH_EVENTS
+    return changed
+
+
+@kernel
+def tick(u, ev, table, reach, dist, width: float, height: float, rng) -> int:
     """Advance the battle one frame (1/23.81 s at Fastest). Orders must be set before; the
-    geometry cache must hold the current positions (``update_geometry`` after a reset)."""
+    geometry cache must hold the current positions (``update_geometry`` after a reset or after
+    placing units by hand). Returns what changed (CH_* bits); the geometry is refreshed only for
+    the units that moved or died, since nothing else changes it."""
     clear_events(ev)
     cool_down(u)
-    land_bullets(u, ev, table)
-    fire_weapons(u, ev, table, reach, rng)
-    move_units(u, table, width, height)
-    update_geometry(u, table, reach, dist)
+    changed = land_bullets(u, ev, table)
+    changed |= fire_weapons(u, ev, table, reach, rng)
+    moved, movers, n_moved = move_units(u, table, width, height)
+    changed |= moved
+    if changed & CH_POS:
+        refresh_geometry(u, table, reach, dist, movers if 2 * n_moved < u.shape[0] else -1)
+    if changed & CH_ALIVE:
+        drop_dead_from_geometry(u, ev, reach)
+    return changed
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def count_alive(u, team: int) -> int:
     n = 0
     for i in range(u.shape[0]):

@@ -11,7 +11,6 @@ import re
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from starcraft_rl.sim.battle import (
     ALIVE,
@@ -29,6 +28,7 @@ from starcraft_rl.sim.battle import (
     X,
     Y,
 )
+from starcraft_rl.sim.jit import kernel
 from starcraft_rl.sim.rng import uniform
 from starcraft_rl.sim.units import HP_MAX
 
@@ -104,7 +104,7 @@ def scenario_array(s: Scenario) -> np.ndarray:
     return np.array([s.n_blue, s.n_red, s.width, s.height, s.start_gap, s.jitter, float(s.mirror)])
 
 
-@njit(cache=True)
+@kernel
 def _slot(k: int, n: int):
     """Offset (back, down) of formation slot k of n: columns of COLUMN_UNITS, centred vertically."""
     col = k // COLUMN_UNITS
@@ -113,7 +113,7 @@ def _slot(k: int, n: int):
     return col * COLUMN_SPACING, (row - (in_col - 1) / 2.0) * ROW_SPACING
 
 
-@njit(cache=True)
+@kernel
 def reset_battle(u, sc, table, rng) -> None:
     """Fill ``u`` (n_blue + n_red rows) with the start of a game of scenario array ``sc``."""
     n_blue, n_red = int(sc[0]), int(sc[1])

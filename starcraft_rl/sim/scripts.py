@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
 from starcraft_rl.sim.battle import (
     ALIVE,
     COOLDOWN,
@@ -34,6 +32,7 @@ from starcraft_rl.sim.battle import (
     Y,
 )
 from starcraft_rl.sim.geometry import box_distance, centre_distance
+from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import randint, uniform
 from starcraft_rl.sim.units import ACQUISITION_RANGE
 
@@ -44,6 +43,12 @@ MEM_FIELDS = 2
 
 SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random")
 FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
+# Scripts whose orders depend only on positions, who lives, the enemy's hit points and the
+# geometry cache (not on their own side's hit points, timers, events, the frame number, their
+# memory or dice). Called again on a battle in which none of these changed, they write the orders
+# they wrote last time; so a loop may skip them then, and skip frames in which only timers count
+# down (rules.quiet_ticks). A script added here must keep to this.
+PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST)
 
 # builtin AI timing (OpenBW): idle and attack-moving units rescan every 15 frames.
 BUILTIN_SCAN_FRAMES = 15
@@ -53,20 +58,20 @@ RANDOM_INTERVAL = 24  # frames between a random unit's decisions (about one game
 RANDOM_MOVE = 128.0  # px: radius of a random unit's move points
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def attack(u, i: int, j: int) -> None:
     u[i, ORDER] = ORDER_ATTACK
     u[i, ORDER_TARGET] = j
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def move(u, i: int, x: float, y: float) -> None:
     u[i, ORDER] = ORDER_MOVE
     u[i, ORDER_X] = x
     u[i, ORDER_Y] = y
 
 
-@njit(cache=True)
+@kernel
 def closest_enemy(u, i: int, in_range_only: bool, reach, dist) -> int:
     """Row of the living enemy of unit i closest by centre ``xy_length`` (-1 if none), ties by row."""
     best, best_d = -1, 1e18
@@ -80,7 +85,7 @@ def closest_enemy(u, i: int, in_range_only: bool, reach, dist) -> int:
     return best
 
 
-@njit(cache=True)
+@kernel
 def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Every unit shoots the same enemy: the one with the fewest hit points among those that any of
     our units can reach (in weapon range now), ties broken by centre distance to our centroid, then
@@ -97,11 +102,11 @@ def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     cy /= n
     best, best_hp, best_d = -1, 1e18, 1e18
     for j in range(u.shape[0]):
-        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team:
-            continue
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or u[j, HP] > best_hp:
+            continue  # (more hit points than the best so far: never chosen, so not measured)
         reachable = False
         for i in range(u.shape[0]):
-            if u[i, TEAM] == team and reach[i, j] == 1.0:
+            if reach[i, j] == 1.0 and u[i, TEAM] == team:
                 reachable = True
                 break
         if not reachable:
@@ -120,7 +125,7 @@ def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
                 attack(u, i, j)
 
 
-@njit(cache=True)
+@kernel
 def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Each unit attacks the closest enemy in weapon range (centre distance); with none in range,
     it walks toward (attacks) the closest enemy."""
@@ -134,7 +139,7 @@ def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             attack(u, i, j)
 
 
-@njit(cache=True)
+@kernel
 def attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Each unit attacks the enemy in weapon range with the fewest hit points (ties: closest, then
     row); with none in range, it walks toward (attacks) the closest enemy. No coordination."""
@@ -154,7 +159,7 @@ def attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             attack(u, i, best)
 
 
-@njit(cache=True)
+@kernel
 def kiter(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Each unit shoots the closest enemy in range when its weapon is ready (or a shot is under way);
     during every cooldown it backs away from the closest enemy, ``KITE_STEP`` px along the line
@@ -176,7 +181,7 @@ def kiter(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
         move(u, i, u[i, X] + KITE_STEP * dx / d, u[i, Y] + KITE_STEP * dy / d)
 
 
-@njit(cache=True)
+@kernel
 def random_player(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Every ``RANDOM_INTERVAL`` frames (offset by row), each unit picks uniformly among: attack each
     living enemy, or move to a uniform random point within ``RANDOM_MOVE`` px. A unit whose target
@@ -210,7 +215,7 @@ def random_player(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
                 k -= 1
 
 
-@njit(cache=True)
+@kernel
 def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """The game's own unit AI for units given an attack-move toward the enemy (OpenBW
     ``order_AttackMove``, ``find_acquire_target``, ``on_hit_change_target``):
@@ -287,7 +292,7 @@ def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             move(u, i, cx, cy)
 
 
-@njit(cache=True)
+@kernel
 def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Dispatch to a script by its index in ``SCRIPTS``."""
     if script == FOCUS_FIRE:
@@ -302,6 +307,12 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
         kiter(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == RANDOM:
         random_player(u, ev, team, table, reach, dist, mem, rng, frame)
+
+
+@inline_kernel
+def is_pure(script: int) -> bool:
+    """Whether ``script`` is one of PURE_SCRIPTS."""
+    return script == FOCUS_FIRE or script == ATTACK_CLOSEST or script == ATTACK_WEAKEST
 
 
 def script_index(name: str) -> int:

@@ -75,6 +75,10 @@ def unit_table(names: list[str] | tuple[str, ...] = ("marine",)) -> np.ndarray:
     table = np.zeros((len(names), N_UNIT_FIELDS))
     for i, name in enumerate(names):
         row = UNIT_TYPES[name]
+        for field in ("box_left", "box_up", "box_right", "box_down", "weapon_range"):
+            # the engine's geometry is in whole pixels, and geometry.update_geometry relies on it
+            if row[field] != int(row[field]) or row[field] < 0:
+                raise ValueError(f"unit type {name!r}: {field}={row[field]} must be a whole number of pixels >= 0")
         table[i, :N_DATA_FIELDS] = [row[field] for field in _FIELD_ORDER]
     table[:, COS_TURN] = np.cos(table[:, TURN_RATE])
     table[:, SIN_TURN] = np.sin(table[:, TURN_RATE])

@@ -1,0 +1,184 @@
+"""The simulator's exact shortcuts change no result: skipping pure scripts and quiet frames
+(sim/play.py), playing quiet ticks at once (rules.quiet_ticks / skip_quiet_ticks), refreshing the
+geometry only for the units that moved or died (geometry.refresh_geometry)."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from starcraft_rl.sim.battle import (
+    ALIVE,
+    BLUE,
+    BULLET_TARGET,
+    BULLET_TIMER,
+    DIED,
+    HP,
+    N_FIELDS,
+    RED,
+    TEAM,
+    X,
+    Y,
+    empty_events,
+    place_units,
+)
+from starcraft_rl.sim.geometry import drop_dead_from_geometry, refresh_geometry, update_geometry
+from starcraft_rl.sim.play import play_scripted_games
+from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
+from starcraft_rl.sim.rules import (
+    CH_ALIVE,
+    CH_EVENTS,
+    CH_HP_BLUE,
+    CH_HP_RED,
+    CH_ORDER,
+    CH_POS,
+    quiet_ticks,
+    skip_quiet_ticks,
+    tick,
+)
+from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
+from starcraft_rl.sim.scripts import MEM_FIELDS, PURE_SCRIPTS, SCRIPTS, attack, move, run_script, script_index
+from starcraft_rl.sim.units import UNIT_TYPES, unit_table
+
+TABLE = unit_table()
+PURE = [SCRIPTS[k] for k in PURE_SCRIPTS]
+
+
+@pytest.mark.parametrize(("scenario", "games"), [("3v3", 400), ("6v6", 200), ("5v6", 150), ("12v12", 40)])
+@pytest.mark.parametrize(("blue", "red"), [*itertools.product(PURE, PURE), ("focus_fire", "builtin"),
+                                           ("kiter", "attack_closest")])
+def test_the_shortcuts_give_the_results_of_playing_every_frame(scenario, games, blue, red):
+    sc = scenario_array(make_scenario(scenario))
+    idx = np.arange(games, dtype=np.int64)
+    b, r = script_index(blue), script_index(red)
+    fast = play_scripted_games(3, idx, sc, TABLE, b, r, 2400, True)
+    full = play_scripted_games(3, idx, sc, TABLE, b, r, 2400, False)
+    np.testing.assert_array_equal(fast, full)
+
+
+def test_the_shortcuts_hold_at_the_time_limit():
+    # a limit that cuts games short in every phase: the quiet ticks must stop at it
+    sc = scenario_array(make_scenario("3v3"))
+    idx = np.arange(200, dtype=np.int64)
+    for limit in (1, 7, 60, 95, 140):
+        fast = play_scripted_games(5, idx, sc, TABLE, 0, 0, limit, True)
+        full = play_scripted_games(5, idx, sc, TABLE, 0, 0, limit, False)
+        np.testing.assert_array_equal(fast, full)
+        assert fast[:, 1].max() <= limit
+
+
+def _battles(scenario: str, blue: str, red: str, games: int):
+    """Every frame of real games, as (u, ev, reach, dist, rng) just before the tick."""
+    s = make_scenario(scenario)
+    sc = scenario_array(s)
+    n = s.n_units
+    b, r = script_index(blue), script_index(red)
+    for g in range(games):
+        rng = new_state(11, g, SIM_STREAM)
+        rng_b, rng_r = new_state(11, g, BLUE_STREAM), new_state(11, g, RED_STREAM)
+        u = np.zeros((n, N_FIELDS))
+        reset_battle(u, sc, TABLE, rng)
+        ev = empty_events(n)
+        reach, dist = np.zeros((n, n)), np.zeros((n, n))
+        update_geometry(u, TABLE, reach, dist)
+        mem_b, mem_r = np.zeros((n, MEM_FIELDS)), np.zeros((n, MEM_FIELDS))
+        mem_b[:, 0] = mem_r[:, 0] = -1.0
+        for frame in range(2400):
+            run_script(b, u, ev, BLUE, TABLE, reach, dist, mem_b, rng_b, frame)
+            run_script(r, u, ev, RED, TABLE, reach, dist, mem_r, rng_r, frame)
+            yield u, ev, reach, dist, rng, sc
+            tick(u, ev, TABLE, reach, dist, sc[2], sc[3], rng)
+            alive = u[:, ALIVE] == 1.0
+            if not (alive & (u[:, TEAM] == BLUE)).any() or not (alive & (u[:, TEAM] == RED)).any():
+                break
+
+
+@pytest.mark.parametrize(("scenario", "blue", "red"), [("3v3", "focus_fire", "focus_fire"),
+                                                       ("6v6", "attack_weakest", "attack_closest")])
+def test_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, red):
+    checked = shots = 0
+    for u, ev, reach, dist, rng, sc in _battles(scenario, blue, red, games=6):
+        k = quiet_ticks(u, TABLE, reach, 2400)
+        if k == 0:
+            continue
+        a = [x.copy() for x in (u, ev, reach, dist, rng)]
+        for _ in range(k):
+            tick(a[0], a[1], TABLE, a[2], a[3], sc[2], sc[3], a[4])
+        b = [x.copy() for x in (u, ev, reach, dist, rng)]
+        changed = skip_quiet_ticks(b[0], b[1], TABLE, b[2], k, b[4])
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(x, y)
+        checked += 1
+        shots += bool(changed & CH_EVENTS)
+    assert checked > 20 and shots > 5  # the test saw quiet stretches, some ending in shots
+
+
+def test_no_quiet_tick_while_a_unit_walks_or_a_bullet_flies():
+    u = place_units([(100.0, 100.0)], [(600.0, 100.0)], TABLE)
+    ev, reach, dist = empty_events(2), np.zeros((2, 2)), np.zeros((2, 2))
+    update_geometry(u, TABLE, reach, dist)
+    attack(u, 0, 1)
+    assert quiet_ticks(u, TABLE, reach, 100) == 0  # blue walks toward red
+    u = place_units([(100.0, 100.0)], [(200.0, 100.0)], TABLE)
+    update_geometry(u, TABLE, reach, dist)
+    assert quiet_ticks(u, TABLE, reach, 100) == 100  # both stopped: only time passes
+    assert quiet_ticks(u, TABLE, reach, 7) == 7  # never past the limit
+    u[0, BULLET_TARGET], u[0, BULLET_TIMER] = 1.0, 1.0  # a bullet at red, landing in the next tick
+    assert quiet_ticks(u, TABLE, reach, 100) == 0
+
+
+def test_tick_reports_what_changed():
+    u = place_units([(100.0, 100.0)], [(200.0, 100.0)], TABLE)
+    ev, reach, dist = empty_events(2), np.zeros((2, 2)), np.zeros((2, 2))
+    update_geometry(u, TABLE, reach, dist)
+    rng = new_state(0, 0, SIM_STREAM)
+    attack(u, 0, 1)
+    seen = 0
+    while u[1, HP] > 0.0:
+        seen |= tick(u, ev, TABLE, reach, dist, 1000.0, 1000.0, rng)
+    assert seen & CH_HP_RED and seen & CH_ALIVE and seen & CH_EVENTS and seen & CH_ORDER
+    assert not seen & (CH_HP_BLUE | CH_POS)  # red stood still and never fired
+    move(u, 0, 300.0, 300.0)  # locked after its shot, then turning: it walks within a few ticks
+    moved = [tick(u, ev, TABLE, reach, dist, 1000.0, 1000.0, rng) & CH_POS for _ in range(12)]
+    assert not moved[0] and moved[-1]
+
+
+def test_refreshing_the_geometry_for_the_movers_equals_measuring_every_pair():
+    rng = np.random.default_rng(0)
+    n = 14
+    u = place_units([(0.0, 0.0)] * 6, [(0.0, 0.0)] * 8, TABLE)
+    u[:, X] = rng.uniform(0, 500, n)
+    u[:, Y] = rng.uniform(0, 400, n)
+    reach, dist = np.zeros((n, n)), np.zeros((n, n))
+    update_geometry(u, TABLE, reach, dist)
+    ev = empty_events(n)
+    for step in range(300):
+        movers = rng.choice(n, size=rng.integers(1, n + 1), replace=False)
+        u[movers, X] += rng.uniform(-40, 40, len(movers))
+        u[movers, Y] += rng.uniform(-40, 40, len(movers))
+        ev[:, DIED] = 0.0
+        if step % 7 == 0:  # someone dies (who did not move)
+            still = [i for i in range(n) if i not in movers and u[i, ALIVE] == 1.0]
+            if still:
+                u[still[0], ALIVE] = 0.0
+                ev[still[0], DIED] = 1.0
+        mask = 0
+        for i in movers:
+            mask |= 1 << int(i)
+        refresh_geometry(u, TABLE, reach, dist, mask if step % 3 else -1)
+        drop_dead_from_geometry(u, ev, reach)
+        r2, d2 = np.zeros((n, n)), np.zeros((n, n))
+        update_geometry(u, TABLE, r2, d2)
+        np.testing.assert_array_equal(reach, r2)
+        np.testing.assert_array_equal(dist, d2)
+    same_team = u[:, TEAM][:, None] == u[:, TEAM][None, :]
+    assert not reach[same_team].any() and not dist[same_team].any()  # allies are not measured
+
+
+def test_box_extents_must_be_whole_pixels(monkeypatch):
+    odd = dict(UNIT_TYPES["marine"], box_left=8.5)
+    monkeypatch.setitem(UNIT_TYPES, "odd", odd)
+    with pytest.raises(ValueError, match="box_left=8.5"):
+        unit_table(["odd"])
