@@ -2,7 +2,11 @@
 cost of a frame per unit, for focus_fire against focus_fire from 3v3 to 48v48.
 
 Issue 2's target on one core: 3v3 at 30,000 games per second or more, 6v6 at 10,000 or more.
-The compile happens before any clock starts. ``python -m benchmarks.sim [SECONDS]``.
+The main table uses the loop's exact shortcuts (sim/play.py: pure scripts are not rerun while
+nothing they read changed, quiet frames are played at once); a second table gives, for 3v3 and
+6v6, the speed with every frame played in full, and with ``builtin`` (a script the shortcuts do
+not apply to) on both sides, so the shortcuts' share is plain. The compile happens before any
+clock starts. ``python -m benchmarks.sim [SECONDS]``.
 """
 
 from __future__ import annotations
@@ -16,8 +20,10 @@ SCENARIOS = ("3v3", "6v6", "12v12", "24v24", "48v48")
 SECONDS = 3.0  # measured time per scenario
 
 
-def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire") -> dict:
-    """Play batches of games (doubling) until ``seconds`` have passed; the rates."""
+def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire", shortcuts: bool = True) -> dict:
+    """Play batches of about 0.1 s of games (new game indices each) until ``seconds`` have passed;
+    the rates of the median batch (this machine's speed varies from second to second), and the
+    totals."""
     from starcraft_rl.sim.battle import R_FRAMES
     from starcraft_rl.sim.play import play_scripted_games
     from starcraft_rl.sim.scenarios import make_scenario, scenario_array
@@ -26,36 +32,47 @@ def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire")
 
     s = make_scenario(scenario)
     sc, table, k = scenario_array(s), unit_table(), script_index(script)
-    play_scripted_games(0, np.arange(1, dtype=np.int64), sc, table, k, k, 2400)  # compile / warm up
+    play_scripted_games(0, np.arange(1, dtype=np.int64), sc, table, k, k, 2400, shortcuts)  # compile / warm up
     games = frames = 0
-    batch = 16
+    batch = 8
     elapsed = 0.0
-    while elapsed < seconds:
+    batches = []  # (seconds, games, frames)
+    while elapsed < seconds or len(batches) < 5:
         start = time.perf_counter()
-        out = play_scripted_games(0, np.arange(games, games + batch, dtype=np.int64), sc, table, k, k, 2400)
-        elapsed += time.perf_counter() - start
+        out = play_scripted_games(0, np.arange(games, games + batch, dtype=np.int64), sc, table, k, k, 2400, shortcuts)
+        took = time.perf_counter() - start
+        elapsed += took
         games += batch
         frames += int(out[:, R_FRAMES].sum())
-        batch *= 2
+        batches.append((took, batch, int(out[:, R_FRAMES].sum())))
+        if took < 0.1:
+            batch *= 2
+    took, n, f = sorted(batches, key=lambda b: b[1] / b[0])[len(batches) // 2]
     return {
         "scenario": scenario,
+        "script": script,
+        "shortcuts": shortcuts,
         "units": s.n_units,
         "games": games,
         "seconds": elapsed,
-        "games_per_second": games / elapsed,
-        "frames_per_second": frames / elapsed,
+        "games_per_second": n / took,
+        "frames_per_second": f / took,
         "mean_frames": frames / games,
-        "us_per_frame": 1e6 * elapsed / frames,
-        "ns_per_frame_per_unit": 1e9 * elapsed / (frames * s.n_units),
+        "us_per_frame": 1e6 * took / f,
+        "ns_per_frame_per_unit": 1e9 * took / (f * s.n_units),
     }
 
 
-def table(rows: list[dict]) -> str:
+def table(rows: list[dict], label: bool = False) -> str:
     head = f"{'scenario':>8} {'games/s':>10} {'frames/s':>11} {'frames/game':>11} {'us/frame':>9} {'ns/frame/unit':>13}"
+    if label:
+        head = f"{'':>30} " + head
     lines = [head, "-" * len(head)]
     for r in rows:
+        name = f"{r['script']} vs {r['script']}" + ("" if r["shortcuts"] else ", every frame")
         lines.append(
-            f"{r['scenario']:>8} {r['games_per_second']:>10,.0f} {r['frames_per_second']:>11,.0f} "
+            (f"{name:>30} " if label else "")
+            + f"{r['scenario']:>8} {r['games_per_second']:>10,.0f} {r['frames_per_second']:>11,.0f} "
             f"{r['mean_frames']:>11.1f} {r['us_per_frame']:>9.2f} {r['ns_per_frame_per_unit']:>13.1f}"
         )
     return "\n".join(lines)
@@ -76,7 +93,13 @@ def main(seconds: float | None = None) -> list[dict]:
         f"a frame costs {growth:.1f}x more with {last['units']} units than with {first['units']} "
         f"({last['units'] / first['units']:.0f}x the units): the geometry cache and the scripts compare every pair"
     )
-    return rows
+    print("\nwhat the shortcuts buy: every frame played in full, and builtin (they do not apply to it):")
+    extra = []
+    for scenario in SCENARIOS[:2]:
+        extra.append(measure(scenario, seconds, "focus_fire", shortcuts=False))
+        extra.append(measure(scenario, seconds, "builtin"))
+    print(table(extra, label=True))
+    return rows + extra
 
 
 if __name__ == "__main__":

@@ -39,7 +39,16 @@ from starcraft_rl.sim.rules import (
     tick,
 )
 from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
-from starcraft_rl.sim.scripts import MEM_FIELDS, PURE_SCRIPTS, SCRIPTS, attack, move, run_script, script_index
+from starcraft_rl.sim.scripts import (
+    MEM_FIELDS,
+    PURE_SCRIPTS,
+    SCRIPTS,
+    attack,
+    is_pure,
+    move,
+    run_script,
+    script_index,
+)
 from starcraft_rl.sim.units import UNIT_TYPES, unit_table
 
 TABLE = unit_table()
@@ -117,7 +126,7 @@ def test_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, r
 
 def test_no_quiet_tick_while_a_unit_walks_or_a_bullet_flies():
     u = place_units([(100.0, 100.0)], [(600.0, 100.0)], TABLE)
-    ev, reach, dist = empty_events(2), np.zeros((2, 2)), np.zeros((2, 2))
+    reach, dist = np.zeros((2, 2)), np.zeros((2, 2))
     update_geometry(u, TABLE, reach, dist)
     attack(u, 0, 1)
     assert quiet_ticks(u, TABLE, reach, 100) == 0  # blue walks toward red
@@ -175,6 +184,10 @@ def test_refreshing_the_geometry_for_the_movers_equals_measuring_every_pair():
         np.testing.assert_array_equal(dist, d2)
     same_team = u[:, TEAM][:, None] == u[:, TEAM][None, :]
     assert not reach[same_team].any() and not dist[same_team].any()  # allies are not measured
+
+
+def test_is_pure_names_the_pure_scripts():
+    assert [k for k in range(len(SCRIPTS)) if is_pure(k)] == list(PURE_SCRIPTS)
 
 
 def test_box_extents_must_be_whole_pixels(monkeypatch):
