@@ -1,18 +1,18 @@
 """One frame of Brood War marine combat, as a fixed sequence of small named rules.
 
-    tick = cool_down -> land_bullets -> fire_weapons -> move_units -> update_geometry
+    tick = cool_down -> land_bullets -> fire_weapons -> move_units -> refresh the geometry cache
 
-Each rule returns what it changed (the CH_* bits below); ``tick`` returns their union, refreshes
-the geometry only when a unit moved or died, and so lets a caller skip work that depends only on
-what did not change (see scripts.PURE_SCRIPTS). ``quiet_ticks`` / ``skip_quiet_ticks`` are the
-exact shortcut over frames in which only timers count down.
-
-Each rule works on the battle matrix (see battle.py) in place and is compiled with numba; the
-rules are inlined into the tick (numba IR inlining: same arithmetic, no call overhead, about
-10% faster per frame). The
+Each rule works on the battle matrix (see battle.py) in place and is compiled with numba (see
+jit.py); the rules are inlined into the tick (numba IR inlining: same arithmetic, no call). The
 geometry cache (``reach``, ``dist``; see geometry.update_geometry) is valid for the positions at the
 start of the tick, i.e. what the units see when they act. Where the simulator departs from the
 game, the rule's docstring says so.
+
+Each rule returns what it changed (the CH_* bits below); ``tick`` returns their union and
+refreshes the geometry only for the units that moved or died, so a caller can skip work that
+depends only on what did not change (see scripts.PURE_SCRIPTS). ``quiet_ticks`` and
+``skip_quiet_ticks`` are the exact shortcut over frames in which only timers count down and
+attacks start and fire: they follow the rules below tick for tick, and tests hold them to it.
 """
 
 from __future__ import annotations
