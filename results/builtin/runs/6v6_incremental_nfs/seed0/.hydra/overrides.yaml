@@ -1,0 +1,6 @@
+- scenario=6v6
+- algo=nfs
+- seed=0
+- games=50000
+- opponent=builtin
+- init=/work/main/results/builtin/runs/3v3_nfs/seed0

@@ -1,0 +1,38 @@
+scenario: 6v6
+algo:
+  name: nfs
+  hidden: 50
+  learning_rate: 0.001
+  discount: 0.5
+  temperature_start: 0.51
+  temperature_decay: 0.995
+  temperature_every: 100
+  nfs_every: 50
+  nfs_passes: 5
+  nfs_window: 50
+  nfs_epochs: 1
+  init_scale: 1.0
+  output_init_scale: 0.0
+agent:
+  max_units: 6
+  grid_cells: 9
+  cell_size: 32.0
+  near_distance: 224.0
+  action_time_limit: 48
+  reach_margin: 17.0
+  surrounded_threshold: 0.25
+  evade_hold_frames: 8
+  stmr_decay: 0.8
+  kill_reward: 60.0
+  win_reward: 60.0
+  loss_reward: -60.0
+  reward_scale: 0.016666666666666666
+  temperature_units: raw
+  dead_reward: mean_living
+seed: 3
+games: 50000
+opponent: builtin
+init: null
+time_limit: 2400
+checkpoint_every: 1000
+progress: true

@@ -1,0 +1,5 @@
+- scenario=6v6
+- algo=nfs
+- seed=4
+- games=50000
+- opponent=builtin

@@ -1,0 +1,150 @@
+hydra:
+  run:
+    dir: /work/main/results/builtin/runs/6v6_sarsa/seed0
+  sweep:
+    dir: runs
+    subdir: ${scenario}/${algo.name}/seed${seed}
+  launcher:
+    _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
+  sweeper:
+    _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
+    max_batch_size: null
+    params: null
+  help:
+    app_name: scrl train
+    header: 'scrl train: train the agent with online Sarsa (algo=sarsa) or neural-fitted
+      Sarsa (algo=nfs)'
+    footer: 'example: scrl train algo=nfs scenario=3v3 seed=0   (run folder: runs/3v3/nfs/seed0;
+      hydra.run.dir=... to choose)'
+    template: '${hydra.help.header}
+
+
+      usage: scrl train [key=value ...] [--cfg job]
+
+      == Config groups ==
+
+      $APP_CONFIG_GROUPS
+
+      == Config (defaults) ==
+
+      $CONFIG
+
+      ${hydra.help.footer}'
+  hydra_help:
+    template: 'Hydra (${hydra.runtime.version})
+
+      See https://hydra.cc for more info.
+
+
+      == Flags ==
+
+      $FLAGS_HELP
+
+
+      == Configuration groups ==
+
+      Compose your configuration from those groups (For example, append hydra/job_logging=disabled
+      to command line)
+
+
+      $HYDRA_CONFIG_GROUPS
+
+
+      Use ''--cfg hydra'' to Show the Hydra config.
+
+      '
+    hydra_help: ???
+  hydra_logging:
+    version: 1
+    formatters:
+      simple:
+        format: '[%(asctime)s][HYDRA] %(message)s'
+    handlers:
+      console:
+        class: logging.StreamHandler
+        formatter: simple
+        stream: ext://sys.stdout
+    root:
+      level: INFO
+      handlers:
+      - console
+    loggers:
+      logging_example:
+        level: DEBUG
+    disable_existing_loggers: false
+  job_logging:
+    version: 1
+    formatters:
+      simple:
+        format: '[%(asctime)s][%(name)s][%(levelname)s] - %(message)s'
+    handlers:
+      console:
+        class: logging.StreamHandler
+        formatter: simple
+        stream: ext://sys.stdout
+      file:
+        class: logging.FileHandler
+        formatter: simple
+        filename: ${hydra.runtime.output_dir}/${hydra.job.name}.log
+    root:
+      level: INFO
+      handlers:
+      - console
+      - file
+    disable_existing_loggers: false
+  env: {}
+  mode: RUN
+  searchpath: []
+  callbacks: {}
+  output_subdir: .hydra
+  overrides:
+    hydra:
+    - hydra.run.dir=/work/main/results/builtin/runs/6v6_sarsa/seed0
+    - hydra.mode=RUN
+    task:
+    - scenario=6v6
+    - algo=sarsa
+    - seed=0
+    - games=50000
+    - opponent=builtin
+  job:
+    name: train
+    chdir: null
+    override_dirname: algo=sarsa,games=50000,opponent=builtin,scenario=6v6,seed=0
+    id: ???
+    num: ???
+    config_name: train
+    env_set: {}
+    env_copy: []
+    config:
+      override_dirname:
+        kv_sep: '='
+        item_sep: ','
+        exclude_keys: []
+  runtime:
+    version: 1.3.8
+    version_base: '1.3'
+    cwd: /tmp/sweep_wt
+    config_sources:
+    - path: hydra.conf
+      schema: pkg
+      provider: hydra
+    - path: /work/main/conf
+      schema: file
+      provider: main
+    - path: ''
+      schema: structured
+      provider: schema
+    output_dir: /work/main/results/builtin/runs/6v6_sarsa/seed0
+    choices:
+      algo: sarsa
+      hydra/env: default
+      hydra/callbacks: null
+      hydra/job_logging: default
+      hydra/hydra_logging: default
+      hydra/hydra_help: default
+      hydra/help: default
+      hydra/sweeper: basic
+      hydra/launcher: basic
+      hydra/output: default
+  verbose: false

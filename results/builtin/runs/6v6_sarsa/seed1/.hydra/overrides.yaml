@@ -1,0 +1,5 @@
+- scenario=6v6
+- algo=sarsa
+- seed=1
+- games=50000
+- opponent=builtin
