@@ -90,6 +90,18 @@ def _phase_one(u, i: int, dist, ap, rule: bool) -> bool:
     return False
 
 
+@njit(cache=True, inline="always")
+def _rule_or_decide(u, i: int, dist, ap, rule: bool, A) -> bool:
+    """Unit i starts its next action: the rule's (phase one) or one it must decide. Returns
+    whether it must decide."""
+    if _phase_one(u, i, dist, ap, rule):
+        A[i, A_ACT] = ACT_RULE
+        return False
+    A[i, A_ACT] = ACT_NONE
+    A[i, A_READY] = 1
+    return True
+
+
 @njit(cache=True)
 def settle(u, ev, dist, sc, ap, A, frame: int, rule: bool) -> bool:
     """At a game's start: the rule takes the units in phase one, the others must decide.
@@ -98,11 +110,7 @@ def settle(u, ev, dist, sc, ap, A, frame: int, rule: bool) -> bool:
     for i in range(int(sc[0])):
         if u[i, ALIVE] == 0.0:
             continue
-        if _phase_one(u, i, dist, ap, rule):
-            A[i, A_ACT] = ACT_RULE
-        else:
-            A[i, A_ACT] = ACT_NONE
-            A[i, A_READY] = 1
+        if _rule_or_decide(u, i, dist, ap, rule, A):
             any_ready = True
     return any_ready
 
@@ -174,11 +182,7 @@ def advance(u, ev, table, reach, dist, sc, ap, opp_script: int, mem_r, rng, rng_
             if not action_finished(u, ev, i, A[i, A_ACT], A[i, A_TARGET], A[i, A_START], frame, ap):
                 continue
             _close(A, stmr, reward, i, scale)
-            if _phase_one(u, i, dist, ap, rule):
-                A[i, A_ACT] = ACT_RULE
-            else:
-                A[i, A_ACT] = ACT_NONE
-                A[i, A_READY] = 1
+            if _rule_or_decide(u, i, dist, ap, rule, A):
                 any_ready = True
         if any_ready:
             return frame, DECISION

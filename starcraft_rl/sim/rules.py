@@ -85,7 +85,6 @@ from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 CH_POS = 1  # a unit moved
 CH_HP_BLUE = 2  # a blue unit lost hit points
 CH_HP_RED = 4  # a red unit lost hit points
-CH_HP = CH_HP_BLUE | CH_HP_RED
 CH_ALIVE = 8  # a unit died
 CH_ORDER = 16  # a rule changed an order (ORDER_STOP on arrival or on a dead target)
 CH_EVENTS = 32  # an event was written (shot, hit)
@@ -172,6 +171,26 @@ def _turn_unit(u, i: int, tx: float, ty: float, table, t: int) -> float:
 
 
 @inline_kernel
+def _attack_delay(u, i: int, j: int, table, t: int) -> float:
+    """Frames from the start of unit i's attack on j to the shot: shorter when its last shot, fired
+    without moving since, was at j (a repeated attack)."""
+    return table[t, REPEAT_ATTACK_DELAY] if u[i, SHOT_TARGET] == j else table[t, FIRST_ATTACK_DELAY]
+
+
+@inline_kernel
+def _fire(u, ev, table, i: int, j: int, t: int, rng) -> None:
+    """Unit i (type t) shoots at j: cooldown nominal + uniform{-1, 0, +1, +2}, the movement lock,
+    a bullet in flight, and the SHOTS event."""
+    jitter = float(next_u64(rng) & np.uint64(3)) - 1.0
+    u[i, COOLDOWN] = table[t, NOMINAL_COOLDOWN] + jitter
+    u[i, LOCK] = table[t, MOVE_LOCK]
+    u[i, BULLET_TARGET] = j
+    u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
+    u[i, SHOT_TARGET] = j
+    ev[i, SHOTS] += 1.0
+
+
+@inline_kernel
 def fire_weapons(u, ev, table, reach, rng) -> int:
     """Attacking units in weapon range stand, turn to face their target and shoot.
 
@@ -215,18 +234,12 @@ def fire_weapons(u, ev, table, reach, rng) -> int:
                 facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
             if not facing >= table[t, COS_ATTACK_ANGLE]:
                 continue
-            u[i, WINDUP] = table[t, REPEAT_ATTACK_DELAY] if u[i, SHOT_TARGET] == j else table[t, FIRST_ATTACK_DELAY]
+            u[i, WINDUP] = _attack_delay(u, i, j, table, t)
             continue
         else:
             continue
         # the shot fires now
-        jitter = float(next_u64(rng) & np.uint64(3)) - 1.0
-        u[i, COOLDOWN] = table[t, NOMINAL_COOLDOWN] + jitter
-        u[i, LOCK] = table[t, MOVE_LOCK]
-        u[i, BULLET_TARGET] = j
-        u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
-        u[i, SHOT_TARGET] = j
-        ev[i, SHOTS] += 1.0
+        _fire(u, ev, table, i, j, t, rng)
         changed |= CH_EVENTS
     return changed
 
@@ -347,7 +360,7 @@ def _attack_plan(u, i: int, j: int, table, facing_free: float):
         facing = facing_free
     if not facing >= table[t, COS_ATTACK_ANGLE]:
         return NEVER, NEVER, t0 - 1  # not foreseen: stop before tick t0
-    delay = table[t, REPEAT_ATTACK_DELAY] if u[i, SHOT_TARGET] == j else table[t, FIRST_ATTACK_DELAY]
+    delay = _attack_delay(u, i, j, table, t)
     if not delay > 0.0:
         return NEVER, NEVER, t0 - 1
     ts = t0 + _steps_while_positive(delay)
@@ -449,20 +462,14 @@ def skip_quiet_ticks(u, ev, table, reach, k: int, rng) -> int:
         j = int(u[i, ORDER_TARGET])
         t = int(u[i, TYPE])
         if t0 > 0:  # the attack starts in tick t0 and winds down in each tick after it
-            delay = table[t, REPEAT_ATTACK_DELAY] if u[i, SHOT_TARGET] == j else table[t, FIRST_ATTACK_DELAY]
+            delay = _attack_delay(u, i, j, table, t)
             u[i, WINDUP] = delay - (k - t0)
         else:
             u[i, WINDUP] -= k
         if ts != k:
             continue
         # the shot fires in the last tick (as in fire_weapons)
-        jitter = float(next_u64(rng) & np.uint64(3)) - 1.0
-        u[i, COOLDOWN] = table[t, NOMINAL_COOLDOWN] + jitter
-        u[i, LOCK] = table[t, MOVE_LOCK]
-        u[i, BULLET_TARGET] = j
-        u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
-        u[i, SHOT_TARGET] = j
-        ev[i, SHOTS] += 1.0
+        _fire(u, ev, table, i, j, t, rng)
         changed |= CH_EVENTS
     return changed
 
