@@ -23,7 +23,7 @@ def decision_cost(scenario: str, repeats: int = 20000) -> dict:
     mid-battle positions of scripted games (frames 30..90 of game 0), random networks."""
     from numba import njit
 
-    from starcraft_rl.agent.inspect import battle_at
+    from starcraft_rl.viz.inspect import battle_at
     from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
     from starcraft_rl.config import AgentConfig
     from starcraft_rl.learn.qnet import init_weights
@@ -60,7 +60,7 @@ def decision_cost(scenario: str, repeats: int = 20000) -> dict:
 
 def training_rate(scenario: str, algo: str, games: int) -> float:
     from starcraft_rl.config import LearnerConfig, TrainConfig
-    from starcraft_rl.train import train
+    from starcraft_rl.run.train import train
 
     with tempfile.TemporaryDirectory() as d:
         cfg = TrainConfig(scenario=scenario, algo=LearnerConfig(name=algo), games=50, progress=False, checkpoint_every=50)

@@ -2,7 +2,7 @@
 cost of a frame per unit, for focus_fire against focus_fire from 3v3 to 48v48.
 
 Issue 2's target on one core: 3v3 at 30,000 games per second or more, 6v6 at 10,000 or more.
-The main table uses the loop's exact shortcuts (sim/play.py: pure scripts are not rerun while
+The main table uses the loop's exact shortcuts (sim/game.py: pure scripts are not rerun while
 nothing they read changed, quiet frames are played at once); a second table gives, for 3v3 and
 6v6, the speed with every frame played in full, and with ``builtin`` (a script the shortcuts do
 not apply to) on both sides, so the shortcuts' share is plain. The compile happens before any
@@ -25,7 +25,7 @@ def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire",
     the rates of the median batch (this machine's speed varies from second to second), and the
     totals."""
     from starcraft_rl.sim.battle import R_FRAMES
-    from starcraft_rl.sim.play import play_scripted_games
+    from starcraft_rl.sim.game import play_scripted_games
     from starcraft_rl.sim.scenarios import make_scenario, scenario_array
     from starcraft_rl.sim.scripts import script_index
     from starcraft_rl.sim.units import unit_table

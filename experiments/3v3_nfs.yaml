@@ -1,7 +1,7 @@
 # python -m starcraft_rl.sweep --experiments 3v3_nfs
 # 3v3 neural-fitted Sarsa from random weights (Sec. IV-A, Fig. 3, Table II).
 # One seed by hand: scrl train scenario=3v3 algo=nfs seed=0 games=50000 opponent=focus_fire hydra.run.dir=results/runs/3v3_nfs/seed0
-# The sweep turns this file into one `scrl train` per seed (starcraft_rl/sweep.py); any key can be
+# The sweep turns this file into one `scrl train` per seed (starcraft_rl/sweep/); any key can be
 # overridden there, e.g. --games 3000 --opponent kiter.
 scenario: 3v3
 algo: nfs

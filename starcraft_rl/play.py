@@ -37,7 +37,7 @@ from starcraft_rl.sim.battle import (
     RED,
 )
 from starcraft_rl.sim.geometry import update_geometry
-from starcraft_rl.sim.play import game_result
+from starcraft_rl.sim.game import game_result
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream
 from starcraft_rl.sim.rules import clear_events, count_alive, tick
 from starcraft_rl.sim.scenarios import reset_battle

@@ -13,8 +13,8 @@ from omegaconf import OmegaConf
 
 from starcraft_rl import cli
 from starcraft_rl.config import DuelConfig, TrainConfig
-from starcraft_rl.duel import SUMMARY_FIELDS, run_duel
-from starcraft_rl.validate import UsageError, validate
+from starcraft_rl.run.duel import SUMMARY_FIELDS, run_duel
+from starcraft_rl.cli.validate import UsageError, validate
 
 
 def scrl(*args: str, cwd) -> subprocess.CompletedProcess:
@@ -189,9 +189,9 @@ def test_train_gets_its_typed_config_and_hydras_run_folder(tmp_path, monkeypatch
     import types
 
     calls = []
-    fake = types.ModuleType("starcraft_rl.train")
+    fake = types.ModuleType("starcraft_rl.run.train")
     fake.train = lambda cfg, run_dir: calls.append((cfg, run_dir)) or {}
-    monkeypatch.setitem(sys.modules, "starcraft_rl.train", fake)
+    monkeypatch.setitem(sys.modules, "starcraft_rl.run.train", fake)
     run_dir = tmp_path / "run"
     assert cli.main(["train", "algo=nfs", "seed=3", "games=10", f"hydra.run.dir={run_dir}"]) == 0
     ((cfg, given),) = calls
@@ -202,9 +202,9 @@ def test_train_gets_its_typed_config_and_hydras_run_folder(tmp_path, monkeypatch
 def test_evaluate_prints_the_plain_functions_summary(tmp_path, monkeypatch, capsys):
     import types
 
-    fake = types.ModuleType("starcraft_rl.evaluate")
+    fake = types.ModuleType("starcraft_rl.run.evaluate")
     fake.evaluate = lambda cfg: {"games": cfg.games, "opponent": cfg.opponent}
-    monkeypatch.setitem(sys.modules, "starcraft_rl.evaluate", fake)
+    monkeypatch.setitem(sys.modules, "starcraft_rl.run.evaluate", fake)
     run = finished_run(tmp_path / "run")
     monkeypatch.chdir(tmp_path)
     assert cli.main(["evaluate", f"run={run}", "games=12", "format=json"]) == 0
@@ -218,9 +218,9 @@ def test_an_input_error_inside_a_command_is_one_line_too(tmp_path, monkeypatch, 
     def evaluate(cfg):
         raise ValueError("scenario '12v12' needs more unit slots than the run's networks have (6 a side)")
 
-    fake = types.ModuleType("starcraft_rl.evaluate")
+    fake = types.ModuleType("starcraft_rl.run.evaluate")
     fake.evaluate = evaluate
-    monkeypatch.setitem(sys.modules, "starcraft_rl.evaluate", fake)
+    monkeypatch.setitem(sys.modules, "starcraft_rl.run.evaluate", fake)
     assert cli.main(["evaluate", f"run={finished_run(tmp_path)}", "scenario=12v12"]) == 2
     out, err = capsys.readouterr()
     assert (

@@ -7,10 +7,10 @@ import json
 
 import pytest
 
-from starcraft_rl import sweep
+from starcraft_rl.sweep import main as sweep
 
 SUBMITIT = importlib.util.find_spec("hydra_plugins.hydra_submitit_launcher") is not None
-TRAINER = importlib.util.find_spec("starcraft_rl.train") is not None and importlib.util.find_spec(
+TRAINER = importlib.util.find_spec("starcraft_rl.run.train") is not None and importlib.util.find_spec(
     "starcraft_rl.cli"
 )
 
@@ -19,7 +19,7 @@ pytestmark = [
         not SUBMITIT, reason="hydra-submitit-launcher is not installed (pip install -e '.[cluster]')"
     ),
     pytest.mark.skipif(
-        not TRAINER, reason="starcraft_rl.train / starcraft_rl.cli (scrl train) not there yet"
+        not TRAINER, reason="starcraft_rl.run.train / starcraft_rl.cli (scrl train) not there yet"
     ),
 ]
 

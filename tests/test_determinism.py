@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from starcraft_rl.config import DuelConfig
-from starcraft_rl.duel import duel_results, run_duel
-from starcraft_rl.sim.play import play_scripted_games
+from starcraft_rl.run.duel import duel_results, run_duel
+from starcraft_rl.sim.game import play_scripted_games
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table

@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from starcraft_rl import config, sweep
+from starcraft_rl import config
+from starcraft_rl.sweep import main as sweep
 from starcraft_rl.sim.scenarios import parse_sides
 
 FILES = sorted(sweep.EXPERIMENTS_DIR.glob("*.yaml"))
@@ -55,7 +56,7 @@ def test_the_by_hand_command_in_the_comments_is_the_sweeps(path):
 
 
 CLI = importlib.util.find_spec("starcraft_rl.cli") is not None and importlib.util.find_spec(
-    "starcraft_rl.validate"
+    "starcraft_rl.cli.validate"
 )
 
 

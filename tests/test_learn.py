@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 import torch
 
-from starcraft_rl import checkpoint
+from starcraft_rl.run import checkpoint
 from starcraft_rl.config import AgentConfig, LearnerConfig, TrainConfig
 from starcraft_rl.learn.exploration import boltzmann, temperature
 from starcraft_rl.learn.nfs import nfs_fit
@@ -17,7 +17,7 @@ from starcraft_rl.learn.qnet import init_weights, q_value, sgd_step, to_torch
 from starcraft_rl.learn.sarsa import sarsa_update
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, drop_games_before, new_store
 from starcraft_rl.sim.rng import new_state
-from starcraft_rl.train import Trainer, train
+from starcraft_rl.run.train import Trainer, train
 
 
 def _weights(d=40, h=6, seed=3):

@@ -8,14 +8,14 @@ import json
 
 import pytest
 
-from starcraft_rl import sweep
+from starcraft_rl.sweep import main as sweep
 
-TRAINER = importlib.util.find_spec("starcraft_rl.train") is not None and importlib.util.find_spec(
+TRAINER = importlib.util.find_spec("starcraft_rl.run.train") is not None and importlib.util.find_spec(
     "starcraft_rl.cli"
 )
 
 pytestmark = pytest.mark.skipif(
-    not TRAINER, reason="starcraft_rl.train / starcraft_rl.cli (scrl train) not there yet"
+    not TRAINER, reason="starcraft_rl.run.train / starcraft_rl.cli (scrl train) not there yet"
 )
 
 GAMES = 60

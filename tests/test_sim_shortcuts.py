@@ -1,5 +1,5 @@
 """The simulator's exact shortcuts change no result: skipping pure scripts and quiet frames
-(sim/play.py), playing quiet ticks at once (rules.quiet_ticks / skip_quiet_ticks), refreshing the
+(sim/game.py), playing quiet ticks at once (rules.quiet_ticks / skip_quiet_ticks), refreshing the
 geometry only for the units that moved or died (geometry.refresh_geometry)."""
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from starcraft_rl.sim.battle import (
     place_units,
 )
 from starcraft_rl.sim.geometry import drop_dead_from_geometry, refresh_geometry, update_geometry
-from starcraft_rl.sim.play import play_scripted_games
+from starcraft_rl.sim.game import play_scripted_games
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
 from starcraft_rl.sim.rules import (
     CH_ALIVE,

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 from fakeruns import write_fake_run
 
-from starcraft_rl import sweep
+from starcraft_rl.sweep import main as sweep
 
 FAKE_TRAINER = (sys.executable, str(Path(__file__).parent / "fake_trainer.py"))
 NON_INCREMENTAL = ["3v3_nfs", "3v3_sarsa", "6v6_nfs", "6v6_sarsa"]

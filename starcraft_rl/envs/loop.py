@@ -19,7 +19,7 @@ from starcraft_rl.agent.params import AP_DEAD_MEAN, AP_SCALE
 from starcraft_rl.agent.reward import dead_unit_reward, frame_reward, stmr_step
 from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, RED
-from starcraft_rl.sim.play import game_result
+from starcraft_rl.sim.game import game_result
 from starcraft_rl.sim.rules import count_alive, tick
 from starcraft_rl.sim.scripts import attack, run_script
 

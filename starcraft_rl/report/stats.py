@@ -1,4 +1,5 @@
-"""The numbers of Figures 3-5 and Table II, and the comparisons between experiments; no plotting, no files.
+"""The numbers of Figures 3-5 and Table II, the comparisons between experiments, and the win-rate
+interval every command reports (duel, evaluate, report); no plotting, no files.
 
 Results come in as arrays, or dicts of arrays keyed by experiment. ``won`` is one run's
 ``games.csv`` ``won`` column in game order, shape ``(n_games,)``, 0 or 1.
@@ -79,6 +80,26 @@ def mean_band(blocks: np.ndarray, block: int = BLOCK) -> Band:
         se = np.where(n > 1, np.sqrt(sq / np.maximum(n - 1, 1)) / np.sqrt(np.maximum(n, 1)), 0.0)
     games = block * np.arange(1, blocks.shape[1] + 1)
     return Band(games=games, mean=mean, low=mean - se, high=mean + se, n_seeds=n, block=block)
+
+
+def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
+    """Wilson score interval for a binomial proportion ``successes / n`` (Wilson 1927).
+
+    Unlike the normal approximation it stays inside [0, 1] and is sensible at 0 or n successes.
+    Returns (nan, nan) for n == 0.
+    """
+    if n <= 0:
+        return math.nan, math.nan
+    if not 0 <= successes <= n:
+        raise ValueError(f"successes={successes} must lie in [0, n={n}]")
+    z = NormalDist().inv_cdf(0.5 + confidence / 2.0)
+    p = successes / n
+    z2n = z * z / n
+    centre = (p + z2n / 2.0) / (1.0 + z2n)
+    half = z * math.sqrt(p * (1.0 - p) / n + z2n / (4.0 * n)) / (1.0 + z2n)
+    low = 0.0 if successes == 0 else max(0.0, centre - half)  # exact at the ends; rounding is not
+    high = 1.0 if successes == n else min(1.0, centre + half)
+    return low, high
 
 
 def last_window_win_ratio(won: np.ndarray, window: int = WINDOW) -> float:

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl.replay.record import Recording, player_label
+from starcraft_rl.viz.replay.record import Recording, player_label
 from starcraft_rl.sim import battle as B
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, WEAPON_RANGE, unit_table
 

@@ -2,7 +2,7 @@
 
 Each command is a Hydra app whose primary config is ``conf/<command>.yaml`` over the structured
 config of config.py (registered in Hydra's ConfigStore as ``<command>_schema``, so Hydra checks
-every key and type). Before Hydra runs, the overrides are checked here (validate.py), so bad input
+every key and type). Before Hydra runs, the overrides are checked here (cli/validate.py), so bad input
 gives one line on stderr and exit status 2, and no run folder is made. Each command function
 converts its DictConfig to the dataclass once and calls a plain function that tests call too.
 """
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from starcraft_rl import config
-from starcraft_rl.validate import UsageError
+from starcraft_rl.cli.validate import UsageError
 
 USAGE_EXIT = 2
 
@@ -71,7 +71,7 @@ def _to_object(cfg):
 
 
 def duel_command(cfg) -> None:
-    from starcraft_rl.duel import print_duel, run_duel
+    from starcraft_rl.run.duel import print_duel, run_duel
 
     duel_cfg = _to_object(cfg)
     print_duel(run_duel(duel_cfg), duel_cfg)
@@ -91,7 +91,7 @@ def _entry_point(module: str, name: str):
 
 def _user_errors(call, *args):
     """``call(*args)``, its input errors (ValueError naming the value, a bad checkpoint) as UsageError."""
-    from starcraft_rl.checkpoint import CheckpointError
+    from starcraft_rl.run.checkpoint import CheckpointError
 
     try:
         return call(*args)
@@ -102,16 +102,16 @@ def _user_errors(call, *args):
 def train_command(cfg) -> None:
     from hydra.core.hydra_config import HydraConfig
 
-    train = _entry_point("starcraft_rl.train", "train")
+    train = _entry_point("starcraft_rl.run.train", "train")
 
     run_dir = Path(HydraConfig.get().runtime.output_dir)
     _user_errors(train, _to_object(cfg), run_dir)
 
 
 def evaluate_command(cfg) -> None:
-    from starcraft_rl.duel import format_text
+    from starcraft_rl.run.duel import format_text
 
-    evaluate = _entry_point("starcraft_rl.evaluate", "evaluate")
+    evaluate = _entry_point("starcraft_rl.run.evaluate", "evaluate")
 
     eval_cfg = _to_object(cfg)
     summary = _user_errors(evaluate, eval_cfg)
@@ -119,7 +119,7 @@ def evaluate_command(cfg) -> None:
 
 
 def inspect_command(cfg) -> None:
-    inspect = _entry_point("starcraft_rl.agent.inspect", "inspect")
+    inspect = _entry_point("starcraft_rl.viz.inspect", "inspect")
 
     print(inspect(_to_object(cfg)))
 
@@ -132,7 +132,7 @@ def report_command(cfg) -> None:
 
 
 def replay_command(cfg) -> None:
-    replay = _entry_point("starcraft_rl.replay", "replay")
+    replay = _entry_point("starcraft_rl.viz.replay", "replay")
 
     print(_user_errors(replay, _to_object(cfg)))
 
@@ -150,7 +150,7 @@ TASKS: dict[str, Callable] = {
 # --- configuration ------------------------------------------------------------------------------
 def conf_dir() -> Path:
     """The ``conf/`` folder: beside the package in a checkout or an editable install."""
-    here = Path(__file__).resolve().parent
+    here = Path(__file__).resolve().parent.parent  # the package folder
     for candidate in (here.parent / "conf", here / "conf"):
         if (candidate / "duel.yaml").is_file():
             return candidate
@@ -202,7 +202,7 @@ def preflight(command: str, argv: list[str]) -> None:
     from omegaconf import OmegaConf
     from omegaconf.errors import MissingMandatoryValue, OmegaConfBaseException
 
-    from starcraft_rl.validate import MAX_SWEEP_JOBS, check_override, one_line, validate
+    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_override, one_line, validate
 
     args = parse_hydra_args(argv)
     if args.help or args.hydra_help or args.shell_completion or args.info:
@@ -309,7 +309,7 @@ def main(argv: list[str] | None = None) -> int:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
-    from starcraft_rl.validate import one_line
+    from starcraft_rl.cli.validate import one_line
 
     try:
         register_configs()

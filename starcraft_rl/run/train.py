@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl import __version__, checkpoint, runlog
+from starcraft_rl import __version__
+from starcraft_rl.run import checkpoint, folder as runlog
 from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
 from starcraft_rl.config import ALGOS, OPPONENTS, TrainConfig
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature

@@ -11,12 +11,12 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl import checkpoint
+from starcraft_rl.run import checkpoint
 from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
 from starcraft_rl.config import OPPONENTS, AgentConfig, EvaluateConfig
 from starcraft_rl.learn.exploration import POLICY_GREEDY, POLICY_UNIFORM
 from starcraft_rl.learn.transitions import new_store
-from starcraft_rl.parallel import map_ordered
+from starcraft_rl.run.workers import map_ordered
 from starcraft_rl.play import play_agent_game
 from starcraft_rl.sim.battle import N_RESULTS
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
@@ -55,7 +55,7 @@ def play_policy(weights, agent: AgentConfig, scenario: str, opponent: str, games
 
 def evaluate(cfg: EvaluateConfig) -> dict:
     """Win rate (95% Wilson interval) of a run's greedy policy; fields as ``duel.summarize``."""
-    from starcraft_rl.duel import summarize
+    from starcraft_rl.run.duel import summarize
 
     if cfg.opponent not in OPPONENTS:
         raise ValueError(f"opponent='{cfg.opponent}' is not one of {', '.join(OPPONENTS)}")

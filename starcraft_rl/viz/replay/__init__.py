@@ -9,8 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from starcraft_rl.config import ReplayConfig
-from starcraft_rl.replay import record, render
-from starcraft_rl.replay.record import Recording, RecordingError
+from starcraft_rl.viz.replay import record, render
+from starcraft_rl.viz.replay.record import Recording, RecordingError
 
 __all__ = ["Recording", "RecordingError", "make_recording", "replay"]
 

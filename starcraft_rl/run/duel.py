@@ -15,9 +15,9 @@ import time
 import numpy as np
 
 from starcraft_rl.config import DuelConfig
-from starcraft_rl.parallel import map_ordered
-from starcraft_rl.stats import wilson_interval
-from starcraft_rl.validate import validate_duel
+from starcraft_rl.run.workers import map_ordered
+from starcraft_rl.report.stats import wilson_interval
+from starcraft_rl.cli.validate import validate_duel
 
 FRAMES_PER_SECOND = 23.81  # Brood War at Fastest: 42 ms a frame (../shared/reference)
 CHUNK_GAMES = 2048
@@ -45,7 +45,7 @@ def _chunks(games: int, workers: int) -> list[np.ndarray]:
 
 
 def _play_chunk(task: tuple) -> np.ndarray:
-    from starcraft_rl.sim.play import play_scripted_games
+    from starcraft_rl.sim.game import play_scripted_games
 
     seed, games, sc, table, blue, red, time_limit = task
     return play_scripted_games(seed, games, sc, table, blue, red, time_limit)

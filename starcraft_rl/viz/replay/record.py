@@ -103,7 +103,7 @@ def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, ti
     """Play game ``game`` of ``seed`` between two scripts, recording every frame. The loop is
     ``sim.play.play_scripted_games``'s, step for step, so the result is the same game."""
     from starcraft_rl.sim.geometry import update_geometry
-    from starcraft_rl.sim.play import game_result
+    from starcraft_rl.sim.game import game_result
     from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
     from starcraft_rl.sim.rules import clear_events, count_alive, tick
     from starcraft_rl.sim.scripts import MEM_FIELDS, SCRIPTS, run_script, script_index
@@ -150,7 +150,7 @@ def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, ti
 def load_run(run: str | Path):
     """(weights, AgentConfig, checkpoint blob) of a run folder's final networks; CheckpointError
     (one line) for a folder without a checkpoint or a damaged one."""
-    from starcraft_rl import checkpoint
+    from starcraft_rl.run import checkpoint
 
     blob = checkpoint.load(checkpoint.final_weights_path(Path(run)))
     agent = AgentConfig(**blob["config"]["agent"])
