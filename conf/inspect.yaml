@@ -1,4 +1,4 @@
-# scrl inspect scenario=3v3 seed=0 frame=120 unit=0 out=grids.png
+# scrl inspect scenario=3v3 seed=0 frame=40 unit=0 out=grids.png
 # Keys and types: starcraft_rl.config.InspectConfig.
 defaults:
   - inspect_schema
@@ -16,7 +16,7 @@ hydra:
   help:
     app_name: scrl inspect
     header: "scrl inspect: draw one unit's vision grids at one frame of a scripted game"
-    footer: "example: scrl inspect scenario=3v3 seed=0 frame=120 unit=0 out=grids.png"
+    footer: "example: scrl inspect scenario=3v3 seed=0 frame=40 unit=0 out=grids.png"
     template: |-
       ${hydra.help.header}
 

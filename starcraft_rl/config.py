@@ -1,21 +1,225 @@
-"""Typed configuration of every ``scrl`` command: the contract between Hydra and the code.
+"""Typed configuration of every ``scrl`` command, and the checks of its values.
 
 Hydra composes YAML from ``conf/`` over these structured configs (so it validates every key and
-type); each command converts its config to these objects once, at the entry point. Defaults are
-the paper's (Table I, Sec. III/IV: ../shared/paper, ../shared/reference/paper-table1.csv) unless
-marked (ours), in which case the docstring says why.
+type); each command converts its config to these objects once, at the entry point, and calls the
+object's ``check()``: every value, against the choices of the registries it names (the scripts in
+sim/scripts.py, the learners in learn/__init__.py) or the bounds below. A bad value raises
+``UsageError``, whose message is one line naming it and what is allowed (``scrl`` prints it and
+exits with status 2). The plain functions (``train``, ``run_duel``, ...) call ``check()`` too, so
+a config fails the same way from the command line and from Python.
+
+Defaults are the paper's (Table I, Sec. III/IV: ../shared/paper, ../shared/reference/paper-table1.csv)
+unless marked (ours), in which case the docstring says why.
 """
 
 from __future__ import annotations
 
+import math
+import numbers
+import os
+import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Optional
+from pathlib import Path
+from typing import Any, Optional
 
-OPPONENTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random")
-ALGOS = ("sarsa", "nfs")
 FORMATS = ("text", "json")
+"""``format=``: readable lines or one JSON object"""
+TEMPERATURE_UNITS = ("raw", "scaled")
+"""``agent.temperature_units``: see AgentConfig"""
+DEAD_REWARDS = ("mean_living", "own")
+"""``agent.dead_reward``: see AgentConfig"""
+
+# Upper bounds: far above any run of the paper, low enough that a typo fails at once rather than
+# after hours or a memory error.
+MAX_TRAIN_GAMES = 10_000_000
+"""games of one training run: 200 times the paper's 50,000 (games.csv about 400 MB)"""
+MAX_GAMES = 1_000_000_000
+"""games of a duel or an evaluation (a few hours at full speed)"""
+MAX_TIME_LIMIT = 86_400
+"""frames of one game: an hour of game time at Fastest (23.81 frames/s)"""
+MAX_WORKERS = 256
+MAX_HIDDEN = 4096
+MAX_GRID_CELLS = 63
+MAX_PASSES = 1000
+"""NFS passes or epochs of one fit"""
+MAX_FPS = 1000.0
+MAX_RECORDING_BYTES = 2 * 2**30
+"""a replay keeps every frame in memory: (time_limit + 1) x units x 26 numbers of 8 bytes"""
+SEED_LIMIT = 2**63
+"""the random streams take the seed as an unsigned 64-bit integer (sim/rng.py)"""
 
 
+class UsageError(ValueError):
+    """Bad user input. The message is one line: the bad value and what is allowed."""
+
+
+def __getattr__(name: str):
+    # the lists of allowed names live with the code they name; read them only when asked, so that
+    # importing the configs (``scrl --help``) does not import numba
+    if name == "OPPONENTS":
+        from starcraft_rl.sim.scripts import SCRIPTS
+
+        return SCRIPTS
+    if name == "ALGOS":
+        from starcraft_rl.learn import LEARNERS
+
+        return LEARNERS
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+# --- value checks: each raises UsageError naming the key, the value and what is allowed ---------
+def _number(value: Any) -> bool:
+    return not isinstance(value, bool) and isinstance(value, numbers.Real) and math.isfinite(value)
+
+
+def _integer(value: Any) -> bool:
+    return not isinstance(value, bool) and isinstance(value, numbers.Integral)  # numpy integers too
+
+
+def one_of(key: str, value: Any, choices: Iterable[str]) -> None:
+    choices = tuple(choices)
+    if value not in choices:
+        raise UsageError(f"{key}={value!r} is not one of {', '.join(choices)}")
+
+
+def within(key: str, value: Any, low: float, high: float, what: str = "") -> None:
+    if not _number(value) or not low <= value <= high:
+        hint = f" ({what})" if what else ""
+        raise UsageError(f"{key}={value!r}: must lie in [{low:g}, {high:g}]{hint}")
+
+
+def above(key: str, value: Any, low: float, what: str = "") -> None:
+    """A finite number more than ``low``."""
+    if not _number(value) or value <= low:
+        hint = f" ({what})" if what else ""
+        raise UsageError(f"{key}={value!r}: must be a finite number more than {low:g}{hint}")
+
+
+def finite(key: str, value: Any) -> None:
+    if not _number(value):
+        raise UsageError(f"{key}={value!r}: must be a finite number")
+
+
+def count(key: str, value: Any, low: int, high: int, what: str = "") -> None:
+    """An integer in [low, high]."""
+    if not _integer(value) or not low <= value <= high:
+        hint = f" ({what})" if what else ""
+        raise UsageError(f"{key}={value!r}: must be an integer in [{low:,}, {high:,}]{hint}")
+
+
+def seed(key: str, value: Any) -> None:
+    if not _integer(value) or not 0 <= value < SEED_LIMIT:
+        raise UsageError(f"{key}={value!r}: must be an integer in [0, 2^63)")
+
+
+def script(key: str, value: Any) -> None:
+    """A scripted player's name (sim/scripts.py SCRIPTS)."""
+    from starcraft_rl.sim.scripts import SCRIPTS
+
+    one_of(key, value, SCRIPTS)
+
+
+def scenario_sides(key: str, value: Any) -> tuple[int, int]:
+    """(n_blue, n_red) of a scenario name, which must be spelt ``NvM`` exactly (``3v3``, not
+    ``03v3``, ``3V3`` or `` 3v3``): the name is part of the run folder's name, so two spellings of
+    one scenario would be two run folders."""
+    from starcraft_rl.sim.scenarios import ScenarioError, parse_sides
+
+    text = str(value)
+    try:
+        n_blue, n_red = parse_sides(text.lower())
+    except ScenarioError as e:
+        raise UsageError(str(e).replace("scenario", key, 1) if key != "scenario" else str(e)) from None
+    if text != f"{n_blue}v{n_red}":
+        raise UsageError(f"{key}={value!r}: write it {n_blue}v{n_red} (one spelling per scenario: NvM)")
+    return n_blue, n_red
+
+
+def existing_folder(key: str, value: Any, what: str) -> Path:
+    if value is None or not str(value).strip() or not Path(str(value)).is_dir():
+        raise UsageError(f"{key}={value!r}: no such folder ({what})")
+    return Path(str(value))
+
+
+def writable_folder(key: str, value: Any) -> Path:
+    """A folder that exists and can be written into, or can be made: the first part of the path
+    that exists must be a folder we may create things in. Probed by making (and removing) an empty
+    folder there, so a read-only file system, a path through a file or a folder of another user
+    are caught before any work starts."""
+    text = "" if value is None else str(value)
+    if not text.strip():
+        raise UsageError(f"{key}={value!r}: give a folder")
+    path = Path(text)
+    probe = path
+    while not os.path.lexists(probe) and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir():
+        raise UsageError(f"{key}={value!r}: '{probe}' is a file, not a folder")
+    try:
+        if not os.access(probe, os.W_OK | os.X_OK):
+            raise PermissionError
+        tempfile.TemporaryDirectory(dir=probe, prefix=".scrl-probe-").cleanup()
+    except OSError:
+        raise UsageError(f"{key}={value!r}: cannot write into '{probe}'") from None
+    return path
+
+
+def output_file(key: str, value: Any, suffixes: Iterable[str], what: str = "") -> Path:
+    """A file to write: one of ``suffixes`` (lower case, with the dot), in a writable folder."""
+    suffixes = tuple(suffixes)
+    text = "" if value is None else str(value)
+    path = Path(text)
+    if not text.strip() or path.suffix.lower() not in suffixes:
+        raise UsageError(f"{key}={value!r}: give {what or 'a file name ending in ' + ', '.join(suffixes)}")
+    if path.is_dir():
+        raise UsageError(f"{key}={value!r} is a folder; give a file name")
+    writable_folder(key, path.parent)
+    if path.exists() and not os.access(path, os.W_OK):
+        raise UsageError(f"{key}={value!r}: the file exists and cannot be written")
+    return path
+
+
+def image_suffixes() -> tuple[str, ...]:
+    """The suffixes matplotlib's ``savefig`` writes without extra programs (pgf needs LaTeX)."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    return tuple(f".{s}" for s in sorted(FigureCanvasBase.get_supported_filetypes()) if s != "pgf")
+
+
+def replay_suffixes() -> tuple[str, ...]:
+    from starcraft_rl.viz.replay.render import FORMATS as RENDERED
+
+    return (*RENDERED, ".npz")
+
+
+def units_of(key: str, value: Any, n_units: int, scenario: str) -> None:
+    if not _integer(value) or not 0 <= value < n_units:
+        raise UsageError(f"{key}={value!r}: scenario {scenario} has units 0 to {n_units - 1}")
+
+
+def fits_networks(scenario: str, n_blue: int, n_red: int, max_units: int) -> None:
+    if max(n_blue, n_red) > max_units:
+        raise UsageError(
+            f"scenario '{scenario}' has more units a side than agent.max_units={max_units}; "
+            "raise agent.max_units (the networks' input size follows it)"
+        )
+
+
+def at_least(key: str, value: Any, low: float, what: str = "") -> None:
+    """A finite number of at least ``low``."""
+    if not _number(value) or value < low:
+        hint = f" ({what})" if what else ""
+        raise UsageError(f"{key}={value!r}: must be a finite number of at least {low:g}{hint}")
+
+
+def max_side() -> int:
+    from starcraft_rl.sim.scenarios import MAX_SIDE
+
+    return MAX_SIDE
+
+
+# --- the configs ----------------------------------------------------------------------------------
 @dataclass
 class AgentConfig:
     """What the learning units see and do (Sec. II-B, III-B..D)."""
@@ -53,11 +257,27 @@ class AgentConfig:
     targets in the tanh network's comfortable range; the Boltzmann temperature stays in the paper's
     raw reward units (eq. 4 is applied to Q / reward_scale), so exploration is the paper's"""
     temperature_units: str = "raw"
-    """what eq. 4's temperature divides: ``raw`` Q in the paper's reward units (Q / reward_scale) or
-    ``scaled`` Q as the networks hold it (a kill = 1)"""
+    """what eq. 4's temperature divides (TEMPERATURE_UNITS): ``raw`` Q in the paper's reward units
+    (Q / reward_scale) or ``scaled`` Q as the networks hold it (a kill = 1)"""
     dead_reward: str = "mean_living"
-    """reward of a unit that dies mid-action: ``mean_living`` (the mean reward of its living allies'
-    actions under way, Sec. III-D2) or ``own`` (its own STMR)"""
+    """reward of a unit that dies mid-action (DEAD_REWARDS): ``mean_living`` (the mean reward of its
+    living allies' actions under way, Sec. III-D2) or ``own`` (its own STMR)"""
+
+    def check(self, prefix: str = "agent.") -> None:
+        count(prefix + "max_units", self.max_units, 1, max_side(), "input slots a side")
+        count(prefix + "grid_cells", self.grid_cells, 1, MAX_GRID_CELLS)
+        above(prefix + "cell_size", self.cell_size, 0, "px")
+        above(prefix + "near_distance", self.near_distance, 0, "px")
+        count(prefix + "action_time_limit", self.action_time_limit, 1, MAX_TIME_LIMIT, "frames")
+        at_least(prefix + "reach_margin", self.reach_margin, 0, "px")
+        at_least(prefix + "surrounded_threshold", self.surrounded_threshold, 0)
+        count(prefix + "evade_hold_frames", self.evade_hold_frames, 0, MAX_TIME_LIMIT, "frames")
+        within(prefix + "stmr_decay", self.stmr_decay, 0.0, 1.0)
+        for key in ("kill_reward", "win_reward", "loss_reward"):
+            finite(prefix + key, getattr(self, key))
+        above(prefix + "reward_scale", self.reward_scale, 0)
+        one_of(prefix + "temperature_units", self.temperature_units, TEMPERATURE_UNITS)
+        one_of(prefix + "dead_reward", self.dead_reward, DEAD_REWARDS)
 
 
 @dataclass
@@ -65,7 +285,8 @@ class LearnerConfig:
     """Online Sarsa (eq. 3) or neural-fitted Sarsa (Algorithm 1); two shared MLPs (Sec. II-B)."""
 
     name: str = "sarsa"
-    """``sarsa`` (online, updates after every game) or ``nfs`` (neural-fitted, every nfs_every games)"""
+    """``sarsa`` (online, updates after every game) or ``nfs`` (neural-fitted, every nfs_every games);
+    the names are learn/__init__.py's LEARNERS, one conf/algo/<name>.yaml each"""
     hidden: int = 50
     """tanh hidden units, linear output (Table I)"""
     learning_rate: float = 0.001
@@ -92,15 +313,35 @@ class LearnerConfig:
     """output weights start uniform in +-output_init_scale/sqrt(hidden); 0 (ours) starts every Q at 0,
     so early games explore all actions evenly rather than the random network's whims"""
 
+    def check(self, prefix: str = "algo.") -> None:
+        from starcraft_rl.learn import LEARNERS
+
+        one_of(prefix + "name", self.name, LEARNERS)
+        count(prefix + "hidden", self.hidden, 1, MAX_HIDDEN, "hidden units")
+        above(prefix + "learning_rate", self.learning_rate, 0)
+        within(prefix + "discount", self.discount, 0.0, 1.0)
+        above(prefix + "temperature_start", self.temperature_start, 0)
+        above(prefix + "temperature_decay", self.temperature_decay, 0)
+        within(prefix + "temperature_decay", self.temperature_decay, 0.0, 1.0)
+        count(prefix + "temperature_every", self.temperature_every, 1, MAX_TRAIN_GAMES, "games")
+        count(prefix + "nfs_every", self.nfs_every, 1, MAX_TRAIN_GAMES, "games")
+        count(prefix + "nfs_passes", self.nfs_passes, 1, MAX_PASSES)
+        count(prefix + "nfs_window", self.nfs_window, 1, MAX_TRAIN_GAMES, "games")
+        count(prefix + "nfs_epochs", self.nfs_epochs, 1, MAX_PASSES)
+        above(prefix + "init_scale", self.init_scale, 0)
+        at_least(prefix + "output_init_scale", self.output_init_scale, 0)
+
 
 @dataclass
 class TrainConfig:
+    """``scrl train``: one training run into its run folder (run/folder.py says what it holds)."""
+
     scenario: str = "3v3"
     algo: LearnerConfig = field(default_factory=LearnerConfig)
     agent: AgentConfig = field(default_factory=AgentConfig)
     seed: int = 0
     games: int = 50000
-    """games per run (Sec. IV-A: 50,000 to 60,000)"""
+    """games per run (Sec. IV-A: 50,000 to 60,000); raising it on a finished run extends the run"""
     opponent: str = "focus_fire"
     init: Optional[str] = None
     """a run folder whose final networks start this run (incremental learning, Sec. III-F)"""
@@ -110,9 +351,26 @@ class TrainConfig:
     """games between checkpoints (a resumed run restarts from the last one)"""
     progress: bool = True
 
+    def check(self) -> None:
+        n_blue, n_red = scenario_sides("scenario", self.scenario)
+        self.algo.check()
+        self.agent.check()
+        fits_networks(self.scenario, n_blue, n_red, self.agent.max_units)
+        seed("seed", self.seed)
+        count("games", self.games, 1, MAX_TRAIN_GAMES, "a count of games")
+        script("opponent", self.opponent)
+        if self.init is not None:
+            # a folder is enough here: a sweep checks its commands before the 3v3 runs have written
+            # their networks; train() itself rejects a folder without them (one line, via the CLI)
+            existing_folder("init", self.init, "a run folder whose networks start this run")
+        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
+
 
 @dataclass
 class DuelConfig:
+    """``scrl duel``: scripted players against each other."""
+
     scenario: str = "3v3"
     blue: str = "attack_closest"
     red: str = "focus_fire"
@@ -125,10 +383,23 @@ class DuelConfig:
     format: str = "text"
     progress: bool = True
 
+    def check(self) -> None:
+        scenario_sides("scenario", self.scenario)
+        script("blue", self.blue)
+        script("red", self.red)
+        count("games", self.games, 1, MAX_GAMES, "a count of games")
+        seed("seed", self.seed)
+        count("workers", self.workers, 1, MAX_WORKERS)
+        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        one_of("format", self.format, FORMATS)
+
 
 @dataclass
 class EvaluateConfig:
+    """``scrl evaluate``: a run's greedy agent against a scripted player."""
+
     run: str = "???"
+    """a run folder: its final networks (weights.npz, else its last checkpoint)"""
     games: int = 1000
     opponent: str = "builtin"
     scenario: Optional[str] = None
@@ -139,18 +410,49 @@ class EvaluateConfig:
     time_limit: int = 2400
     format: str = "text"
 
+    def check(self) -> None:
+        from starcraft_rl.run.folder import networks_file
+
+        existing_folder("run", self.run, "the run folder of a `scrl train`")
+        networks_file(self.run, "run")
+        count("games", self.games, 1, MAX_GAMES, "a count of games")
+        script("opponent", self.opponent)
+        if self.scenario is not None:
+            scenario_sides("scenario", self.scenario)
+        seed("seed", self.seed)
+        count("workers", self.workers, 1, MAX_WORKERS)
+        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        one_of("format", self.format, FORMATS)
+
 
 @dataclass
 class InspectConfig:
+    """``scrl inspect``: one unit's vision grids at one frame of a scripted game."""
+
     scenario: str = "3v3"
     seed: int = 0
     game: int = 0
-    frame: int = 120
+    frame: int = 40
+    """frames played before the picture; at most the game's length (40: results/grids.png; by
+    frame 120 of the default game, unit 0 is dead)"""
     unit: int = 0
+    """a unit row (blue first, then red), alive at ``frame``"""
     blue: str = "focus_fire"
     red: str = "focus_fire"
     out: str = "grids.png"
+    """an image file; its suffix picks the format (.png, .pdf, .svg, ...)"""
     agent: AgentConfig = field(default_factory=AgentConfig)
+
+    def check(self) -> None:
+        n_blue, n_red = scenario_sides("scenario", self.scenario)
+        seed("seed", self.seed)
+        count("game", self.game, 0, MAX_GAMES, "a game index")
+        count("frame", self.frame, 0, MAX_TIME_LIMIT, "frames played")
+        units_of("unit", self.unit, n_blue + n_red, self.scenario)
+        script("blue", self.blue)
+        script("red", self.red)
+        self.agent.check()
+        output_file("out", self.out, image_suffixes())
 
 
 @dataclass
@@ -161,6 +463,10 @@ class ReportConfig:
     """the folder holding `scrl train` run folders"""
     out: str = "results"
     """where the tables and figures go"""
+
+    def check(self) -> None:
+        existing_folder("runs", self.runs, "the folder holding `scrl train` runs")
+        writable_folder("out", self.out)
 
 
 @dataclass
@@ -189,3 +495,36 @@ class ReplayConfig:
     """draw every skip-th frame (shots and hits in between are still shown)"""
     grids_of: Optional[int] = None
     """a unit row whose nine vision grids are drawn beside the arena"""
+
+    def check(self) -> None:
+        from starcraft_rl.sim.battle import N_EVENTS, N_FIELDS
+
+        if self.run is not None:
+            from starcraft_rl.run.folder import networks_file
+
+            existing_folder("run", self.run, "the run folder of a `scrl train`")
+            networks_file(self.run, "run")
+        if self.file is not None and not Path(str(self.file)).is_file():
+            raise UsageError(f"file={self.file!r}: the recording (.npz) to render does not exist")
+        n_blue, n_red = scenario_sides("scenario", self.scenario)
+        script("blue", self.blue)
+        script("red", self.red)
+        if self.opponent is not None:
+            script("opponent", self.opponent)
+        seed("seed", self.seed)
+        count("game", self.game, 0, MAX_GAMES, "a game index")
+        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        size = (self.time_limit + 1) * (n_blue + n_red) * (N_FIELDS + N_EVENTS) * 8
+        if self.file is None and size > MAX_RECORDING_BYTES:
+            raise UsageError(
+                f"time_limit={self.time_limit}: a recording of {n_blue + n_red} units that long needs "
+                f"{size / 2**30:.1f} GiB; at most {MAX_RECORDING_BYTES / 2**30:.0f} GiB, so lower time_limit"
+            )
+        above("fps", self.fps, 0, "drawn frames a second")
+        within("fps", self.fps, 0, MAX_FPS, "drawn frames a second")
+        count("skip", self.skip, 1, MAX_TIME_LIMIT, "draw every skip-th frame")
+        # a recording's own scenario is checked when it is read
+        if self.grids_of is not None and self.file is None:
+            units_of("grids_of", self.grids_of, n_blue + n_red, self.scenario)
+        output_file("out", self.out, replay_suffixes(),
+                    "a .gif, .mp4 or .html file (or .npz for the recording only)")

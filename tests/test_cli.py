@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from omegaconf import OmegaConf
@@ -14,7 +16,7 @@ from omegaconf import OmegaConf
 from starcraft_rl import cli
 from starcraft_rl.config import DuelConfig, TrainConfig
 from starcraft_rl.run.duel import SUMMARY_FIELDS, run_duel
-from starcraft_rl.cli.validate import UsageError, validate
+from starcraft_rl.config import UsageError
 
 
 def scrl(*args: str, cwd) -> subprocess.CompletedProcess:
@@ -107,6 +109,27 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["replay", "skip=0"], "skip=0"),
         (["replay", "grids_of=9"], "grids_of=9"),
         (["replay", "file=/no/such.npz"], "/no/such.npz"),
+        # every enumerated setting, an upper bound on every count, one spelling per scenario
+        (["train", "agent.temperature_units=kelvin"], "agent.temperature_units='kelvin' is not one of raw, scaled"),
+        (["train", "agent.dead_reward=nobody"], "agent.dead_reward='nobody'"),
+        (["duel", "scenario=03v3"], "scenario='03v3': write it 3v3"),
+        (["duel", "scenario=3V3"], "scenario='3V3': write it 3v3"),
+        (["train", "scenario=6v06"], "write it 6v6"),
+        (["duel", "games=10000000000"], "games=10000000000: must be an integer in [1, 1,000,000,000]"),
+        (["train", "games=100000000"], "games=100000000"),
+        (["duel", "time_limit=1000000"], "time_limit=1000000"),
+        (["train", "algo.hidden=100000"], "algo.hidden=100000"),
+        (["train", "agent.max_units=65"], "agent.max_units=65"),
+        (["train", "agent.cell_size=inf"], "agent.cell_size=inf"),
+        (["inspect", "frame=100000"], "frame=100000"),
+        (["replay", "scenario=64v64", "time_limit=86400"], "GiB"),
+        (["replay", "fps=100000"], "fps=100000"),
+        # output paths
+        (["train", "hydra.run.dir="], "hydra.run.dir='': give the run folder"),
+        (["inspect", "out=grids"], "out='grids': give a file name ending in .avif, .eps"),
+        (["inspect", "out=grids.xyz"], "out='grids.xyz'"),
+        (["inspect", "out="], "out=''"),
+        (["replay", "out=replay.txt"], "out='replay.txt': give a .gif, .mp4 or .html file"),
         (["nonsense"], "commands: duel"),
         ([], "no command"),
     ],
@@ -115,6 +138,76 @@ def test_main_rejects_bad_input_with_one_line(capsys, args, named):
     assert cli.main(args) == 2
     out, err = capsys.readouterr()
     assert out == "" and len(err.strip().splitlines()) == 1 and named in err, err
+
+
+def test_the_lists_of_allowed_names_are_the_registries():
+    from starcraft_rl import config
+    from starcraft_rl.learn import LEARNERS
+    from starcraft_rl.sim.scripts import SCRIPTS
+
+    assert config.OPPONENTS is SCRIPTS and config.ALGOS is LEARNERS
+    assert sorted(p.stem for p in (cli.conf_dir() / "algo").glob("*.yaml")) == sorted(LEARNERS)
+
+
+def _unwritable(tmp_path):
+    """A folder nobody here may write into (as root, a chmod does not stop us: /proc/1 does)."""
+    if os.geteuid() == 0:
+        return Path("/proc/1")
+    folder = tmp_path / "read-only"
+    folder.mkdir()
+    folder.chmod(0o555)
+    return folder
+
+
+@pytest.mark.parametrize("command", ["train", "inspect", "replay"])
+@pytest.mark.parametrize("where", ["through a file", "unwritable", "a folder"])
+def test_an_output_path_that_cannot_be_written_is_refused_before_any_work(tmp_path, monkeypatch, capsys, command, where):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a_file").write_text("x")
+    (tmp_path / "a_folder.png").mkdir()
+    (tmp_path / "a_folder.gif").mkdir()
+    base = {"through a file": tmp_path / "a_file" / "sub", "unwritable": _unwritable(tmp_path) / "sub"}
+    if command == "train":
+        if where == "a folder":
+            (tmp_path / "a_folder").mkdir()
+        path = base.get(where, tmp_path / "a_file")
+        args = ["train", f"hydra.run.dir={path}"]
+        key, said = "hydra.run.dir", {"through a file": "is a file", "unwritable": "cannot write into",
+                                      "a folder": "is a file"}[where]
+    else:
+        suffix = ".png" if command == "inspect" else ".gif"
+        path = base[where] / f"out{suffix}" if where in base else tmp_path / f"a_folder{suffix}"
+        args = [command, f"out={path}"]
+        key, said = "out", {"through a file": "is a file", "unwritable": "cannot write into",
+                            "a folder": "is a folder"}[where]
+    before = sorted(p.name for p in tmp_path.rglob("*"))
+    assert cli.main(args) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and err.count("\n") == 1 and f"error: {key}=" in err and said in err, err
+    assert sorted(p.name for p in tmp_path.rglob("*")) == before and (tmp_path / "a_file").read_text() == "x"
+
+
+def test_inspect_refuses_a_frame_past_the_end_and_a_dead_unit(tmp_path, monkeypatch, capsys):
+    import re
+
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["inspect", "frame=80000", "out=g.png"]) == 2
+    err = capsys.readouterr().err
+    end = int(re.search(r"ends at frame (\d+); give frame=0 to \1\n$", err)[1])
+    assert cli.main(["inspect", f"frame={end}", "unit=0", "out=g.png"]) == 2  # unit 0 dies in this game
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"unit=0 is dead at frame {end}" in err and "alive then: " in err
+    assert list(tmp_path.iterdir()) == []
+    assert cli.main(["inspect", "frame=40", "unit=0", "out=g.png"]) == 0  # the README's example
+    assert [p.name for p in tmp_path.iterdir()] == ["g.png"]
+
+
+def test_evaluate_and_replay_name_what_a_published_run_lacks(tmp_path, capsys):
+    (tmp_path / "games.csv").write_text("game,won\n0,1\n")
+    for command in ("evaluate", "replay"):
+        assert cli.main([command, f"run={tmp_path}", "out=r.gif"][: 2 if command == "evaluate" else 3]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "holds the run's games (games.csv) but not its networks" in err
 
 
 def test_duel_prints_its_config_as_hydra_does(capsys):
@@ -174,14 +267,14 @@ def test_every_command_config_composes_into_its_dataclass(command, tmp_path):
     )
     obj = compose(command, overrides)
     assert type(obj) is cli.COMMANDS[command].schema
-    validate(obj)  # the defaults are valid
+    obj.check()  # the defaults are valid
 
 
 @pytest.mark.parametrize("algo", cli.algo_choices())
 def test_every_algo_file_selects_its_learner(algo):
     cfg = compose("train", [f"algo={algo}"])
     assert isinstance(cfg, TrainConfig) and cfg.algo.name == algo
-    validate(cfg)
+    cfg.check()
 
 
 # --- the thin wrappers hand the typed config to the plain functions ----------------------------

@@ -56,3 +56,76 @@ def test_the_duel_summary_does_not_depend_on_the_workers():
     two = run_duel(dataclasses.replace(cfg, workers=2))
     one.pop("games_per_second"), two.pop("games_per_second")
     assert one == two
+
+
+# --- a run interrupted by Ctrl-C, then killed, ends as an uninterrupted run -----------------------
+def _rows(csv) -> int:
+    try:
+        return csv.read_bytes().count(b"\n") - 1
+    except FileNotFoundError:
+        return -1
+
+
+def _start_train(run, overrides):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parent.parent)}
+    return subprocess.Popen(
+        [sys.executable, "-m", "starcraft_rl.cli", "train", *overrides, f"hydra.run.dir={run}"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+    )
+
+
+def _wait_for_rows(proc, csv, rows: int) -> None:
+    import time
+
+    deadline = time.monotonic() + 240
+    while _rows(csv) < rows:
+        assert proc.poll() is None, proc.communicate()
+        assert time.monotonic() < deadline, "the run did not start"
+        time.sleep(0.01)
+
+
+def test_ctrl_c_then_kill_9_then_a_rerun_give_the_uninterrupted_run(tmp_path):
+    """``scrl train`` stopped by Ctrl-C (one line, exit 130, the checkpoint at the last finished
+    game), resumed and killed with SIGKILL mid-block, then resumed to the end: games.csv and the
+    networks are those of a run never interrupted."""
+    import signal
+
+    from starcraft_rl.config import LearnerConfig, TrainConfig
+    from starcraft_rl.run import checkpoint
+    from starcraft_rl.run.train import train
+
+    games, every = 600, 50
+    cfg = TrainConfig(scenario="3v3", algo=LearnerConfig(name="nfs", nfs_every=20, nfs_window=40), games=games,
+                      seed=3, checkpoint_every=every, progress=True)
+    overrides = ["scenario=3v3", "algo=nfs", "algo.nfs_every=20", "algo.nfs_window=40", f"games={games}",
+                 "seed=3", f"checkpoint_every={every}"]
+    run, csv = tmp_path / "run", tmp_path / "run" / "games.csv"
+
+    proc = _start_train(run, overrides)
+    _wait_for_rows(proc, csv, every)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    stopped = checkpoint.load(run / "checkpoints" / "last.pt")["next_game"]
+    assert proc.returncode == 130 and out == ""
+    assert err == f"interrupted: stopped after game {stopped} of {games}; run folder '{run.resolve()}' saved there, " \
+                  "and the same command resumes it\n"
+    assert every <= stopped < games and _rows(csv) == stopped
+
+    proc = _start_train(run, overrides)
+    _wait_for_rows(proc, csv, stopped + 1)  # a block past the Ctrl-C is on disk
+    proc.kill()
+    proc.communicate()
+    assert not (run / "summary.json").exists()
+
+    summary = train(dataclasses.replace(cfg, progress=False), run)
+    train(dataclasses.replace(cfg, progress=False), tmp_path / "straight")
+    assert csv.read_bytes() == (tmp_path / "straight" / "games.csv").read_bytes()
+    assert summary["games"] == games and summary["complete"]
+    for a, b in zip(checkpoint.load_weights(run / "weights.npz")[0],
+                    checkpoint.load_weights(tmp_path / "straight" / "weights.npz")[0]):
+        assert np.array_equal(a, b)

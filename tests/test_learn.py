@@ -169,5 +169,31 @@ def test_damaged_or_mismatched_checkpoint_gives_a_clear_error(tmp_path):
     cfg = dataclasses.replace(_cfg(games=10), agent=AgentConfig(max_units=3), init=str(tmp_path / "r3"))
     with pytest.raises(checkpoint.CheckpointError, match="inputs"):
         Trainer(cfg, tmp_path / "x")
-    with pytest.raises(checkpoint.CheckpointError, match="no checkpoint"):
+    (tmp_path / "nothing").mkdir()
+    with pytest.raises(checkpoint.CheckpointError, match="init='.*nothing' is not a run folder"):
         Trainer(dataclasses.replace(_cfg(games=10), init=str(tmp_path / "nothing")), tmp_path / "y")
+    # a folder with its games but not its networks (a run published before weights.npz was kept)
+    (tmp_path / "published").mkdir()
+    (tmp_path / "published" / "games.csv").write_bytes((tmp_path / "r3" / "games.csv").read_bytes())
+    with pytest.raises(checkpoint.CheckpointError, match="holds the run's games .* but not its networks"):
+        Trainer(dataclasses.replace(_cfg(games=10), init=str(tmp_path / "published")), tmp_path / "z")
+
+
+def test_final_weights_are_the_checkpoints_bit_for_bit_and_compact(tmp_path):
+    train(_cfg("nfs", games=40), tmp_path / "r")
+    weights, meta = checkpoint.load_weights(tmp_path / "r" / "weights.npz")
+    blob = checkpoint.load(tmp_path / "r" / "checkpoints" / "last.pt")
+    for a, b in zip(weights, blob["weights"]):
+        assert a.dtype == np.float64 and np.array_equal(a, b)
+    assert meta["games"] == 40 and meta["config"]["algo"]["name"] == "nfs"
+    assert (tmp_path / "r" / "weights.npz").stat().st_size < 0.8e6  # 74,800 float64 numbers, compressed
+    # without the checkpoint (a published run), the final networks are the same
+    nets = checkpoint.final_networks(tmp_path / "r")
+    (tmp_path / "r" / "checkpoints" / "last.pt").unlink()
+    alone = checkpoint.final_networks(tmp_path / "r")
+    assert alone.path.name == "weights.npz" and alone.games == 40 and alone.config == nets.config
+    for a, b in zip(alone.weights, nets.weights):
+        assert np.array_equal(a, b)
+    (tmp_path / "r" / "weights.npz").write_bytes(b"not a zip")
+    with pytest.raises(checkpoint.CheckpointError, match="damaged"):
+        checkpoint.final_networks(tmp_path / "r")

@@ -25,12 +25,11 @@ AP_DEAD_MEAN = 13
 AP_INPUT_SIZE = 14
 N_AP = 15
 
-DEAD_REWARDS = ("mean_living", "own")
 
 
 def agent_params(cfg: AgentConfig) -> np.ndarray:
-    if cfg.dead_reward not in DEAD_REWARDS:
-        raise ValueError(f"agent.dead_reward='{cfg.dead_reward}' is not one of {', '.join(DEAD_REWARDS)}")
+    """The array; UsageError (config.py) if a setting is out of bounds."""
+    cfg.check()
     p = np.zeros(N_AP)
     p[AP_MAX_UNITS] = cfg.max_units
     p[AP_GRID] = cfg.grid_cells

@@ -2,22 +2,27 @@
 
 Each command is a Hydra app whose primary config is ``conf/<command>.yaml`` over the structured
 config of config.py (registered in Hydra's ConfigStore as ``<command>_schema``, so Hydra checks
-every key and type). Before Hydra runs, the overrides are checked here (cli/validate.py), so bad input
-gives one line on stderr and exit status 2, and no run folder is made. Each command function
-converts its DictConfig to the dataclass once and calls a plain function that tests call too.
+every key and type). Before Hydra runs, the overrides' keys and types are checked (cli/validate.py),
+then every value (each config's ``check()``), and for ``train`` its run folder (run/folder.py:
+writable, the same run, consistent, not in use), so bad input gives one line on stderr and exit
+status 2, and nothing is written. ``train`` then holds the run folder's lock while Hydra and the run
+write there. Each command function converts its DictConfig to the dataclass once and calls a plain
+function that tests call too.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from starcraft_rl import config
-from starcraft_rl.cli.validate import UsageError
+from starcraft_rl.config import UsageError
 
 USAGE_EXIT = 2
 
@@ -48,7 +53,7 @@ COMMANDS: dict[str, Command] = {
     "inspect": Command(
         config.InspectConfig,
         "draw one unit's vision grids at one frame of a scripted game",
-        "scrl inspect scenario=3v3 seed=0 frame=120 unit=0 out=grids.png",
+        "scrl inspect scenario=3v3 seed=0 frame=40 unit=0 out=grids.png",
     ),
     "report": Command(
         config.ReportConfig,
@@ -121,7 +126,7 @@ def evaluate_command(cfg) -> None:
 def inspect_command(cfg) -> None:
     inspect = _entry_point("starcraft_rl.viz.inspect", "inspect")
 
-    print(inspect(_to_object(cfg)))
+    print(_user_errors(inspect, _to_object(cfg)))
 
 
 def report_command(cfg) -> None:
@@ -160,8 +165,10 @@ def conf_dir() -> Path:
 
 
 def algo_choices() -> tuple[str, ...]:
-    """The learners: one file each in conf/algo/."""
-    return tuple(sorted(p.stem for p in (conf_dir() / "algo").glob("*.yaml")))
+    """The learners (learn/__init__.py LEARNERS), each selected by its conf/algo/<name>.yaml."""
+    from starcraft_rl.learn import LEARNERS
+
+    return tuple(sorted(LEARNERS))
 
 
 def register_configs() -> None:
@@ -190,9 +197,21 @@ def parse_hydra_args(argv: list[str]):
     return parser.parse_args(argv)
 
 
-def preflight(command: str, argv: list[str]) -> None:
+@dataclass(frozen=True)
+class Job:
+    """One job that ``scrl <command>`` will run: its checked config and, for ``train``, its run
+    folder (None where Hydra alone can name it: a folder built from Hydra's runtime values)."""
+
+    config: Any
+    run_dir: Path | None = None
+    state: Any = None
+    """run/folder.py RunState of the run folder, as found before anything was written"""
+
+
+def preflight(command: str, argv: list[str]) -> list[Job]:
     """Check the overrides of ``scrl <command> argv``: keys, types, then every value (composing
-    the config as Hydra will). Raises UsageError with one line."""
+    the config as Hydra will), then each ``train`` job's run folder, reading only. Raises
+    UsageError with one line; returns the jobs (none for --help and the like)."""
     import itertools
 
     from hydra import compose, initialize_config_dir
@@ -202,11 +221,11 @@ def preflight(command: str, argv: list[str]) -> None:
     from omegaconf import OmegaConf
     from omegaconf.errors import MissingMandatoryValue, OmegaConfBaseException
 
-    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_override, one_line, validate
+    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_override, one_line
 
     args = parse_hydra_args(argv)
     if args.help or args.hydra_help or args.shell_completion or args.info:
-        return  # Hydra prints help; nothing runs
+        return []  # Hydra prints help; nothing runs
     schema = COMMANDS[command].schema
     groups = groups_of(command)
     try:
@@ -225,19 +244,72 @@ def preflight(command: str, argv: list[str]) -> None:
         else [o.input_line]
         for o in overrides
     ]
+    runs = command == "train" and args.cfg is None  # --cfg prints the config; nothing runs
+    jobs = []
     GlobalHydra.instance().clear()
     with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3", job_name=command):
         for job in itertools.islice(itertools.product(*choices), MAX_SWEEP_JOBS):
             try:
-                cfg = compose(config_name=command, overrides=list(job))
+                cfg = compose(config_name=command, overrides=list(job), return_hydra_config=runs)
+                run_dir = _run_dir(cfg, args.multirun) if runs else None
                 obj = OmegaConf.to_object(cfg)
             except MissingMandatoryValue as e:
                 key = getattr(e, "full_key", "") or "a key"
                 raise UsageError(f"{key} is required: give {key}=...") from None
             except (HydraException, OmegaConfBaseException) as e:
                 raise UsageError(one_line(e)) from None
-            validate(obj)
+            obj.check()
+            state = None
+            if run_dir is not None:
+                state = _check_run_dir(obj, run_dir, "hydra.sweep.dir" if args.multirun else "hydra.run.dir")
+            jobs.append(Job(obj, run_dir, state))
     GlobalHydra.instance().clear()
+    return jobs
+
+
+def _run_dir(cfg, multirun: bool) -> Path | None:
+    """The job's run folder as Hydra will name it, and the config without Hydra's part."""
+    from omegaconf import OmegaConf, open_dict
+    from omegaconf.errors import OmegaConfBaseException
+
+    try:
+        if multirun:
+            parts = (OmegaConf.select(cfg, "hydra.sweep.dir"), OmegaConf.select(cfg, "hydra.sweep.subdir"))
+        else:
+            parts = (OmegaConf.select(cfg, "hydra.run.dir"),)
+        folder = None if None in parts else Path(*(str(p) for p in parts))
+        if not multirun and not str(parts[0]).strip():
+            raise UsageError(f"hydra.run.dir={parts[0]!r}: give the run folder (or leave it out: runs/SCENARIO/ALGO/seedN)")
+    except OmegaConfBaseException:
+        folder = None  # it needs Hydra's runtime values (e.g. ${hydra.job.num}); train() checks it
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return folder
+
+
+def _check_run_dir(cfg: config.TrainConfig, run_dir: Path, key: str):
+    from starcraft_rl.run.folder import check_run
+
+    config.writable_folder(key, run_dir)
+    return check_run(cfg, run_dir)
+
+
+@contextlib.contextmanager
+def claim_run_folder(jobs: list[Job], multirun: bool):
+    """For a single ``train`` run: the folder's lock, held while Hydra and the run write there,
+    and the folder checked again under it; yields the folder's state. Jobs of a multirun take their
+    locks as they start (a launcher may run them in other processes)."""
+    from starcraft_rl.run.folder import check_run, lock
+
+    if multirun or len(jobs) != 1 or jobs[0].run_dir is None:
+        yield None
+        return
+    job = jobs[0]
+    if job.state.status == "complete":
+        yield job.state  # nothing will be written: no lock (nor its file) needed
+        return
+    with lock(job.run_dir):
+        yield check_run(job.config, job.run_dir)
 
 
 # --- entry point --------------------------------------------------------------------------------
@@ -313,14 +385,21 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         register_configs()
-        preflight(command, rest)
-        run_hydra(command, rest)
+        jobs = preflight(command, rest)
+        multirun = bool(parse_hydra_args(rest).multirun)
+        with claim_run_folder(jobs if command == "train" else [], multirun) as state:
+            if state is not None and state.status == "complete":
+                # a finished run is left as it is: Hydra does not even rewrite its .hydra/
+                print(f"run folder '{jobs[0].run_dir}' is complete at {state.played} games; nothing to do",
+                      file=sys.stderr)
+                return 0
+            run_hydra(command, rest)
     except (UsageError, _Abort) as e:
         return fail(str(e))
     except (HydraException, OmegaConfBaseException) as e:
         return fail(one_line(e))
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
+    except KeyboardInterrupt as e:
+        print(f"interrupted: {e}" if str(e) else "interrupted", file=sys.stderr)
         return 130
     return 0
 

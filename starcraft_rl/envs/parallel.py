@@ -73,7 +73,8 @@ import numpy as np
 from pettingzoo import ParallelEnv
 
 from starcraft_rl.agent.params import AP_INPUT_SIZE, AP_LOSS, AP_SCALE, AP_WIN, agent_params
-from starcraft_rl.config import OPPONENTS, AgentConfig
+from starcraft_rl.config import MAX_TIME_LIMIT, AgentConfig, count, one_of, scenario_sides, script
+from starcraft_rl.config import seed as check_seed
 from starcraft_rl.envs.loop import (
     A_READY,
     GAME_OVER,
@@ -103,22 +104,22 @@ class MarineParallelEnv(ParallelEnv):
     def __init__(self, scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
                  decision_interval: int | None = None, agent_config: AgentConfig | None = None,
                  time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule"):
+        # the checks of config.py (UsageError, a ValueError, with one line)
+        if not isinstance(scenario, Scenario):
+            scenario_sides("scenario", scenario)
         self.scenario = scenario if isinstance(scenario, Scenario) else make_scenario(scenario)
         n_b, n_r = self.scenario.n_blue, self.scenario.n_red
-        if opponent not in OPPONENTS:
-            raise ValueError(f"opponent='{opponent}' is not one of {', '.join(OPPONENTS)}")
-        if decision_interval is not None and int(decision_interval) < 1:
-            raise ValueError(f"decision_interval={decision_interval} must be a positive number of frames or None")
-        if int(time_limit) < 1:
-            raise ValueError(f"time_limit={time_limit} must be a positive number of frames")
-        if int(seed) < 0:
-            raise ValueError(f"seed={seed} must be a non-negative integer")
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode='{render_mode}' is not one of None, {', '.join(self.metadata['render_modes'])}")
-        if phase_one not in PHASE_ONE:
-            raise ValueError(f"phase_one='{phase_one}' is not one of {', '.join(PHASE_ONE)}")
+        script("opponent", opponent)
+        if decision_interval is not None:
+            count("decision_interval", decision_interval, 1, MAX_TIME_LIMIT, "frames, or None")
+        count("time_limit", time_limit, 1, MAX_TIME_LIMIT, "frames")
+        check_seed("seed", seed)
+        if render_mode is not None:
+            one_of("render_mode", render_mode, self.metadata["render_modes"])
+        one_of("phase_one", phase_one, PHASE_ONE)
         # max_units fixes the input layout; by default 6 (the paper's networks) or the larger side
         self.agent_config = agent_config or AgentConfig(max_units=max(6, n_b, n_r))
+        self.agent_config.check("agent_config.")
         m = self.agent_config.max_units
         if n_r > m:
             raise ValueError(f"scenario '{self.scenario.name}' has {n_r} enemies but agent_config.max_units={m}: "
@@ -196,8 +197,7 @@ class MarineParallelEnv(ParallelEnv):
 
     def reset(self, seed: int | None = None, options: dict[str, Any] | None = None):
         if seed is not None:
-            if int(seed) < 0:
-                raise ValueError(f"seed={seed} must be a non-negative integer")
+            check_seed("seed", seed)
             self._seed = int(seed)
             self._game = -1
         options = options or {}

@@ -1,13 +1,28 @@
-"""Checkpoints: torch ``state_dict``s of both networks, the config, the package version and the
-run's position (the next game to play; every random draw derives from (seed, game), so that is
-the whole random state), plus the NFS transition window. Loaded with ``weights_only=True``.
-Written atomically (temporary file, then rename), so a kill leaves the previous one intact.
+"""A run's networks on disk: checkpoints to resume from, and the compact final weights.
+
+A checkpoint (``checkpoints/last.pt``) holds torch ``state_dict``s of both networks, the config, the
+package version and the run's position (the next game to play; every random draw derives from
+(seed, game), so that is the whole random state), the NFS transition window, and the seconds spent
+on the games so far (so that a run's wall time adds up over sittings). Loaded with
+``weights_only=True``.
+
+``weights.npz`` holds the final networks alone, written when a run reaches its target: the four
+weight arrays as float64, compressed (about 0.6 MB for the paper's networks, less than the run's
+games.csv), so that they load bit for bit as the run left them and a greedy evaluation or replay
+from them plays exactly the games it would play from the checkpoint; float32 would halve the size
+but could turn a near tie between two actions. Beside them, the run's config and game count as
+JSON. ``final_networks`` reads whichever of the two files is further on.
+
+Both are written atomically (temporary file, then rename), so a kill leaves the previous one intact.
 """
 
 from __future__ import annotations
 
+import json
 import os
+import zipfile
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import torch
@@ -16,18 +31,21 @@ from starcraft_rl import __version__
 from starcraft_rl.learn.qnet import NET_NAMES, from_torch, to_torch
 
 FORMAT = 1
+WEIGHTS_FORMAT = 1
+WEIGHT_NAMES = ("w1", "b1", "w2", "b2")
 
 
 class CheckpointError(RuntimeError):
     pass
 
 
-def save(path: Path, weights, next_game: int, config: dict, store=None) -> None:
+def save(path: Path, weights, next_game: int, config: dict, store=None, wall_time_s: float = 0.0) -> None:
     w1, b1, w2, b2 = weights
     blob = {
         "format": FORMAT,
         "version": __version__,
         "next_game": int(next_game),
+        "wall_time_s": float(wall_time_s),
         "config": config,
         "input_size": int(w1.shape[1]),
         "hidden": int(w1.shape[2]),
@@ -78,25 +96,93 @@ def load(path: Path) -> dict:
     return blob
 
 
+def save_weights(path: Path, weights, games: int, config: dict) -> None:
+    """The final networks ``weights`` (w1, b1, w2, b2) after ``games`` games, compact (see above)."""
+    meta = {"format": WEIGHTS_FORMAT, "version": __version__, "games": int(games), "config": config}
+    arrays = {name: np.ascontiguousarray(a, dtype=np.float64) for name, a in zip(WEIGHT_NAMES, weights)}
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "wb") as f:
+        np.savez_compressed(f, meta=np.array(json.dumps(meta)), **arrays)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def load_weights(path: Path) -> tuple[tuple, dict]:
+    """(weights, meta) of a weights.npz; CheckpointError (one line) if missing, damaged or not ours."""
+    path = Path(path)
+    bad = f"weights '{path}' are damaged or not starcraft_rl networks"
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            meta = json.loads(str(z["meta"][()]))
+            weights = tuple(np.ascontiguousarray(z[name]) for name in WEIGHT_NAMES)
+    except FileNotFoundError:
+        raise CheckpointError(f"weights '{path}' do not exist") from None
+    except (zipfile.BadZipFile, OSError, ValueError, KeyError, EOFError) as e:
+        raise CheckpointError(f"{bad} ({type(e).__name__})") from None
+    w1, b1, w2, b2 = weights
+    if (not isinstance(meta, dict) or meta.get("format") != WEIGHTS_FORMAT or w1.ndim != 3
+            or b1.shape != (2, w1.shape[2]) or w2.shape != b1.shape or b2.shape != (2,)):
+        raise CheckpointError(f"{bad} (format {WEIGHTS_FORMAT})")
+    return weights, meta
+
+
+class Networks(NamedTuple):
+    """A run folder's networks as ``final_networks`` found them."""
+
+    weights: tuple
+    """(w1, b1, w2, b2), float64, contiguous"""
+    config: dict
+    """the run's config (TrainConfig as a dict)"""
+    games: int
+    """games played when they were written"""
+    path: Path
+
+
+def final_networks(run_dir: Path, key: str = "run") -> Networks:
+    """The networks a run folder ends with: its weights.npz or its last checkpoint, whichever is
+    further on (the checkpoint, while an extended run is under way); CheckpointError saying what the
+    folder lacks if it has neither."""
+    from starcraft_rl.run.folder import WEIGHTS_FILE, networks_file
+
+    run_dir = Path(run_dir)
+    try:
+        networks_file(run_dir, key)
+    except ValueError as e:
+        raise CheckpointError(str(e)) from None
+    found = []
+    if (run_dir / WEIGHTS_FILE).is_file():
+        weights, meta = load_weights(run_dir / WEIGHTS_FILE)
+        found.append(Networks(weights, meta["config"], int(meta["games"]), run_dir / WEIGHTS_FILE))
+    last = latest(run_dir)
+    if last is not None:
+        blob = load(last)
+        if not found or int(blob["next_game"]) > found[0].games:
+            weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+            found = [Networks(weights, blob["config"], int(blob["next_game"]), last)]
+    return found[0]
+
+
 def latest(run_dir: Path) -> Path | None:
     p = Path(run_dir) / "checkpoints" / "last.pt"
     return p if p.exists() else None
 
 
 def final_weights_path(run_dir: Path) -> Path:
-    """The checkpoint holding a run's networks: its last one."""
+    """A run's last checkpoint (``final_networks`` also reads its weights.npz)."""
     p = Path(run_dir) / "checkpoints" / "last.pt"
     if not p.exists():
         raise CheckpointError(f"'{run_dir}' holds no checkpoint (checkpoints/last.pt): is it a finished run folder?")
     return p
 
 
-def weights_from_run(run_dir: Path, input_size: int, hidden: int):
-    """The networks of a run folder, checked to fit a network of this input and hidden size."""
-    blob = load(final_weights_path(run_dir))
-    if blob["input_size"] != input_size or blob["hidden"] != hidden:
+def weights_from_run(run_dir: Path, input_size: int, hidden: int, key: str = "init") -> Networks:
+    """The final networks of a run folder, checked to fit a network of this input and hidden size."""
+    nets = final_networks(run_dir, key)
+    d, h = nets.weights[0].shape[1], nets.weights[0].shape[2]
+    if (d, h) != (input_size, hidden):
         raise CheckpointError(
-            f"networks in '{run_dir}' have {blob['input_size']} inputs and {blob['hidden']} hidden units; "
-            f"this run needs {input_size} and {hidden} (agent.max_units and agent.grid_cells must match)"
+            f"networks in '{run_dir}' have {d} inputs and {h} hidden units; this run needs "
+            f"{input_size} and {hidden} (agent.max_units, agent.grid_cells and algo.hidden must match)"
         )
-    return tuple(np.ascontiguousarray(a) for a in blob["weights"]), blob
+    return nets

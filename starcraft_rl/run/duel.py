@@ -17,7 +17,6 @@ import numpy as np
 from starcraft_rl.config import DuelConfig
 from starcraft_rl.run.workers import map_ordered
 from starcraft_rl.report.stats import wilson_interval
-from starcraft_rl.cli.validate import validate_duel
 
 FRAMES_PER_SECOND = 23.81  # Brood War at Fastest: 42 ms a frame (../shared/reference)
 CHUNK_GAMES = 2048
@@ -78,7 +77,7 @@ def duel_results(cfg: DuelConfig) -> tuple[np.ndarray, float]:
     from starcraft_rl.sim.scripts import script_index
     from starcraft_rl.sim.units import unit_table
 
-    validate_duel(cfg)
+    cfg.check()
     sc = scenario_array(make_scenario(cfg.scenario, mirror=cfg.mirror))
     table = unit_table()
     blue, red = script_index(cfg.blue), script_index(cfg.red)

@@ -1,6 +1,6 @@
 """Greedy play of a trained run against any scripted opponent: ``evaluate(cfg)``.
 
-The run's networks play blue with the greedy policy (no exploration, no learning) over games
+The run's final networks (its weights.npz, or its last checkpoint if that is further on) play blue with the greedy policy (no exploration, no learning) over games
 0..games-1 of the evaluation seed (distinct from training seeds), split across workers.
 """
 
@@ -13,7 +13,7 @@ import numpy as np
 
 from starcraft_rl.run import checkpoint
 from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
-from starcraft_rl.config import OPPONENTS, AgentConfig, EvaluateConfig
+from starcraft_rl.config import AgentConfig, EvaluateConfig, UsageError
 from starcraft_rl.learn.exploration import POLICY_GREEDY, POLICY_UNIFORM
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.run.workers import map_ordered
@@ -25,10 +25,6 @@ from starcraft_rl.sim.units import unit_table
 
 EMPTY_RECORD = np.zeros((0, 0, 0))
 POLICIES = {"greedy": POLICY_GREEDY, "uniform": POLICY_UNIFORM}
-
-
-def _agent_config(blob: dict) -> AgentConfig:
-    return AgentConfig(**blob["config"]["agent"])
 
 
 def _play_chunk(task) -> np.ndarray:
@@ -57,20 +53,17 @@ def evaluate(cfg: EvaluateConfig) -> dict:
     """Win rate (95% Wilson interval) of a run's greedy policy; fields as ``duel.summarize``."""
     from starcraft_rl.run.duel import summarize
 
-    if cfg.opponent not in OPPONENTS:
-        raise ValueError(f"opponent='{cfg.opponent}' is not one of {', '.join(OPPONENTS)}")
-    if cfg.games < 1:
-        raise ValueError(f"games={cfg.games} must be a positive integer")
+    cfg.check()
     run = Path(cfg.run)
-    blob = checkpoint.load(checkpoint.final_weights_path(run))
-    agent = _agent_config(blob)
-    scenario = cfg.scenario or blob["config"]["scenario"]
+    nets = checkpoint.final_networks(run)
+    agent = AgentConfig(**nets.config["agent"])
+    scenario = cfg.scenario or nets.config["scenario"]
     n_blue, n_red = make_scenario(scenario).n_blue, make_scenario(scenario).n_red
     if max(n_blue, n_red) > agent.max_units:
-        raise ValueError(f"scenario '{scenario}' needs more unit slots than the run's networks have ({agent.max_units} a side)")
-    if int(agent_params(agent)[AP_INPUT_SIZE]) != blob["input_size"]:
+        raise UsageError(f"scenario '{scenario}' needs more unit slots than the run's networks have ({agent.max_units} a side)")
+    if int(agent_params(agent)[AP_INPUT_SIZE]) != nets.weights[0].shape[1]:
         raise checkpoint.CheckpointError(f"networks in '{run}' do not fit the run's own agent settings")
-    weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+    weights = nets.weights
     play_policy(weights, agent, scenario, cfg.opponent, 1, cfg.seed, "greedy", 1, cfg.time_limit)  # compile
     t0 = time.perf_counter()
     results = play_policy(weights, agent, scenario, cfg.opponent, cfg.games, cfg.seed, "greedy", cfg.workers, cfg.time_limit)

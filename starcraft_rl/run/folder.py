@@ -1,37 +1,76 @@
-"""A run's log: ``games.csv`` (one row per game) and ``summary.json``.
+"""A run folder: what ``scrl train`` writes there, and what it must find there to resume.
 
-Rows are appended in blocks just before each checkpoint; on resume the file is cut back to the
-checkpoint's game count, so after any interruption (kill -9 included) the file equals what an
-uninterrupted run writes: no game lost, none counted twice.
+    identity.json         what the run is (IDENTITY_KEYS: scenario, learner and agent settings,
+                          opponent, seed, init, time limit) and its target games; written first
+    games.csv             one row per game, appended in blocks just before each checkpoint
+    checkpoints/last.pt   networks, NFS window, next game, wall time so far (run/checkpoint.py); the
+                          first is written before the first game, so rows never exist without one
+    weights.npz           the final networks, compact (run/checkpoint.py), when the target is reached
+    summary.json          the run's numbers, written last: it exists only for a run complete at its
+                          target
+    .lock                 locked (flock) by the one process writing the folder; holds its id
+
+Before anything is written, ``check_run`` compares the folder with the command: another identity,
+``games=`` below the games played, or a games.csv that disagrees with the checkpoint (missing,
+empty, shorter, a torn or misnumbered row among the checkpoint's games) is refused in one line and
+nothing is changed. Rows past the checkpoint are what a kill leaves behind (they were appended
+before the checkpoint that would have counted them): on resume the file is cut back to the
+checkpoint, so after any interruption (kill -9 included) it equals what an uninterrupted run
+writes. Folders written before identity.json existed (the published runs) are identified by their
+.hydra/config.yaml, else their summary.json.
+
+``init`` is recorded relative, so that results can move: relative to the results folder (the one
+above the nearest ``runs`` folder the run folder is in: ``runs/3v3_nfs/seed0``), or, outside such a
+layout, relative to the run folder itself (``../other``).
 """
 
 from __future__ import annotations
 
+import contextlib
+import dataclasses
+import fcntl
 import json
 import os
+import socket
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any, NamedTuple
+
+from starcraft_rl.config import TrainConfig, UsageError
 
 COLUMNS = ("game", "won", "draw", "frames", "ally_survivors", "enemy_survivors", "reward", "temperature", "decisions")
+HEADER = ",".join(COLUMNS) + "\n"
+IDENTITY_FILE = "identity.json"
+LOCK_FILE = ".lock"
+WEIGHTS_FILE = "weights.npz"
+CHECKPOINT = Path("checkpoints") / "last.pt"
+IDENTITY_FORMAT = 1
+IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "time_limit")
+"""what makes two runs different runs; ``games`` may change (a run is extended by raising it), and
+``checkpoint_every`` and ``progress`` change no game"""
 
 
+class RunFolderError(UsageError):
+    """The run folder and the command disagree, or the folder is damaged or in use (one line)."""
+
+
+# --- rows and json ----------------------------------------------------------------------------------
 def format_row(row: tuple) -> str:
     game, won, draw, frames, ally, enemy, reward, temp, dec = row
     return f"{game},{won},{draw},{frames},{ally},{enemy},{reward:.6f},{temp:.6f},{dec}\n"
 
 
 def truncate_to(path: Path, games: int) -> None:
-    """Keep the header and the first ``games`` rows (create the file with a header if missing)."""
-    if not path.exists():
-        path.write_text(",".join(COLUMNS) + "\n")
+    """Keep the header and the first ``games`` rows (create the file with a header if missing).
+    ``check_run`` has made sure that they are there."""
+    if not path.exists() or games == 0:
+        path.write_text(HEADER)
         return
     with open(path, "rb+") as f:
-        header = f.readline()
-        if not header:
-            f.write((",".join(COLUMNS) + "\n").encode())
-            return
+        f.readline()
         for _ in range(games):
-            if not f.readline():
-                raise RuntimeError(f"{path} holds fewer than {games} games; the run folder is damaged")
+            if not f.readline().endswith(b"\n"):
+                raise RunFolderError(f"'{path}' holds fewer than {games} games; the run folder is damaged")
         f.truncate(f.tell())
 
 
@@ -43,6 +82,317 @@ def append_rows(path: Path, rows: list[tuple]) -> None:
 
 
 def write_json(path: Path, obj: dict) -> None:
-    tmp = path.with_suffix(".tmp")
+    tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(json.dumps(obj, indent=2) + "\n")
     os.replace(tmp, path)
+
+
+# --- one writer per folder ----------------------------------------------------------------------------
+_HELD: dict[str, list] = {}  # resolved folder -> [file descriptor, depth]: the locks this process holds
+
+
+@contextlib.contextmanager
+def lock(run_dir: Path) -> Iterator[None]:
+    """Hold the folder's exclusive lock (made if need be) for the block; RunFolderError naming the
+    process that holds it otherwise. Re-entrant within a process (``scrl train`` takes it before
+    Hydra writes .hydra/, then ``train`` takes it again). The system drops the lock however the
+    process ends, so a killed run never leaves its folder locked."""
+    run_dir = Path(run_dir)
+    key = str(run_dir.resolve())
+    if key in _HELD:
+        _HELD[key][1] += 1
+        try:
+            yield
+        finally:
+            _HELD[key][1] -= 1
+        return
+    run_dir.mkdir(parents=True, exist_ok=True)
+    fd = os.open(run_dir / LOCK_FILE, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        holder = os.pread(fd, 200, 0).decode(errors="replace").strip() or "unknown"
+        os.close(fd)
+        raise RunFolderError(_in_use(run_dir, holder)) from None
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, f"{os.getpid()} on {socket.gethostname()}\n".encode(), 0)
+    _HELD[key] = [fd, 1]
+    try:
+        yield
+    finally:
+        del _HELD[key]
+        os.close(fd)  # releases the lock; the file stays (removing it would race a new writer)
+
+
+def check_not_in_use(run_dir: Path) -> None:
+    """RunFolderError naming the holder if another process holds the folder's lock (reads only:
+    a shared lock tried and dropped; no file is made)."""
+    path = Path(run_dir) / LOCK_FILE
+    if str(Path(run_dir).resolve()) in _HELD or not path.exists():
+        return
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+    except OSError:
+        holder = os.pread(fd, 200, 0).decode(errors="replace").strip() or "unknown"
+        raise RunFolderError(_in_use(run_dir, holder)) from None
+    finally:
+        os.close(fd)
+
+
+def _in_use(run_dir: Path, holder: str) -> str:
+    return (f"run folder '{run_dir}' is being written by process {holder}: one writer per folder; "
+            "wait for it to end or give another hydra.run.dir")
+
+
+# --- init, recorded relative --------------------------------------------------------------------------
+def results_root(run_dir: Path) -> Path | None:
+    """The folder above the nearest ``runs`` folder that holds ``run_dir`` (absolute), if any."""
+    run_dir = Path(os.path.abspath(run_dir))
+    for parent in run_dir.parents:
+        if parent.name == "runs":
+            return parent.parent
+    return None
+
+
+def recorded_init(init: str | None, run_dir: Path) -> str | None:
+    """``init`` as a run folder records it (module docstring): relative, with forward slashes."""
+    if init is None:
+        return None
+    target = Path(os.path.abspath(init))
+    run_dir = Path(os.path.abspath(run_dir))
+    root = results_root(run_dir)
+    if root is not None and target.is_relative_to(root):
+        return target.relative_to(root).as_posix()
+    return Path(os.path.relpath(target, run_dir)).as_posix()
+
+
+def resolve_init(recorded: str, run_dir: Path) -> Path:
+    """The folder a recorded ``init`` names (the inverse of ``recorded_init``)."""
+    root = results_root(run_dir)
+    if recorded.startswith("../") or root is None:
+        return Path(os.path.normpath(Path(os.path.abspath(run_dir)) / recorded))
+    return root / recorded
+
+
+def legacy_init(value: str | None) -> str | None:
+    """An ``init`` as written before it was recorded relative (absolute, or as typed): from its
+    last ``runs`` folder on (``/work/main/results/runs/3v3_nfs/seed0`` -> ``runs/3v3_nfs/seed0``),
+    which is what ``recorded_init`` gives for the usual layout; unchanged without a ``runs`` part."""
+    if value is None:
+        return None
+    parts = Path(value).parts
+    if "runs" in parts:
+        last = len(parts) - 1 - parts[::-1].index("runs")
+        return Path(*parts[last:]).as_posix()
+    return value
+
+
+# --- identity ------------------------------------------------------------------------------------------
+def identity(cfg: TrainConfig, run_dir: Path) -> dict:
+    """What ``cfg`` makes of ``run_dir``: IDENTITY_KEYS and the target ``games``."""
+    full = dataclasses.asdict(cfg)
+    ident = {key: full[key] for key in IDENTITY_KEYS}
+    ident["init"] = recorded_init(cfg.init, run_dir)
+    return {"format": IDENTITY_FORMAT, **ident, "games": cfg.games}
+
+
+def _with_defaults(recorded: dict) -> dict:
+    # a setting added after the folder was written had its default then (a new setting's default
+    # keeps the old behaviour), so it is compared with that
+    out = {key: value for key, value in dataclasses.asdict(TrainConfig()).items() if key in IDENTITY_KEYS}
+    for key, value in recorded.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = {**out[key], **value}
+        else:
+            out[key] = value
+    return out
+
+
+def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
+    """(identity, where it came from) of a folder: identity.json; for a folder written before it,
+    its .hydra/config.yaml or summary.json (only when it holds games: a .hydra/ alone is Hydra's
+    copy of the command now starting). (None, "") for a new folder."""
+    run_dir = Path(run_dir)
+    path = run_dir / IDENTITY_FILE
+    if path.exists():
+        try:
+            data = json.loads(path.read_text())
+            assert isinstance(data, dict) and data.get("format") == IDENTITY_FORMAT
+        except (OSError, ValueError, AssertionError):
+            raise RunFolderError(f"'{path}' is damaged; nothing was changed") from None
+        return _with_defaults({k: v for k, v in data.items() if k != "format"}), IDENTITY_FILE
+    if not ((run_dir / "games.csv").exists() or (run_dir / "summary.json").exists()):
+        return None, ""
+    hydra = run_dir / ".hydra" / "config.yaml"
+    if hydra.exists():
+        import yaml
+
+        try:
+            data = yaml.safe_load(hydra.read_text())
+            assert isinstance(data, dict)
+        except (OSError, yaml.YAMLError, AssertionError):
+            raise RunFolderError(f"'{hydra}' is damaged; nothing was changed") from None
+        ident = {key: data[key] for key in (*IDENTITY_KEYS, "games") if key in data}
+        ident["init"] = legacy_init(ident.get("init"))
+        return _with_defaults(ident), ".hydra/config.yaml"
+    summary = read_summary(run_dir)
+    if summary is not None:
+        ident = {key: summary[key] for key in ("scenario", "seed", "opponent", "init") if key in summary}
+        if "init" in ident:
+            ident["init"] = legacy_init(ident["init"])
+        if "algo" in summary:
+            ident["algo"] = {"name": summary["algo"]}
+        return ident, "summary.json"
+    return None, ""
+
+
+def _flat(d: dict, prefix: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in d.items():
+        if isinstance(value, dict):
+            out.update(_flat(value, f"{prefix}{key}."))
+        else:
+            out[prefix + key] = value
+    return out
+
+
+def differences(recorded: dict, current: dict) -> list[str]:
+    """``key=now (the folder's: then)`` for each identity key the two disagree on."""
+    now = _flat({k: v for k, v in current.items() if k in IDENTITY_KEYS})
+    then = _flat({k: v for k, v in recorded.items() if k in IDENTITY_KEYS})
+    return [f"{key}={now[key]!r} (the folder's: {then[key]!r})" for key in then if key in now and now[key] != then[key]]
+
+
+# --- the folder's state ----------------------------------------------------------------------------------
+class RunState(NamedTuple):
+    status: str
+    """``new`` (no game played), ``resume`` (games to play after ``played``) or ``complete``"""
+    played: int
+    """games in the checkpoint (the rows of games.csv that count)"""
+
+
+def read_summary(run_dir: Path) -> dict | None:
+    path = Path(run_dir) / "summary.json"
+    if not path.exists():
+        return None
+    try:
+        data = json.loads(path.read_text())
+        assert isinstance(data, dict)
+    except (OSError, ValueError, AssertionError):
+        raise RunFolderError(f"'{path}' is damaged; nothing was changed") from None
+    return data
+
+
+class CsvState(NamedTuple):
+    rows: int
+    """whole rows (ending in a newline) after the header"""
+    torn: bool
+    """the file ends in a part of a row"""
+    header: bool
+    """the first line is the header"""
+
+
+def scan_csv(path: Path, numbered: int) -> tuple[CsvState, str]:
+    """The file's state, and the first problem among its first ``numbered`` rows ('' if none):
+    each must have every column and be game k in row k."""
+    data = path.read_bytes()
+    lines = data.split(b"\n")
+    torn = lines[-1] != b""
+    body = lines[1:-1] if len(lines) > 1 else []
+    state = CsvState(len(body), torn, data.startswith(HEADER.encode()))
+    for k, line in enumerate(body[:numbered]):
+        fields = line.split(b",")
+        if len(fields) != len(COLUMNS) or fields[0] != str(k).encode():
+            return state, f"row {k + 1} is not game {k}"
+    return state, ""
+
+
+def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
+    """What ``train(cfg, run_dir)`` would do with the folder: start, resume or nothing (complete);
+    RunFolderError (one line, nothing written) when the folder and the command disagree or the
+    folder is damaged. Reads only."""
+    from starcraft_rl.run import checkpoint
+
+    run_dir = Path(run_dir)
+    where = f"run folder '{run_dir}'"
+    if not run_dir.exists():
+        return RunState("new", 0)
+    check_not_in_use(run_dir)  # first: a folder being written may look half-done
+    recorded, source = recorded_identity(run_dir)
+    if recorded is not None:
+        diff = differences(recorded, identity(cfg, run_dir))
+        if diff:
+            raise RunFolderError(
+                f"{where} holds another run ({source}): {'; '.join(diff)}; use its settings or another hydra.run.dir"
+            )
+    summary = read_summary(run_dir)
+    csv = run_dir / "games.csv"
+    damaged = f"{where} is damaged, nothing was changed:"
+    if (run_dir / CHECKPOINT).exists():
+        try:
+            played = int(checkpoint.load(run_dir / CHECKPOINT)["next_game"])
+        except checkpoint.CheckpointError as e:
+            raise RunFolderError(f"{damaged} {e}") from None
+        if not csv.exists():
+            raise RunFolderError(f"{damaged} games.csv is missing but the checkpoint is at game {played}")
+        state, problem = scan_csv(csv, played)
+        if played and not state.header:
+            raise RunFolderError(f"{damaged} games.csv does not start with its header ({','.join(COLUMNS[:3])},...)")
+        if state.rows < played:
+            raise RunFolderError(
+                f"{damaged} games.csv holds {state.rows} whole games but the checkpoint is at game {played}"
+            )
+        if problem:
+            raise RunFolderError(f"{damaged} games.csv {problem}")
+        if summary is not None and (summary.get("games") != played or state.rows != played or state.torn):
+            raise RunFolderError(
+                f"{damaged} summary.json says {summary.get('games')} games, the checkpoint {played}, "
+                f"games.csv {state.rows}{' and a torn row' if state.torn else ''}"
+            )
+        has_checkpoint = True
+    else:
+        state = scan_csv(csv, 0)[0] if csv.exists() else CsvState(0, False, True)
+        has_checkpoint = False
+        played = 0
+        if summary is not None and summary.get("complete") and summary.get("games") == state.rows and not state.torn:
+            played = state.rows  # a published run: its games and summary, no checkpoint
+            if scan_csv(csv, played)[1]:
+                raise RunFolderError(f"{damaged} games.csv {scan_csv(csv, played)[1]}")
+        elif state.rows or state.torn or summary is not None:
+            raise RunFolderError(
+                f"{damaged} games.csv holds {state.rows} games but there is no checkpoint "
+                f"({CHECKPOINT.as_posix()}) they belong to"
+            )
+    if cfg.games < played:
+        raise RunFolderError(
+            f"games={cfg.games} is fewer than the {played} games {where} has played; "
+            f"give games={played} or more (or another hydra.run.dir)"
+        )
+    if summary is not None and summary.get("complete") and played == cfg.games:
+        return RunState("complete", played)
+    if not has_checkpoint and played:
+        raise RunFolderError(
+            f"{where} has {played} finished games but no checkpoint ({CHECKPOINT.as_posix()}) to go on "
+            f"from to games={cfg.games} (published runs keep only their final weights)"
+        )
+    return RunState("resume" if played else "new", played)
+
+
+# --- a run's networks, for evaluate, replay and init --------------------------------------------------
+def networks_file(run: str | Path, key: str = "run") -> Path:
+    """The file holding a run folder's networks (its weights.npz, else its last checkpoint);
+    UsageError (one line) saying what the folder lacks."""
+    run_dir = Path(run)
+    for path in (run_dir / WEIGHTS_FILE, run_dir / CHECKPOINT):
+        if path.is_file():
+            return path
+    if (run_dir / "games.csv").is_file() or (run_dir / "summary.json").is_file():
+        raise UsageError(
+            f"{key}='{run}' holds the run's games (games.csv) but not its networks: no {WEIGHTS_FILE} "
+            f"(runs published before they were kept have none) and no {CHECKPOINT.as_posix()}"
+        )
+    raise UsageError(
+        f"{key}='{run}' is not a run folder of `scrl train`: it holds no checkpoint "
+        f"({CHECKPOINT.as_posix()}) and no final weights ({WEIGHTS_FILE})"
+    )

@@ -1,14 +1,19 @@
 """One training run as a plain function: ``train(cfg, run_dir)``.
 
-config -> scenario, agent settings, networks (fresh, from ``init``, or resumed) -> games one by
-one in the compiled loop (play.py) -> the learner's update (online Sarsa after every game, NFS
-every ``nfs_every`` games) -> games.csv rows, checkpoints, summary.json.
+config -> the run folder checked and locked (run/folder.py) -> networks (fresh, from ``init``, or
+resumed) -> games one by one in the compiled loop (play.py) -> the learner's update (online Sarsa
+after every game, NFS every ``nfs_every`` games) -> games.csv rows and checkpoints -> at the
+target, weights.npz and summary.json. Ctrl-C lets the game under way finish, saves a checkpoint
+there and raises ``TrainingInterrupted``; the same call resumes it.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import json
 import platform
+import signal
+import threading
 import time
 from collections import deque
 from pathlib import Path
@@ -18,7 +23,7 @@ import numpy as np
 from starcraft_rl import __version__
 from starcraft_rl.run import checkpoint, folder as runlog
 from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
-from starcraft_rl.config import ALGOS, OPPONENTS, TrainConfig
+from starcraft_rl.config import TrainConfig, writable_folder
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import init_weights
@@ -35,27 +40,32 @@ NFS_STREAM = 3  # random stream of the NFS shuffles: (seed, fit index, NFS_STREA
 EMPTY_RECORD = np.zeros((0, 0, 0))
 
 
-def check_train_config(cfg: TrainConfig) -> None:
-    """Raise ValueError naming the first bad value and what is allowed."""
-    make_scenario(cfg.scenario)
-    if cfg.opponent not in OPPONENTS:
-        raise ValueError(f"opponent='{cfg.opponent}' is not one of {', '.join(OPPONENTS)}")
-    if cfg.algo.name not in ALGOS:
-        raise ValueError(f"algo='{cfg.algo.name}' is not one of {', '.join(ALGOS)}")
-    for key in ("games", "checkpoint_every", "time_limit"):
-        if getattr(cfg, key) < 1:
-            raise ValueError(f"{key}={getattr(cfg, key)} must be a positive integer")
-    for key in ("nfs_every", "nfs_passes", "nfs_window", "nfs_epochs", "temperature_every", "hidden"):
-        if getattr(cfg.algo, key) < 1:
-            raise ValueError(f"algo.{key}={getattr(cfg.algo, key)} must be a positive integer")
-    n_blue, n_red = make_scenario(cfg.scenario).n_blue, make_scenario(cfg.scenario).n_red
-    if max(n_blue, n_red) > cfg.agent.max_units:
-        raise ValueError(
-            f"scenario '{cfg.scenario}' has more units a side than agent.max_units={cfg.agent.max_units}; "
-            "raise agent.max_units (the networks' input size follows it)"
-        )
-    if cfg.algo.temperature_start <= 0:
-        raise ValueError(f"algo.temperature_start={cfg.algo.temperature_start} must be positive")
+class TrainingInterrupted(KeyboardInterrupt):
+    """Ctrl-C stopped a run between two games, after saving a checkpoint there (the message says
+    where); ``scrl train`` prints the message and exits with status 130."""
+
+
+class _StopOnInterrupt:
+    """While active, SIGINT sets ``requested`` instead of raising KeyboardInterrupt: the signal
+    arrives inside a compiled game, where Python cannot stop cleanly, so the loop checks the flag
+    between games. Only in the main thread (the only one that receives signals)."""
+
+    def __init__(self):
+        self.requested = False
+        self._previous = None
+
+    def _handler(self, signum, frame) -> None:
+        self.requested = True
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._handler)
+        return self
+
+    def __exit__(self, *exc) -> bool:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+        return False
 
 
 def machine() -> str:
@@ -66,7 +76,7 @@ class Trainer:
     """The state of one run between games (kept small: weights, the store, the game index)."""
 
     def __init__(self, cfg: TrainConfig, run_dir: Path):
-        check_train_config(cfg)
+        cfg.check()
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.scenario = make_scenario(cfg.scenario)
@@ -76,17 +86,23 @@ class Trainer:
         self.opp = script_index(cfg.opponent)
         self.store = new_store()
         self.next_game = 0
+        self.wall_before = 0.0
+        """seconds spent on the games before this sitting (from the checkpoint)"""
         d = int(self.ap[AP_INPUT_SIZE])
         h = cfg.algo.hidden
         ckpt = checkpoint.latest(self.run_dir)
         if ckpt is not None:
-            self.weights, blob = checkpoint.weights_from_run(self.run_dir, d, h)
+            blob = checkpoint.load(ckpt)
+            self.weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+            if self.weights[0].shape[1:] != (d, h):
+                raise checkpoint.CheckpointError(f"checkpoint '{ckpt}' does not fit this run's networks")
             self.next_game = int(blob["next_game"])
+            self.wall_before = float(blob.get("wall_time_s", 0.0))
             if "store" in blob:
                 T, R, P_idx, P_val = blob["store"]
                 self._load_store(T, R, P_idx, P_val)
         elif cfg.init:
-            self.weights, _ = checkpoint.weights_from_run(Path(cfg.init), d, h)
+            self.weights = checkpoint.weights_from_run(Path(cfg.init), d, h).weights
         else:
             self.weights = init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale)
         # eq. 4's temperature applies to Q in the units named by agent.temperature_units
@@ -135,24 +151,54 @@ class Trainer:
         draw = int(res[R_OUTCOME] == 0.0)
         return (game, won, draw, int(res[R_FRAMES]), int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), reward, tau, decisions)
 
-    def save(self, path: Path | None = None) -> None:
-        checkpoint.save(path or self.run_dir / "checkpoints" / "last.pt", self.weights, self.next_game,
-                        dataclasses.asdict(self.cfg), self.store if self.cfg.algo.name == "nfs" else None)
+    def save(self, wall_time_s: float | None = None) -> None:
+        """A checkpoint at ``next_game``, with the seconds spent on all games before it."""
+        config = dataclasses.asdict(self.cfg)
+        config["init"] = runlog.recorded_init(self.cfg.init, self.run_dir)
+        checkpoint.save(self.run_dir / runlog.CHECKPOINT, self.weights, self.next_game, config,
+                        self.store if self.cfg.algo.name == "nfs" else None,
+                        self.wall_before if wall_time_s is None else wall_time_s)
 
 
 def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:
-    """Train one run into ``run_dir`` (resuming from its last checkpoint if there is one).
+    """Train one run into ``run_dir``: start it, resume it from its last checkpoint, or, if it is
+    complete at ``cfg.games``, change nothing. The folder is locked first and checked against the
+    config (run/folder.py: RunFolderError, nothing written).
 
     ``progress``: a callable(done_games, total, window_win_ratio, temperature, games_per_second) or
     None; the CLI passes a rich progress bar. Returns the summary (also written to summary.json).
+    Raises TrainingInterrupted after a Ctrl-C (checkpoint saved at the last finished game).
     """
+    cfg.check()
     run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    trainer = Trainer(cfg, run_dir)
-    if progress is None and cfg.progress:
-        with progress_bar(f"{cfg.scenario} {cfg.algo.name} seed {cfg.seed}") as bar:
-            return _train(cfg, run_dir, trainer, bar)
-    return _train(cfg, run_dir, trainer, progress)
+    writable_folder("run folder", run_dir)
+    if runlog.check_run(cfg, run_dir).status == "complete":
+        return runlog.read_summary(run_dir)  # left as it is: not even locked
+    with runlog.lock(run_dir):
+        state = runlog.check_run(cfg, run_dir)  # again, now that no one else can write there
+        if state.status == "complete":
+            return runlog.read_summary(run_dir)
+        with _StopOnInterrupt() as stop:
+            trainer = Trainer(cfg, run_dir)
+            _begin(cfg, run_dir, trainer)
+            if progress is None and cfg.progress:
+                with progress_bar(f"{cfg.scenario} {cfg.algo.name} seed {cfg.seed}") as bar:
+                    return _train(cfg, run_dir, trainer, bar, stop)
+            return _train(cfg, run_dir, trainer, progress, stop)
+
+
+def _begin(cfg: TrainConfig, run_dir: Path, trainer: Trainer) -> None:
+    """The folder made ready for this sitting's first game (check_run has passed): its identity
+    recorded, games.csv cut back to the checkpoint, a summary of an earlier target removed (the run
+    is being extended), and a first checkpoint if there was none."""
+    ident = runlog.identity(cfg, run_dir)
+    path = run_dir / runlog.IDENTITY_FILE
+    if not path.exists() or json.loads(path.read_text()) != ident:
+        runlog.write_json(path, ident)
+    runlog.truncate_to(run_dir / "games.csv", trainer.next_game)
+    (run_dir / "summary.json").unlink(missing_ok=True)
+    if checkpoint.latest(run_dir) is None:
+        trainer.save()  # so that rows never exist without the checkpoint they belong to
 
 
 class progress_bar:
@@ -178,13 +224,22 @@ class progress_bar:
         self.progress.update(self.task, completed=done, total=total, win=win, tau=tau, gps=gps)
 
     def __exit__(self, *exc):
+        if exc[0] is not None and issubclass(exc[0], KeyboardInterrupt):
+            # the interruption's one line says where it stopped: the bar goes (a terminal's is
+            # erased; a log file would get a last line of it, so it gets nothing)
+            console = self.progress.console
+            if console.is_terminal:
+                self.progress.live.transient = True
+            else:
+                import io
+
+                console.file = io.StringIO()
         self.progress.stop()
         return False
 
 
-def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress) -> dict:
+def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _StopOnInterrupt) -> dict:
     csv = run_dir / "games.csv"
-    runlog.truncate_to(csv, trainer.next_game)
     recent: deque[int] = deque(maxlen=500)
     last1000: deque[int] = deque(maxlen=1000)
     if trainer.next_game > 0:  # refill the windows from the log
@@ -197,7 +252,10 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress) -> dict:
     t0 = time.perf_counter()
     rows: list[tuple] = []
     last_report = 0.0
-    for game in range(trainer.next_game, cfg.games):
+    done = start_game
+    for game in range(start_game, cfg.games):
+        if stop.requested:
+            break
         row = trainer.play_one(game)
         rows.append(row)
         recent.append(row[1])
@@ -207,34 +265,39 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress) -> dict:
             runlog.append_rows(csv, rows)
             rows = []
             trainer.next_game = done
-            trainer.save()
+            trainer.save(trainer.wall_before + time.perf_counter() - t0)
         now = time.perf_counter()
         if progress is not None and (now - last_report > 0.25 or done == cfg.games):
             last_report = now
             gps = (done - start_game) / max(now - t0, 1e-9)
             progress(done, cfg.games, sum(recent) / max(len(recent), 1), row[7], gps)
-    wall = time.perf_counter() - t0
-    prev = {}
-    summary_path = run_dir / "summary.json"
-    if summary_path.exists():
-        import json
-
-        prev = json.loads(summary_path.read_text())
-    wall_total = wall + (prev.get("wall_time_s", 0.0) if prev.get("games", 0) < cfg.games else 0.0)
+    wall = trainer.wall_before + time.perf_counter() - t0
+    if done < cfg.games:  # stopped by Ctrl-C: keep every finished game
+        runlog.append_rows(csv, rows)
+        trainer.next_game = done
+        trainer.save(wall)
+        raise TrainingInterrupted(
+            f"stopped after game {done} of {cfg.games}; run folder '{run_dir}' saved there, "
+            "and the same command resumes it"
+        )
+    config = dataclasses.asdict(cfg)
+    config["init"] = runlog.recorded_init(cfg.init, run_dir)
+    checkpoint.save_weights(run_dir / runlog.WEIGHTS_FILE, trainer.weights, cfg.games, config)
     summary = {
         "games": cfg.games,
         "games_target": cfg.games,
         "complete": True,
         "win_ratio_last_1000": sum(last1000) / max(len(last1000), 1),
-        "wall_time_s": wall_total,
-        "games_per_second": (cfg.games - start_game) / max(wall, 1e-9) if cfg.games > start_game else prev.get("games_per_second", 0.0),
+        # seconds spent on the run's games over all its sittings (games replayed after a kill count once)
+        "wall_time_s": wall,
+        "games_per_second": cfg.games / max(wall, 1e-9),
         "scenario": cfg.scenario,
         "algo": cfg.algo.name,
         "seed": cfg.seed,
         "opponent": cfg.opponent,
-        "init": cfg.init,
+        "init": config["init"],
         "version": __version__,
         "machine": machine(),
     }
-    runlog.write_json(summary_path, summary)
+    runlog.write_json(run_dir / "summary.json", summary)
     return summary

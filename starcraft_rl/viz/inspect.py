@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl.config import OPPONENTS, InspectConfig
+from starcraft_rl.config import InspectConfig, UsageError
 
 
 def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: str):
@@ -73,7 +73,8 @@ def draw_battle(ax, u, scn, table, highlight: int = -1):
 
 
 def inspect(cfg: InspectConfig) -> Path:
-    """Write the figure to ``cfg.out`` and return its path."""
+    """Write the figure to ``cfg.out`` and return its path. UsageError (one line, nothing written)
+    for a frame past the game's end or a unit dead at that frame."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -84,12 +85,14 @@ def inspect(cfg: InspectConfig) -> Path:
     from starcraft_rl.agent.sensing import sense_dense
     from starcraft_rl.sim.battle import ALIVE, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM
 
-    for key in ("blue", "red"):
-        if getattr(cfg, key) not in OPPONENTS:
-            raise ValueError(f"{key}='{getattr(cfg, key)}' is not one of {', '.join(OPPONENTS)}")
+    cfg.check()
     u, scn, table, f = battle_at(cfg.scenario, cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red)
-    if not 0 <= cfg.unit < scn.n_units:
-        raise ValueError(f"unit={cfg.unit} must lie in 0..{scn.n_units - 1} for scenario {cfg.scenario}")
+    game = f"game {cfg.game} of seed {cfg.seed} ({cfg.blue} vs {cfg.red})"
+    if f < cfg.frame:
+        raise UsageError(f"frame={cfg.frame}: {game} ends at frame {f}; give frame=0 to {f}")
+    if u[cfg.unit, ALIVE] != 1.0:
+        living = [str(k) for k in range(scn.n_units) if u[k, ALIVE] == 1.0]
+        raise UsageError(f"unit={cfg.unit} is dead at frame {f} of {game}; alive then: {', '.join(living)}")
     ap = agent_params(cfg.agent)
     i = cfg.unit
     own = u[i, TEAM]
@@ -118,6 +121,12 @@ def inspect(cfg: InspectConfig) -> Path:
     fig.tight_layout()
     out = Path(cfg.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    # written beside, then renamed: a failed or interrupted write leaves no half a picture
+    partial = out.with_name(f".{out.name}.partial{out.suffix}")
+    try:
+        fig.savefig(partial, dpi=110, format=out.suffix[1:].lower())
+        partial.replace(out)
+    finally:
+        plt.close(fig)
+        partial.unlink(missing_ok=True)
     return out

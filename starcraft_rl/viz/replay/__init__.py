@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from starcraft_rl.config import ReplayConfig
+from starcraft_rl.config import AgentConfig, ReplayConfig
 from starcraft_rl.viz.replay import record, render
 from starcraft_rl.viz.replay.record import Recording, RecordingError
 
@@ -18,41 +18,44 @@ __all__ = ["Recording", "RecordingError", "make_recording", "replay"]
 def make_recording(cfg: ReplayConfig) -> Recording:
     """The game ``cfg`` asks for: loaded from ``cfg.file``, or played now (``cfg.run``'s networks
     with the greedy policy as blue, else the ``cfg.blue`` script) and recorded."""
-    from starcraft_rl.sim.scripts import SCRIPTS
+    from starcraft_rl.run.checkpoint import final_networks
 
+    cfg.check()
     if cfg.file is not None:
         return record.load(cfg.file)
     red = cfg.opponent if cfg.opponent is not None else cfg.red
-    key = "opponent" if cfg.opponent is not None else "red"
-    if red not in SCRIPTS:
-        raise ValueError(f"{key}={red!r} is not one of {', '.join(SCRIPTS)}")
-    if cfg.time_limit < 1:
-        raise ValueError(f"time_limit={cfg.time_limit}: must be at least 1 frame")
     if cfg.run is not None:
-        weights, agent, _ = record.load_run(cfg.run)
-        return record.record_agent(weights, agent, cfg.scenario, red, cfg.seed, cfg.game, cfg.time_limit,
+        nets = final_networks(cfg.run)  # weights.npz, or the last checkpoint if further on
+        agent = AgentConfig(**nets.config["agent"])
+        return record.record_agent(nets.weights, agent, cfg.scenario, red, cfg.seed, cfg.game, cfg.time_limit,
                                    run_label=str(cfg.run))
     return record.record_scripted(cfg.scenario, cfg.blue, red, cfg.seed, cfg.game, cfg.time_limit)
 
 
 def replay(cfg: ReplayConfig) -> Path:
     """Record (or load) the game, save the recording beside ``cfg.out`` (same name, ``.npz``; not
-    when rendering ``cfg.file`` again), render it to ``cfg.out``; returns ``cfg.out``."""
+    when rendering ``cfg.file`` again), render it to ``cfg.out``; returns ``cfg.out``. Every value
+    and the output path are checked first (``cfg.check()``); the files are written beside under
+    temporary names and renamed at the end, so a failure leaves nothing half-written."""
+    cfg.check()
     out = Path(cfg.out)
     suffix = out.suffix.lower()
-    if suffix not in (*render.FORMATS, ".npz"):
-        raise ValueError(f"out={cfg.out!r}: give a .gif, .mp4 or .html file (or .npz for the recording only)")
-    if isinstance(cfg.skip, bool) or not isinstance(cfg.skip, int) or cfg.skip < 1:
-        raise ValueError(f"skip={cfg.skip!r}: must be an integer of at least 1 (draw every skip-th frame)")
-    if not cfg.fps > 0:
-        raise ValueError(f"fps={cfg.fps!r}: must be more than 0 (drawn frames a second)")
     if suffix == ".mp4":
         render.find_ffmpeg(out)  # before the game is played
     rec = make_recording(cfg)
     render.check_unit(rec, cfg.grids_of)
-    if suffix == ".npz":
-        return record.save(rec, out)
-    if cfg.file is None:
-        record.save(rec, out.with_suffix(".npz"))
-    render.render(rec, out, cfg.fps, cfg.skip, cfg.grids_of)
+    done: list[tuple[Path, Path]] = []  # (temporary, final)
+    try:
+        if suffix == ".npz" or cfg.file is None:
+            final = out if suffix == ".npz" else out.with_suffix(".npz")
+            done.append((record.save(rec, final.with_name(f".{final.stem}.partial.npz")), final))
+        if suffix != ".npz":
+            partial = out.with_name(f".{out.stem}.partial{out.suffix}")
+            done.append((partial, out))
+            render.render(rec, partial, cfg.fps, cfg.skip, cfg.grids_of)
+        for partial, final in done:
+            partial.replace(final)
+    finally:
+        for partial, _ in done:
+            partial.unlink(missing_ok=True)
     return out
