@@ -1,4 +1,5 @@
-# scrl report runs=runs out=results
+# scrl report runs=runs                     (the figures and Table II go beside the runs)
+# scrl report runs=results/runs out=results  (redraw the published report)
 # Keys and types: starcraft_rl.config.ReportConfig.
 defaults:
   - report_schema
@@ -6,6 +7,9 @@ defaults:
   # report writes only under out=...: no log file, no outputs/ folder, no .hydra/ copy of the config
   - override hydra/job_logging: disabled
   - override hydra/hydra_logging: disabled
+
+# by default the report goes into the runs folder it describes, never over another folder's report
+out: ${runs}
 
 hydra:
   run:
@@ -16,7 +20,7 @@ hydra:
   help:
     app_name: scrl report
     header: "scrl report: tables and figures from finished runs"
-    footer: "example: scrl report runs=runs out=results"
+    footer: "examples: scrl report runs=runs   (writes to runs/)\n          scrl report runs=results/runs out=results"
     template: |-
       ${hydra.help.header}
 

@@ -1,23 +1,29 @@
 # scrl train algo=nfs scenario=3v3 seed=0 games=50000 opponent=focus_fire
-# One training run. Keys and types: starcraft_rl.config.TrainConfig; algo/ picks the learner.
+# scrl train experiment=6v6_incremental_nfs seed=3   (a file of experiments/, exactly as the sweep runs it)
+# One training run. Keys and types: starcraft_rl.config.TrainConfig; algo/ picks the learner, experiment/
+# (a link to the repository's experiments/ folder) one of the paper's experiments.
 defaults:
   - train_schema
   - algo: sarsa
   - _self_
+  - experiment: null
 
 hydra:
   run:
-    # the seed is in the folder name; rerunning the same command on the folder resumes it
-    dir: runs/${scenario}/${algo.name}/seed${seed}
+    # <runs>/<experiment>/seed<seed> (starcraft_rl/run/layout.py): the experiment= file's name, or else
+    # <scenario>_<algo>, <scenario>_incremental_<algo> with init=. The seed is in the folder name;
+    # rerunning the same command on the folder resumes it.
+    dir: ${runs}/${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   sweep:
-    dir: runs
-    subdir: ${scenario}/${algo.name}/seed${seed}
+    # a multirun's jobs go to the same folders as single runs
+    dir: ${runs}
+    subdir: ${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   job:
     name: train
   help:
     app_name: scrl train
     header: "scrl train: train the agent with online Sarsa (algo=sarsa) or neural-fitted Sarsa (algo=nfs)"
-    footer: "example: scrl train algo=nfs scenario=3v3 seed=0   (run folder: runs/3v3/nfs/seed0; hydra.run.dir=... to choose)"
+    footer: "examples: scrl train algo=nfs scenario=3v3 seed=0   (run folder: runs/3v3_nfs/seed0; runs=... for another root)\n          scrl train experiment=6v6_incremental_nfs seed=3   (runs/6v6_incremental_nfs/seed3, from runs/3v3_nfs/seed3)"
     template: |-
       ${hydra.help.header}
 

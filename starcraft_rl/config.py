@@ -109,6 +109,9 @@ class TrainConfig:
     checkpoint_every: int = 1000
     """games between checkpoints (a resumed run restarts from the last one)"""
     progress: bool = True
+    runs: str = "runs"
+    """the runs root: the run goes to <runs>/<experiment>/seed<seed> (starcraft_rl/run/layout.py), and an
+    experiment's init names another run under it"""
 
 
 @dataclass

@@ -18,6 +18,11 @@ from pathlib import Path
 
 from starcraft_rl import config
 from starcraft_rl.cli.validate import UsageError
+from starcraft_rl.run import layout
+
+# conf/train.yaml names run folders with ${scrl.experiment:...}; registered on import, so that a
+# launcher's job process (which unpickles a command of this module) resolves it too
+layout.register_resolvers()
 
 USAGE_EXIT = 2
 
@@ -37,13 +42,13 @@ COMMANDS: dict[str, Command] = {
     ),
     "train": Command(
         config.TrainConfig,
-        "train the agent with online Sarsa or neural-fitted Sarsa (run folder: runs/SCENARIO/ALGO/seedN)",
-        "scrl train algo=nfs scenario=3v3 seed=0",
+        "train the agent with online Sarsa or neural-fitted Sarsa (run folder: runs/EXPERIMENT/seedN)",
+        "scrl train algo=nfs scenario=3v3 seed=0   (or experiment=3v3_nfs)",
     ),
     "evaluate": Command(
         config.EvaluateConfig,
         "play a trained run's greedy agent against a scripted player; win rate with a 95% interval",
-        "scrl evaluate run=runs/3v3/nfs/seed0 games=1000 opponent=builtin",
+        "scrl evaluate run=runs/3v3_nfs/seed0 games=1000 opponent=builtin",
     ),
     "inspect": Command(
         config.InspectConfig,
@@ -53,7 +58,7 @@ COMMANDS: dict[str, Command] = {
     "report": Command(
         config.ReportConfig,
         "tables and figures from finished runs",
-        "scrl report runs=runs out=results",
+        "scrl report runs=runs   (writes beside the runs; out=... for another folder)",
     ),
     "replay": Command(
         config.ReplayConfig,
@@ -128,7 +133,7 @@ def report_command(cfg) -> None:
     report = _entry_point("starcraft_rl.report", "report")
 
     report_cfg = _to_object(cfg)
-    report(report_cfg.runs, report_cfg.out)
+    _user_errors(report, report_cfg.runs, report_cfg.out)
 
 
 def replay_command(cfg) -> None:
@@ -172,8 +177,13 @@ def register_configs() -> None:
         store.store(name=f"{name}_schema", node=command.schema)
 
 
+def experiment_choices() -> tuple[str, ...]:
+    """The experiments: one file each in conf/experiment/ (the repository's experiments/ folder)."""
+    return tuple(sorted(p.stem for p in (conf_dir() / "experiment").glob("*.yaml")))
+
+
 def groups_of(command: str) -> dict[str, tuple[str, ...]]:
-    return {"algo": algo_choices()} if command == "train" else {}
+    return {"algo": algo_choices(), "experiment": experiment_choices()} if command == "train" else {}
 
 
 # --- checking the command line before Hydra runs ----------------------------------------------

@@ -33,6 +33,7 @@ from starcraft_rl.sim.units import unit_table
 
 NFS_STREAM = 3  # random stream of the NFS shuffles: (seed, fit index, NFS_STREAM)
 EMPTY_RECORD = np.zeros((0, 0, 0))
+LIVE_ROWS_EVERY = 100  # games between writes of games.csv rows (checkpoints: cfg.checkpoint_every)
 
 
 def check_train_config(cfg: TrainConfig) -> None:
@@ -208,6 +209,12 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress) -> dict:
             rows = []
             trainer.next_game = done
             trainer.save()
+        elif done % LIVE_ROWS_EVERY == 0:
+            # rows also reach games.csv between checkpoints, unsynced, so that its length is the run's
+            # progress (the sweep's display); a resume cuts it back to the checkpoint anyway
+            with open(csv, "a") as f:
+                f.write("".join(runlog.format_row(r) for r in rows))
+            rows = []
         now = time.perf_counter()
         if progress is not None and (now - last_report > 0.25 or done == cfg.games):
             last_report = now

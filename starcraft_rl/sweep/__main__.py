@@ -2,6 +2,10 @@
 
 import sys
 
-from starcraft_rl.sweep.main import main
+from starcraft_rl.sweep.cli import main
 
-sys.exit(main())
+try:
+    sys.exit(main())
+except KeyboardInterrupt:  # before the runs start or after they ended: nothing is running
+    print("interrupted", file=sys.stderr)
+    sys.exit(130)

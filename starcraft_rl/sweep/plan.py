@@ -1,0 +1,120 @@
+"""The plan: every (experiment, seed) as one ``scrl train`` command and its run folder, in launch order,
+and what each folder already holds.
+
+A run's command is ``scrl train experiment=<name> seed=<k> [games=..] [opponent=..] runs=<out>/runs``,
+the by-hand command of its experiment file with the sweep's knobs; Hydra puts it in
+``<out>/runs/<name>/seed<k>`` (starcraft_rl/run/layout.py), which is where the plan looks.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from starcraft_rl.run import layout
+from starcraft_rl.sweep.experiments import Experiment
+
+
+@dataclass(frozen=True)
+class Run:
+    """One (experiment, seed): its folder and the command that trains it (and resumes it)."""
+
+    experiment: str
+    seed: int
+    folder: Path
+    games: int
+    opponent: str
+    scenario: str
+    algo: str
+    command: tuple[str, ...]
+    after: str | None = None
+    """name of the run whose final networks this one starts from; it must finish first"""
+
+    @property
+    def name(self) -> str:
+        return f"{self.experiment}/seed{self.seed}"
+
+
+def default_trainer() -> tuple[str, ...]:
+    """``scrl`` next to this Python (the venv's entry point), else ``python -m starcraft_rl.cli``."""
+    script = Path(sys.executable).parent / "scrl"
+    return (str(script),) if script.exists() else (sys.executable, "-m", "starcraft_rl.cli")
+
+
+def knob_overrides(games: int | None = None, opponent: str | None = None) -> list[str]:
+    """The sweep's knobs as ``scrl train`` overrides (only those given: the files' values otherwise)."""
+    return [
+        *([f"games={games}"] if games is not None else []),
+        *([f"opponent={opponent}"] if opponent else []),
+    ]
+
+
+def plan(
+    experiments: dict[str, Experiment],
+    seeds: int,
+    out: Path,
+    games: int | None = None,
+    opponent: str | None = None,
+    trainer: Sequence[str] = ("scrl",),
+) -> list[Run]:
+    """Every run in launch order: the experiments that start from scratch seed by seed, then those that
+    start from another's runs. ``experiments`` carry the knobs already (load_experiments(overrides=...));
+    ``games``/``opponent`` go into the commands when given. Run folders: ``<out>/runs/<experiment>/seed<k>``."""
+    root = Path(out) / "runs"
+    runs = []
+    for exp in sorted(
+        experiments.values(), key=lambda e: e.init_from is not None
+    ):  # stable: files' order kept
+        for seed in range(seeds):
+            command = (
+                *trainer,
+                "train",
+                f"experiment={exp.name}",
+                f"seed={seed}",
+                *knob_overrides(games, opponent),
+                f"runs={root}",
+            )
+            after = f"{exp.init_from}/seed{seed}" if exp.init_from else None
+            folder = layout.run_folder(root, exp.name, seed)
+            runs.append(
+                Run(exp.name, seed, folder, exp.games, exp.opponent, exp.scenario, exp.algo, command, after)
+            )
+    return runs
+
+
+# ---------------------------------------------------------------- what the folders hold
+
+
+@dataclass(frozen=True)
+class FolderState:
+    kind: str
+    """``new`` (nothing there), ``finished`` (at this games count), ``partial`` (resumes), or ``other``
+    (a run of another games count, opponent or learner: never trained into, see ``describe``)"""
+    games: int = 0
+    """games in its games.csv"""
+    holds: str = ""
+    """``other``: what the folder holds, e.g. ``a run of 50000 games against focus_fire``"""
+
+
+def folder_state(run: Run) -> FolderState:
+    """What ``run.folder`` holds, compared with what the run will train."""
+    written = layout.games_written(run.folder)
+    recorded = layout.recorded_settings(run.folder)
+    if recorded is not None:
+        wanted = {"games": run.games, "scenario": run.scenario, "algo": run.algo, "opponent": run.opponent}
+        differ = {k for k, v in wanted.items() if recorded.get(k) is not None and recorded[k] != v}
+        if differ:
+            what = (
+                f"a {recorded.get('scenario')} {recorded.get('algo')} run of {recorded.get('games')} games "
+                f"against {recorded.get('opponent')}"
+            )
+            return FolderState("other", written, what)
+    if layout.is_finished(run.folder, run.games):
+        return FolderState("finished", written)
+    if written > run.games:
+        return FolderState("other", written, f"a run of {written} games or more")
+    if written or recorded is not None or (run.folder / "checkpoints").is_dir():
+        return FolderState("partial", written)
+    return FolderState("new", written)
