@@ -5,14 +5,19 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 from fakeruns import write_fake_run, write_fake_sweep
 from matplotlib.figure import Figure
 
-from starcraft_rl.report import experiment_numbers, figures, report, stats, table2
+from starcraft_rl.report import ReportError, experiment_numbers, figures, report, stats, table2
 from starcraft_rl.report.runs import load_runs
+from starcraft_rl.run import layout
 
 # ---------------------------------------------------------------- stats, by hand
 
@@ -141,12 +146,55 @@ def test_load_runs_reads_seed_folders_and_ignores_the_rest(tmp_path):
     assert len(warnings) == 1 and "3v3_nfs" in warnings[0]
 
 
-def test_load_run_drops_a_half_written_last_line_and_sorts_games(tmp_path):
+def test_load_run_leaves_out_a_half_written_last_line_says_so_and_sorts_games(tmp_path):
     folder = write_fake_run(tmp_path / "x" / "seed0", [1, 0, 1], complete=False)
     text = (folder / "games.csv").read_text().splitlines()
     (folder / "games.csv").write_text("\n".join([text[0], text[3], text[1], text[2], "3,"]) + "\n")
-    runs, _ = load_runs(tmp_path)
+    runs, warnings = load_runs(tmp_path)
     assert runs["x"][0].won.tolist() == [1, 0, 1]
+    assert warnings == [
+        f"{folder / 'games.csv'}: 1 damaged row left out of 4 (unreadable, out of range, or a game seen twice)"
+    ]
+
+
+def test_damaged_rows_of_every_kind_are_left_out_and_counted(tmp_path):
+    folder = write_fake_run(tmp_path / "x" / "seed0", [1, 0, 1, 1, 0], complete=False)
+    lines = (folder / "games.csv").read_text().splitlines()
+    damaged = [
+        "garbage",  # one field
+        "7,1,0,900,3,0,1.0,0.5,extra,fields,here",  # too many fields
+        "8,2,0,900,3,0,1.0,0.5",  # won is not 0 or 1
+        "x,1,0,900,3,0,1.0,0.5",  # game is not a number
+        lines[2],  # game 1 a second time
+        "9,1",  # cut short, but game and won are there: kept
+    ]
+    (folder / "games.csv").write_text("\n".join([*lines, *damaged]) + "\n")
+    runs, warnings = load_runs(tmp_path)
+    assert runs["x"][0].won.tolist() == [1, 0, 1, 1, 0, 1]
+    assert len(warnings) == 1 and "5 damaged rows left out of 11" in warnings[0]
+
+
+def test_runs_are_found_in_any_folder_of_them(tmp_path):
+    """A runs root, one experiment's folder, one run; the published layout and the old scrl train one."""
+    write_fake_sweep(tmp_path / "results" / "runs", games=10, seeds=2)
+    write_fake_run(tmp_path / "old" / "6v6" / "nfs" / "seed1", [1] * 10, "6v6", "nfs", 1)  # before the layout
+    write_fake_run(tmp_path / "old" / "6v6" / "nfs" / "seed2", [1] * 10, "6v6", "nfs", 2, init="x/seed2")
+
+    def found(root):
+        return [(r.experiment, r.seed) for r in layout.find_runs(root)]
+
+    assert len(found(tmp_path / "results" / "runs")) == 12
+    assert found(tmp_path / "results" / "runs" / "3v3_nfs") == [("3v3_nfs", 0), ("3v3_nfs", 1)]
+    assert found(tmp_path / "results" / "runs" / "6v6_nfs" / "seed1") == [("6v6_nfs", 1)]
+    assert found(tmp_path / "old") == [("6v6_incremental_nfs", 2), ("6v6_nfs", 1)]
+    assert found(tmp_path / "results") == []  # a sweep's folder: its runs are one level further
+
+
+def test_a_run_of_scrl_train_is_found_under_the_name_the_sweep_gives_it(tmp_path):
+    assert layout.experiment_of(None, "3v3", "nfs", None) == "3v3_nfs"
+    assert layout.experiment_of(None, "6v6", "sarsa", "runs/3v3_sarsa/seed2") == "6v6_incremental_sarsa"
+    assert layout.experiment_of("my_variant", "6v6", "sarsa", None) == "my_variant"
+    assert layout.run_folder("runs", "3v3_nfs", 4) == Path("runs/3v3_nfs/seed4")
 
 
 # ---------------------------------------------------------------- tables and figures
@@ -233,10 +281,111 @@ def test_a_missing_experiment_is_reported_not_a_crash(tmp_path, capsys):
     assert "missing (no runs yet)" in capsys.readouterr().out
 
 
-def test_report_of_an_empty_folder(tmp_path):
-    report(str(tmp_path / "nothing"), str(tmp_path / "out"))
-    assert (tmp_path / "out" / "fig3.png").exists()
-    assert "Missing (no runs yet)" in (tmp_path / "out" / "table2.md").read_text()
+def snapshot(folder: Path) -> dict[str, bytes]:
+    return {
+        str(p.relative_to(folder)): p.read_bytes() for p in sorted(Path(folder).rglob("*")) if p.is_file()
+    }
+
+
+def test_a_report_with_no_finished_runs_writes_nothing(tmp_path):
+    (tmp_path / "runs").mkdir()
+    with pytest.raises(ReportError, match="no finished runs.*nothing written"):
+        report(str(tmp_path / "runs"), str(tmp_path / "out"))
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", [1] * 30, complete=False)  # still going
+    with pytest.raises(ReportError, match="1 run there ha"):
+        report(str(tmp_path / "runs"), str(tmp_path / "out"))
+    assert not (tmp_path / "out").exists()
+    with pytest.raises(ReportError, match="no such folder"):
+        report(str(tmp_path / "nothing"), str(tmp_path / "out"))
+
+
+def test_a_report_with_no_runs_leaves_the_published_report_as_it_was(tmp_path):
+    """The README's bare `scrl report` after `scrl train`, with results/ as the out folder."""
+    published = tmp_path / "results"
+    write_fake_sweep(published / "runs", games=1200, seeds=2)
+    report(str(published / "runs"), str(published))
+    before = snapshot(published)
+    (tmp_path / "runs").mkdir()
+    with pytest.raises(ReportError):
+        report(str(tmp_path / "runs"), str(published))
+    # other finished runs must not replace the published report either
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", [1] * 30)
+    with pytest.raises(ReportError, match="holds the report of"):
+        report(str(tmp_path / "runs"), str(published))
+    assert snapshot(published) == before
+
+
+@pytest.mark.parametrize("kind", ["empty", "a file", "through a file"])
+def test_an_out_that_cannot_be_a_folder_is_refused_before_reading(tmp_path, kind):
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", [1] * 30)
+    (tmp_path / "f").write_text("x")
+    out = {"empty": "", "a file": str(tmp_path / "f"), "through a file": str(tmp_path / "f" / "o")}[kind]
+    before = snapshot(tmp_path)
+    with pytest.raises(ReportError, match="out="):
+        report(str(tmp_path / "runs"), out)
+    assert snapshot(tmp_path) == before
+
+
+def test_a_damaged_games_csv_is_warned_about_and_its_rows_left_out(tmp_path, capsys):
+    runs = tmp_path / "runs"
+    write_fake_sweep(runs, games=1200, seeds=2)
+    csv_path = runs / "3v3_nfs" / "seed1" / "games.csv"
+    good = csv_path.read_text()
+    report(str(runs), str(tmp_path / "clean"))
+    with open(csv_path, "a") as f:
+        f.write("1200,7,0,900,3,0,1.0,0.5\nnot,a,row\n12")  # won=7, text, a half-written line
+    damaged = snapshot(runs)
+    capsys.readouterr()
+    report(str(runs), str(tmp_path / "out"))
+    err = capsys.readouterr().err
+    assert f"warning: {csv_path}: 3 damaged rows left out of 1203" in err.replace("\n", "")
+    assert snapshot(runs) == damaged and csv_path.read_text().startswith(good)  # the run is not touched
+    # the numbers are those of the run without its damaged rows
+    assert (tmp_path / "out" / "table2.csv").read_text() == (tmp_path / "clean" / "table2.csv").read_text()
+
+
+def test_seeds_with_different_numbers_of_games_are_pointed_out(tmp_path, capsys):
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", [1] * 1000)
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed1", [1] * 50)
+    report(str(tmp_path / "runs"), str(tmp_path / "out"))
+    assert "3v3_nfs: its seeds played different numbers of games (50, 1000)" in capsys.readouterr().err
+    assert (
+        "The seeds of `3v3_nfs` played different numbers of games (50, 1000)."
+        in (tmp_path / "out" / "table2.md").read_text()
+    )
+
+
+def test_scrl_report_of_no_runs_is_one_line_exit_2(tmp_path):
+    (tmp_path / "runs").mkdir()
+    result = subprocess.run(
+        [sys.executable, "-m", "starcraft_rl.cli", "report", "runs=runs"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        check=False,
+        env={**os.environ, "PYTHONPATH": str(Path(__file__).parent.parent)},
+    )
+    assert result.returncode == 2 and result.stdout == ""
+    assert (
+        result.stderr.startswith("error: runs='runs': no finished runs")
+        and len(result.stderr.splitlines()) == 1
+    )
+    assert [p.name for p in tmp_path.iterdir()] == ["runs"] and not any((tmp_path / "runs").iterdir())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("published", ["results", "results/builtin"])
+def test_the_published_report_is_redrawn_bit_for_bit(published, tmp_path):
+    import shutil
+
+    source = Path(__file__).parent.parent / published
+    copy = tmp_path / "copy"
+    shutil.copytree(
+        source, copy, ignore=shutil.ignore_patterns("checkpoints", "replays", "NOTES.md", "grids.png")
+    )
+    report(str(copy / "runs"), str(copy))
+    for name in ("fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"):
+        assert (copy / name).read_bytes() == (source / name).read_bytes(), name
 
 
 def test_experiment_numbers_use_one_block_size_for_all(tmp_path):

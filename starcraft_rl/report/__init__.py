@@ -1,20 +1,27 @@
 """``scrl report``: Figures 3-5 and Table II (with the paper's numbers and comparisons) from run folders.
 
-``report(runs, out)`` reads every ``<runs>/<experiment>/seed<k>`` (games.csv, summary.json) and writes
+``report(runs, out)`` reads every run folder under ``runs`` (``<runs>/<experiment>/seed<k>``, the layout of
+starcraft_rl/run/layout.py that ``scrl train`` and the sweep write; games.csv, summary.json) and writes
 ``fig3.png``, ``fig4.png``, ``fig5.png``, ``table2.csv`` and ``table2.md`` to ``out``. Experiments with
-no runs are reported as missing; figures and tables show what exists.
+no runs are reported as missing; figures and tables show what exists. With no finished run at all it
+writes nothing and raises ReportError (``scrl report``: one line, exit 2).
 """
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from pathlib import Path
 
 import numpy as np
+from rich.markup import escape
 
 from starcraft_rl.report import figures, stats, table2
 from starcraft_rl.report.runs import RunRecord, load_runs
+from starcraft_rl.run import layout
 
-__all__ = ["experiment_numbers", "report"]
+__all__ = ["ReportError", "check_report", "experiment_numbers", "report"]
 
 
 def experiment_numbers(
@@ -36,26 +43,67 @@ def experiment_numbers(
     return bands, last
 
 
+class ReportError(ValueError):
+    """Nothing to report, or nowhere to write it: one line naming the value (``scrl report`` exits 2)."""
+
+
+def check_report(runs: str | Path, out: str | Path) -> Path:
+    """Everything about ``runs`` and ``out`` that can be known before reading a run; ReportError if bad.
+
+    ``out`` must be a folder that can be written, and not a sweep's folder (it holds ``runs/`` and a
+    report) unless these are its runs: the report of other runs would replace the sweep's own.
+    """
+    runs_dir = Path(str(runs))
+    if not str(runs).strip() or not runs_dir.is_dir():
+        raise ReportError(f"runs={str(runs)!r}: no such folder (the folder holding `scrl train` runs)")
+    try:
+        out_dir = layout.check_output_folder("out", out)
+    except ValueError as e:
+        raise ReportError(str(e)) from None
+    own = out_dir / "runs"
+    other = runs_dir.resolve() not in (own.resolve(), out_dir.resolve())  # runs=out: see _no_runs_message
+    if own.is_dir() and (out_dir / "table2.md").exists() and other:
+        raise ReportError(
+            f"out={str(out)!r} holds the report of {own}; the report of runs={str(runs)!r} would replace it: "
+            "choose another out= (by default the report goes into the runs folder)"
+        )
+    return out_dir
+
+
+def _no_runs_message(runs: Path, records: dict[str, dict[int, RunRecord]]) -> str:
+    started = sum(len(seeds) for seeds in records.values())
+    message = (
+        f"runs={str(runs)!r}: no finished runs (<experiment>/seed<k> folders with a complete summary.json)"
+    )
+    if started:
+        return message + f"; {started} run{'s' * (started != 1)} there have not finished yet; nothing written"
+    if (runs / "runs").is_dir():
+        return message + f"; did you mean runs={runs / 'runs'}? nothing written"
+    return message + "; nothing written"
+
+
 def report(runs: str, out: str) -> None:
-    """Write the figures and Table II for the run folders under ``runs`` to ``out``; print Table II."""
+    """Write the figures and Table II for the run folders under ``runs`` to ``out``; print Table II.
+
+    Checks first (check_report), then reads; with no finished run it raises ReportError and writes
+    nothing. The files are made in a temporary folder inside ``out`` and moved into place at the end.
+    """
     from rich.console import Console
 
+    out_dir = check_report(runs, out)
     console = Console(highlight=False)
     if not console.is_terminal:  # a log file or a pipe: room for the whole table rather than 80 columns
         console.width = 120
-    out_dir = Path(out)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    errors = Console(stderr=True, highlight=False)
     records, warnings = load_runs(Path(runs))
+    if not any(r.complete for seeds in records.values() for r in seeds.values()):
+        raise ReportError(_no_runs_message(Path(runs), records))
     for w in warnings:
-        console.print(f"[yellow]warning[/]: {w}", soft_wrap=True)
+        errors.print(f"[yellow]warning[/]: {escape(w)}", soft_wrap=True)
 
     bands, last = experiment_numbers(records)
     paper = table2.paper_table2()
     missing = [name for name in paper if name not in records]
-    figures.write_figures(
-        bands, {k: v.mean for k, v in paper.items()}, out_dir, {m: "no runs yet" for m in missing}
-    )
-
     games = {name: [r.n_games for r in seeds.values()] for name, seeds in records.items()}
     complete = {name: sum(r.complete for r in seeds.values()) for name, seeds in records.items()}
     rows = table2.table_rows(last, games, complete)
@@ -70,14 +118,29 @@ def report(runs: str, out: str) -> None:
         notes.append(
             f"Fewer than {stats.WINDOW} games in some runs of {', '.join(short)}: their win ratio is over all their games."
         )
-    table2.write_csv(rows, out_dir / "table2.csv")
-    table2.write_markdown(
-        rows, comps, table2.read_sweep(out_dir, Path(runs)), out_dir / "table2.md", missing, notes
-    )
+    mixed = sorted(name for name, g in games.items() if len(set(g)) > 1)
+    for name in mixed:
+        counts = ", ".join(str(g) for g in sorted(set(games[name])))
+        errors.print(f"[yellow]warning[/]: {name}: its seeds played different numbers of games ({counts})")
+        notes.append(f"The seeds of `{name}` played different numbers of games ({counts}).")
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=".report-", dir=out_dir))
+    try:
+        names = [f.file for f in figures.FIGURES] + ["table2.csv", "table2.md"]
+        figures.write_figures(
+            bands, {k: v.mean for k, v in paper.items()}, staging, {m: "no runs yet" for m in missing}
+        )
+        table2.write_csv(rows, staging / "table2.csv")
+        table2.write_markdown(
+            rows, comps, table2.read_sweep(out_dir, Path(runs)), staging / "table2.md", missing, notes
+        )
+        for name in names:
+            os.replace(staging / name, out_dir / name)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
 
     console.print(table2.rich_table(rows))
     if missing:
         console.print(f"missing (no runs yet): {', '.join(missing)}")
-    console.print(
-        f"wrote {', '.join(f.file for f in figures.FIGURES)}, table2.csv and table2.md to {out_dir}"
-    )
+    console.print(f"wrote {', '.join(names[:-1])} and {names[-1]} to {out_dir}")

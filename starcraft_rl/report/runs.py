@@ -1,16 +1,18 @@
-"""Reading run folders: ``<runs>/<experiment>/seed<k>/{games.csv, summary.json}`` into arrays."""
+"""Reading run folders (found through starcraft_rl/run/layout.py) into arrays: games.csv and summary.json.
+
+A games.csv row that cannot be read (a half-written last line, a field that is not a number, ``won``
+other than 0 or 1, a game index seen before) is left out, and said so in a warning: never silently.
+"""
 
 from __future__ import annotations
 
-import json
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-_SEED = re.compile(r"^seed(\d+)$")
+from starcraft_rl.run import layout
 
 
 @dataclass(frozen=True)
@@ -34,38 +36,67 @@ class RunRecord:
         return bool(self.summary and self.summary.get("complete"))
 
 
-def load_run(folder: Path, experiment: str, seed: int) -> RunRecord:
-    """Read one run folder; raises OSError/ValueError if its games.csv is missing or unreadable."""
-    games = pd.read_csv(Path(folder) / "games.csv", usecols=["game", "won"], on_bad_lines="skip")
-    # a run still being written may end in a half line: drop what did not parse
-    games = games.apply(pd.to_numeric, errors="coerce").dropna().sort_values("game")
-    try:
-        summary = json.loads((Path(folder) / "summary.json").read_text())
-    except (OSError, ValueError):
-        summary = None
-    return RunRecord(experiment, seed, Path(folder), games["won"].to_numpy(dtype=np.int8), summary)
+def _data_lines(path: Path) -> int:
+    """Non-empty lines after the header."""
+    with open(path, "rb") as f:
+        f.readline()
+        return sum(1 for line in f if line.strip())
+
+
+def load_run(folder: Path, experiment: str, seed: int) -> tuple[RunRecord, str | None]:
+    """One run folder and a warning about damaged rows (None if there are none); raises OSError or
+    ValueError if its games.csv is missing or has no ``game``/``won`` columns."""
+    path = Path(folder) / "games.csv"
+    # every column is read, so that a row with more fields than the header is skipped as damaged
+    games = pd.read_csv(path, dtype={"game": str, "won": str}, on_bad_lines="skip", skip_blank_lines=True)
+    lines = _data_lines(path)
+    number = games[["game", "won"]].apply(pd.to_numeric, errors="coerce")
+    good = (
+        number["game"].notna()
+        & number["won"].isin([0, 1])
+        & (number["game"] % 1 == 0)
+        & (number["game"] >= 0)
+    )
+    number = number[good]
+    unique = ~number["game"].duplicated(keep="first")
+    number = number[unique].sort_values("game")
+    damaged = lines - len(number)
+    warning = None
+    if damaged:
+        warning = (
+            f"{path}: {damaged} damaged row{'s' * (damaged != 1)} left out of {lines} (unreadable, out of "
+            "range, or a game seen twice)"
+        )
+    record = RunRecord(
+        experiment, seed, Path(folder), number["won"].to_numpy(dtype=np.int8), layout.read_summary(folder)
+    )
+    return record, warning
 
 
 def load_runs(runs: Path) -> tuple[dict[str, dict[int, RunRecord]], list[str]]:
-    """Every ``<runs>/<experiment>/seed<k>`` with a readable games.csv: ``{experiment: {seed: run}}``.
+    """Every run folder under ``runs`` (layout.find_runs) with a readable games.csv: ``{experiment: {seed: run}}``.
 
-    Folders that are not runs (Hydra's ``.submitit``, ``multirun.yaml``, ...) are ignored; run
-    folders that cannot be read are returned as warnings, one line each, not raised.
+    Folders that are not runs (Hydra's ``.submitit``, ``multirun.yaml``, ...) are ignored; run folders
+    that cannot be read, and damaged rows, are returned as warnings, one line each, not raised.
     """
     found: dict[str, dict[int, RunRecord]] = {}
     warnings: list[str] = []
     root = Path(runs)
     if not root.is_dir():
         return found, [f"no runs folder {root}"]
-    for exp_dir in sorted(p for p in root.iterdir() if p.is_dir() and not p.name.startswith(".")):
-        for seed_dir in sorted(p for p in exp_dir.iterdir() if p.is_dir()):
-            m = _SEED.match(seed_dir.name)
-            if not m:
-                continue
-            try:
-                run = load_run(seed_dir, exp_dir.name, int(m.group(1)))
-            except (OSError, ValueError, KeyError) as exc:
-                warnings.append(f"{seed_dir}: skipped ({type(exc).__name__}: {exc})")
-                continue
-            found.setdefault(exp_dir.name, {})[run.seed] = run
+    for run in layout.find_runs(root):
+        if run.seed in found.get(run.experiment, {}):
+            first = found[run.experiment][run.seed].folder
+            warnings.append(f"{run.folder}: skipped, {run.experiment} seed {run.seed} is already {first}")
+            continue
+        try:
+            record, warning = load_run(run.folder, run.experiment, run.seed)
+        except (OSError, ValueError, KeyError) as exc:
+            warnings.append(
+                f"{run.folder}: skipped ({type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''})"
+            )
+            continue
+        if warning:
+            warnings.append(warning)
+        found.setdefault(run.experiment, {})[run.seed] = record
     return found, warnings
