@@ -1,8 +1,9 @@
 # @package _global_
 # scrl train experiment=3v3_sarsa seed=0
 # 3v3 online Sarsa from random weights (Sec. IV-A, Fig. 3, Table II).
-# Its run folder: runs/3v3_sarsa/seed0 (runs=<folder> for another root). The sweep runs seeds 0-4 of
-# every experiment here (make reproduce-table2); this one alone: python -m starcraft_rl.sweep --experiments 3v3_sarsa
+# A Hydra experiment config over conf/train.yaml: the run goes to runs/3v3_sarsa/seed0 (runs=... for
+# another root). The sweep runs seeds 0-4 of every experiment (make reproduce-table2); this one:
+#   python -m starcraft_rl.sweep --experiments 3v3_sarsa
 defaults:
   - override /algo: sarsa
 scenario: 3v3

@@ -1,9 +1,10 @@
 # @package _global_
 # scrl train experiment=6v6_incremental_sarsa seed=0
 # 6v6 online Sarsa starting from the 3v3 online Sarsa networks (Sec. IV-B, Fig. 5, Table II).
-# Starts from runs/3v3_sarsa/seed0 (the same seed's run of 3v3_sarsa under the same runs=), so that runs first.
-# Its run folder: runs/6v6_incremental_sarsa/seed0 (runs=<folder> for another root). The sweep runs seeds 0-4 of
-# every experiment here (make reproduce-table2); this one alone: python -m starcraft_rl.sweep --experiments 6v6_incremental_sarsa
+# A Hydra experiment config over conf/train.yaml: the run goes to runs/6v6_incremental_sarsa/seed0 (runs=... for
+# another root) and starts from runs/3v3_sarsa/seed0, the same seed's 3v3_sarsa run, which must have finished.
+# The sweep runs seeds 0-4 of every experiment (make reproduce-table2); this one and its 3v3 runs:
+#   python -m starcraft_rl.sweep --experiments 6v6_incremental_sarsa
 defaults:
   - override /algo: sarsa
 scenario: 6v6

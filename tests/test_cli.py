@@ -125,7 +125,7 @@ def test_duel_prints_its_config_as_hydra_does(capsys):
 
 def test_train_runs_in_a_folder_named_by_scenario_algo_and_seed(capsys):
     assert cli.main(["train", "algo=nfs", "scenario=6v6", "seed=7", "--cfg", "all", "--resolve"]) == 0
-    assert "dir: runs/6v6/nfs/seed7" in capsys.readouterr().out
+    assert "dir: runs/6v6_nfs/seed7" in capsys.readouterr().out  # run/layout.py: <runs>/<experiment>/seed<k>
     assert cli.main(["train", "hydra.run.dir=/tmp/elsewhere", "--cfg", "all", "--resolve"]) == 0
     assert "dir: /tmp/elsewhere" in capsys.readouterr().out
 

@@ -6,24 +6,16 @@ import importlib.util
 import json
 
 import pytest
+from fakeruns import write_fake_run
 
-from starcraft_rl.sweep import main as sweep
+from starcraft_rl import sweep
 
 SUBMITIT = importlib.util.find_spec("hydra_plugins.hydra_submitit_launcher") is not None
-TRAINER = importlib.util.find_spec("starcraft_rl.run.train") is not None and importlib.util.find_spec(
-    "starcraft_rl.cli"
+
+
+@pytest.mark.skipif(
+    not SUBMITIT, reason="hydra-submitit-launcher is not installed (pip install -e '.[cluster]')"
 )
-
-pytestmark = [
-    pytest.mark.skipif(
-        not SUBMITIT, reason="hydra-submitit-launcher is not installed (pip install -e '.[cluster]')"
-    ),
-    pytest.mark.skipif(
-        not TRAINER, reason="starcraft_rl.run.train / starcraft_rl.cli (scrl train) not there yet"
-    ),
-]
-
-
 def test_a_tiny_sweep_through_submitit_local(tmp_path, capsys):
     """Two multiruns, one after the other: 3v3 Sarsa (2 seeds), then 6v6 incremental Sarsa from them."""
     argv = [
@@ -57,4 +49,38 @@ def test_a_tiny_sweep_through_submitit_local(tmp_path, capsys):
 
     # everything finished: a rerun submits nothing
     assert sweep.main([*argv, "--no-report"]) == 0
-    assert "0 trained, 4 finished before" in capsys.readouterr().out
+    assert "nothing to train, all 4 runs have finished" in capsys.readouterr().out
+
+
+def test_multirun_commands_for_a_hydra_launcher(tmp_path):
+    experiments = sweep.load_experiments(overrides=["games=20"])
+    runs = sweep.plan(sweep.select(experiments, ["6v6_incremental_nfs"]), seeds=3, out=tmp_path, games=20)
+    first, incremental = sweep.multirun_commands(
+        runs, tmp_path, "submitit_local", games=20, launcher_overrides=["hydra.launcher.timeout_min=5"]
+    )
+    assert first == (
+        "scrl",
+        "train",
+        "-m",
+        "experiment=3v3_nfs",
+        "seed=0,1,2",
+        "games=20",
+        f"runs={tmp_path}/runs",
+        "hydra/launcher=submitit_local",
+        "hydra.launcher.timeout_min=5",
+        f"hydra.sweep.dir={tmp_path}/runs/3v3_nfs",
+        "hydra.sweep.subdir=seed${seed}",
+    )
+    assert (
+        "experiment=6v6_incremental_nfs" in incremental
+    )  # its init is its file's: ${runs}/3v3_nfs/seed${seed}
+    assert f"hydra.sweep.dir={tmp_path}/runs/6v6_incremental_nfs" in incremental
+
+
+def test_only_unfinished_seeds_go_to_the_launcher(tmp_path):
+    experiments = sweep.load_experiments(overrides=["games=20"])
+    runs = sweep.plan(sweep.select(experiments, ["3v3_sarsa"]), seeds=3, out=tmp_path, games=20)
+    write_fake_run(runs[1].folder, [1] * 20)
+    todo = [r for r in runs if sweep.folder_state(r).kind != "finished"]
+    (cmd,) = sweep.multirun_commands(todo, tmp_path, "submitit_slurm", games=20)
+    assert "seed=0,2" in cmd

@@ -1,24 +1,19 @@
-"""End to end on a tiny budget: the real sweep (six experiments, one seed, 60 games each), then the report."""
+"""End to end on a tiny budget with the real `scrl train`: the sweep (six experiments, one seed, 60 games
+each) then its report; and one `scrl train` followed by `scrl report` of its runs folder."""
 
 from __future__ import annotations
 
 import csv
-import importlib.util
 import json
+import os
+import subprocess
+import sys
+from pathlib import Path
 
-import pytest
-
-from starcraft_rl.sweep import main as sweep
-
-TRAINER = importlib.util.find_spec("starcraft_rl.run.train") is not None and importlib.util.find_spec(
-    "starcraft_rl.cli"
-)
-
-pytestmark = pytest.mark.skipif(
-    not TRAINER, reason="starcraft_rl.run.train / starcraft_rl.cli (scrl train) not there yet"
-)
+from starcraft_rl import sweep
 
 GAMES = 60
+REPO = Path(__file__).parent.parent
 
 
 def test_the_whole_pipeline_on_a_tiny_budget(tmp_path, capsys):
@@ -38,10 +33,16 @@ def test_the_whole_pipeline_on_a_tiny_budget(tmp_path, capsys):
         summary = json.loads((folder / "summary.json").read_text())
         assert summary["complete"] and summary["games"] == summary["games_target"] == GAMES, name
         assert (summary["scenario"], summary["algo"]) == (name[:3], name.rsplit("_", 1)[1])
-        assert (summary["init"] is not None) == ("incremental" in name)
+        if "incremental" in name:  # from the same seed's 3v3 run of the same sweep
+            assert summary["init"] == str(runs / f"3v3_{name.rsplit('_', 1)[1]}" / "seed0")
+        else:
+            assert summary["init"] is None
         rows = list(csv.DictReader((folder / "games.csv").read_text().splitlines()))
         assert len(rows) == GAMES and [int(r["game"]) for r in rows] == list(range(GAMES))
-        assert (folder / "train.log").exists() and (folder / ".hydra" / "config.yaml").exists()
+        assert (folder / ".hydra" / "config.yaml").exists()
+        # train.log ends with the whole progress line, not one cut to 80 columns
+        bar = [ln for ln in (folder / "train.log").read_text().splitlines() if f"{GAMES}/{GAMES}" in ln][-1]
+        assert "games/s" in bar and "\u2026" not in bar and "\u2501" * 40 in bar
     for name in ("fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"):
         assert (tmp_path / name).stat().st_size > 0
     table = list(csv.DictReader((tmp_path / "table2.csv").read_text().splitlines()))
@@ -51,4 +52,29 @@ def test_the_whole_pipeline_on_a_tiny_budget(tmp_path, capsys):
 
     # a rerun finds everything finished and trains nothing
     assert sweep.main(["--games", str(GAMES), "--seeds", "1", "--out", str(tmp_path), "--no-report"]) == 0
-    assert "0 trained, 6 finished before, 0 failed" in capsys.readouterr().out
+    assert "nothing to train, all 6 runs have finished" in capsys.readouterr().out
+
+
+def test_scrl_train_then_scrl_report_of_its_runs_folder_reports_the_run(tmp_path):
+    """Issue 11's done-when: `scrl train scenario=3v3 algo=nfs games=200`, then `scrl report runs=runs`."""
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+
+    def scrl(*args):
+        return subprocess.run(
+            [sys.executable, "-m", "starcraft_rl.cli", *args],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            check=False,
+            env=env,
+        )
+
+    trained = scrl("train", "scenario=3v3", "algo=nfs", "games=200", "progress=false")
+    assert trained.returncode == 0, trained.stderr
+    assert (tmp_path / "runs" / "3v3_nfs" / "seed0" / "summary.json").is_file()
+    reported = scrl("report", "runs=runs")
+    assert reported.returncode == 0, reported.stderr
+    rows = {r["experiment"]: r for r in csv.DictReader((tmp_path / "runs" / "table2.csv").open())}
+    assert (rows["3v3_nfs"]["seeds"], rows["3v3_nfs"]["games_min"]) == ("1", "200")
+    assert rows["3v3_sarsa"]["seeds"] == "0"
+    assert "3v3 NFS" in reported.stdout and "wrote fig3.png" in reported.stdout

@@ -175,6 +175,7 @@ class RichDisplay:
     def outcome(self, o) -> None:
         if o.run.name in self.bars:
             self.progress.remove_task(self.bars.pop(o.run.name))
+        self.progress.update(self.total, completed=self.tracker.games_done)
         self.progress.console.print(outcome_line(o), soft_wrap=True)
         self.progress.refresh()
 
