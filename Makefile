@@ -1,8 +1,8 @@
 # make test        create .venv if missing, install the project (pinned deps), run the fast tests
 # make test-slow   every test, the slow ones too
 # make bench       simulator (and other) benchmarks, one core
-# make lint        ruff
-# make reproduce-table2   the paper's experiments and Table II (GAMES= SEEDS= WORKERS= OUT= OPPONENT=)
+# make lint        ruff (pinned in pyproject.toml's dev extra)
+# make reproduce-table2   the paper's experiments and Table II (GAMES= SEEDS= WORKERS= OUT= OPPONENT= REPLACE=1)
 VENV ?= .venv
 PYTHON ?= python3
 PY := $(VENV)/bin/python
@@ -33,14 +33,21 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(VENV)/bin/ruff check starcraft_rl tests benchmarks
 
-# make reproduce-table2 [GAMES= SEEDS= WORKERS= OUT= OPPONENT=]: the paper's six experiments x seeds on all
-# cores, then the report (figures and Table II in OUT). Rerun after an interruption: finished runs are
-# skipped and partial runs resume from their checkpoints. Quick version: make reproduce-table2 GAMES=3000 SEEDS=2
-GAMES ?= 50000
+# make reproduce-table2 [GAMES= SEEDS= WORKERS= OUT= OPPONENT= REPLACE=1]: the paper's six experiments x
+# seeds on all cores, then the report (figures and Table II in OUT). Without OUT=, the published settings
+# (the files' 50000 games, SEEDS=5) go to results/ (results/builtin with OPPONENT=builtin) and any others
+# to a folder of their own under outputs/, so the quick version leaves results/ alone:
+#   make reproduce-table2 GAMES=3000 SEEDS=2          (-> outputs/sweep_3000games_2seeds)
+# A folder holding runs of another games count or opponent is refused unless REPLACE=1 (those runs are
+# deleted and trained again). Rerun after an interruption (Ctrl-C, kill): finished runs are skipped and
+# the others resume from their checkpoints.
+GAMES ?=
 SEEDS ?= 5
 WORKERS ?= $(shell nproc 2>/dev/null || echo 2)
-OUT ?= results
+OUT ?=
 OPPONENT ?=
+REPLACE ?=
 .PHONY: reproduce-table2
 reproduce-table2: $(STAMP)
-	$(PY) -m starcraft_rl.sweep --games $(GAMES) --seeds $(SEEDS) --workers $(WORKERS) --out $(OUT) $(if $(OPPONENT),--opponent $(OPPONENT))
+	$(PY) -m starcraft_rl.sweep --seeds "$(SEEDS)" --workers "$(WORKERS)" $(if $(GAMES),--games "$(GAMES)") \
+	    $(if $(OUT),--out "$(OUT)") $(if $(OPPONENT),--opponent "$(OPPONENT)") $(if $(REPLACE),--replace)
