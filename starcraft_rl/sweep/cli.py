@@ -229,7 +229,7 @@ def print_plan(console: Console, setup: Setup) -> None:
         state = setup.states[run.name]
         mark = {
             "finished": "  [dim](finished: skipped)[/]",
-            "partial": f"  [dim](resumes: {state.games} games in its games.csv)[/]",
+            "partial": f"  [dim](resumes from its last checkpoint; {state.games} games in games.csv)[/]",
             "other": f"  [yellow](holds {escape(state.holds)}: deleted and trained again)[/]",
         }.get(state.kind, "")
         after = f"  [dim](after {run.after})[/]" if run.after else ""

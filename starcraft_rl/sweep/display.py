@@ -57,15 +57,20 @@ class Tracker:
     def __post_init__(self):
         self.progress = {r.name: _Progress(r) for r in self.runs}
 
+    def of(self, run: Run) -> _Progress:
+        if run.name not in self.progress:  # a run that was not to be trained when the sitting began
+            self.progress[run.name] = _Progress(run)
+        return self.progress[run.name]
+
     def started(self, run: Run, games: int, now: float) -> None:
-        p = self.progress[run.name]
+        p = self.of(run)
         p.started_at, p.games, p.games_at_start = now, games, games
 
     def update(self, run: Run, games: int) -> None:
-        self.progress[run.name].games = games
+        self.of(run).games = games
 
     def ended(self, run: Run, games: int, now: float) -> None:
-        p = self.progress[run.name]
+        p = self.of(run)
         p.games, p.ended_at = games, now
         if p.started_at is None:
             p.started_at = now
@@ -76,7 +81,7 @@ class Tracker:
 
     @property
     def games_total(self) -> int:
-        return sum(r.games for r in self.runs)
+        return sum(p.run.games for p in self.progress.values())
 
     def eta(self, now: float) -> float | None:
         by_experiment: dict[str, list[float]] = {}
@@ -100,7 +105,7 @@ class Tracker:
         eta = self.eta(now)
         running = ", ".join(f"{r.name} {self.progress[r.name].games}/{r.games}" for r in live)
         return (
-            f"{ended}/{len(self.runs)} runs ended; {len(live)} running{': ' + running if running else ''}; "
+            f"{ended}/{len(self.progress)} runs ended; {len(live)} running{': ' + running if running else ''}; "
             f"{self.games_done:,}/{self.games_total:,} games; ETA {fmt_seconds(eta) if eta is not None else '?'}"
         )
 
@@ -187,7 +192,7 @@ class RichDisplay:
         now = self.clock()
         for run in live:
             if run.name in self.bars:
-                self.progress.update(self.bars[run.name], completed=self.tracker.progress[run.name].games)
+                self.progress.update(self.bars[run.name], completed=self.tracker.of(run).games)
         eta = self.tracker.eta(now)
         self.progress.update(
             self.total,

@@ -77,7 +77,7 @@ def run_multiruns(commands: Sequence[Sequence[str]], log_dir: Path, signals: Sto
                     stderr=subprocess.STDOUT,
                     env=env,
                     stdin=subprocess.DEVNULL,
-                    process_group=0,
+                    start_new_session=True,
                     preexec_fn=_ends_with_parent(os.getpid()) if _LIBC is not None else None,  # noqa: PLW1509
                 ),
                 log,

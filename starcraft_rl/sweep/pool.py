@@ -36,7 +36,7 @@ SINGLE_THREAD_ENV = {
     "VECLIB_MAXIMUM_THREADS": "1",
     "NUMBA_NUM_THREADS": "1",
     "PYTHONUNBUFFERED": "1",  # so train.log shows output as it happens
-    "COLUMNS": "200",  # rich renders a file 80 columns wide: the final progress line of train.log would be cut
+    "COLUMNS": "200",  # rich renders into a file 80 columns wide: train.log's last progress line would be cut
 }
 GRACE_S = 60.0
 """seconds the children get to save a checkpoint and stop before they are terminated"""
@@ -88,8 +88,9 @@ class TrainProcess:
                 stderr=subprocess.STDOUT,
                 stdin=subprocess.DEVNULL,
                 env={**os.environ, **SINGLE_THREAD_ENV},
-                process_group=0,
-                preexec_fn=_ends_with_parent(os.getpid()) if _LIBC is not None else None,  # noqa: PLW1509 -- the sweep has one thread
+                start_new_session=True,  # own process group: a Ctrl-C at the terminal reaches the sweep only
+                # the sweep forks from its only thread, so preexec_fn is safe here
+                preexec_fn=_ends_with_parent(os.getpid()) if _LIBC is not None else None,  # noqa: PLW1509
             )
         except BaseException:
             self.log.close()
