@@ -249,11 +249,12 @@ def test_a_signal_stops_the_children_once_and_records_what_finished(experiments,
         kill = terminate
 
     runs = sweep.plan(sweep.select(quick(experiments, 10), ["3v3_sarsa"]), seeds=4, out=tmp_path)
+    handler = signal.getsignal(signal.SIGINT)
     result = sweep.execute(runs, workers=2, start=Slow, poll_s=0.01)
     assert result.signum == signal.SIGINT
     assert [o.status for o in result.outcomes] == ["done", "interrupted", "interrupted", "not started"]
     assert interrupts == ["3v3_sarsa/seed1", "3v3_sarsa/seed2"]
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handlers are put back
+    assert signal.getsignal(signal.SIGINT) is handler  # the handler is put back
 
 
 def test_a_child_that_does_not_stop_is_terminated_after_the_grace_time(experiments, tmp_path):
