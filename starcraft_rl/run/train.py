@@ -38,6 +38,7 @@ from starcraft_rl.sim.units import unit_table
 
 NFS_STREAM = 3  # random stream of the NFS shuffles: (seed, fit index, NFS_STREAM)
 EMPTY_RECORD = np.zeros((0, 0, 0))
+LIVE_ROWS_EVERY = 100  # games between writes of games.csv rows (checkpoints: cfg.checkpoint_every)
 
 
 class TrainingInterrupted(KeyboardInterrupt):
@@ -266,6 +267,12 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
             rows = []
             trainer.next_game = done
             trainer.save(trainer.wall_before + time.perf_counter() - t0)
+        elif done % LIVE_ROWS_EVERY == 0:
+            # rows also reach games.csv between checkpoints, unsynced, so that its length is the run's
+            # progress (the sweep's display); a resume cuts it back to the checkpoint anyway
+            with open(csv, "a") as f:
+                f.write("".join(runlog.format_row(r) for r in rows))
+            rows = []
         now = time.perf_counter()
         if progress is not None and (now - last_report > 0.25 or done == cfg.games):
             last_report = now
