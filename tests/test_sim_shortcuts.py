@@ -1,5 +1,5 @@
-"""The simulator's exact shortcuts change no result: skipping pure scripts and quiet frames
-(sim/game.py), playing quiet ticks at once (rules.quiet_ticks / skip_quiet_ticks), refreshing the
+"""The simulator's exact shortcuts change no result: skipping pure scripts, random between its
+decisions, and quiet frames (sim/game.py), playing quiet ticks at once (rules.quiet_ticks / skip_quiet_ticks), refreshing the
 geometry only for the units that moved or died (geometry.refresh_geometry)."""
 
 from __future__ import annotations
@@ -17,6 +17,8 @@ from starcraft_rl.sim.battle import (
     DIED,
     HP,
     N_FIELDS,
+    ORDER,
+    ORDER_STOP,
     RED,
     TEAM,
     X,
@@ -41,11 +43,14 @@ from starcraft_rl.sim.rules import (
 from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
 from starcraft_rl.sim.scripts import (
     MEM_FIELDS,
+    MEM_NEXT,
     PURE_SCRIPTS,
+    RANDOM_INTERVAL,
     SCRIPTS,
     attack,
     is_pure,
     move,
+    random_next_decision,
     run_script,
     script_index,
 )
@@ -65,6 +70,61 @@ def test_the_shortcuts_give_the_results_of_playing_every_frame(scenario, games, 
     fast = play_scripted_games(3, idx, sc, TABLE, b, r, 2400, True)
     full = play_scripted_games(3, idx, sc, TABLE, b, r, 2400, False)
     np.testing.assert_array_equal(fast, full)
+
+
+RANDOM_PAIRS = sorted({("random", o) for o in SCRIPTS} | {(o, "random") for o in SCRIPTS})
+
+
+@pytest.mark.parametrize(("scenario", "games"), [("3v3", 400), ("6v6", 150), ("5v6", 150), ("12v12", 30)])
+@pytest.mark.parametrize(("blue", "red"), RANDOM_PAIRS)
+def test_random_between_its_decisions_is_skipped_exactly(scenario, games, blue, red):
+    # random is called only at its decision frames or when one of its units lost its order, and
+    # quiet ticks stop at its next decision: the same orders and the same dice as every frame
+    sc = scenario_array(make_scenario(scenario))
+    idx = np.arange(games, dtype=np.int64)
+    b, r = script_index(blue), script_index(red)
+    fast = play_scripted_games(7, idx, sc, TABLE, b, r, 2400, True)
+    full = play_scripted_games(7, idx, sc, TABLE, b, r, 2400, False)
+    np.testing.assert_array_equal(fast, full)
+
+
+@pytest.mark.parametrize(("blue", "red"), [("random", "attack_closest"), ("focus_fire", "random"),
+                                           ("random", "random")])
+def test_random_shortcuts_hold_at_the_time_limit(blue, red):
+    sc = scenario_array(make_scenario("3v3"))
+    idx = np.arange(300, dtype=np.int64)
+    b, r = script_index(blue), script_index(red)
+    for limit in (1, 23, 24, 25, 47, 60, 100, 170):
+        fast = play_scripted_games(5, idx, sc, TABLE, b, r, limit, True)
+        full = play_scripted_games(5, idx, sc, TABLE, b, r, limit, False)
+        np.testing.assert_array_equal(fast, full)
+
+
+def test_random_does_nothing_until_its_next_decision_or_a_lost_order():
+    u = place_units([(100.0, 100.0), (100.0, 140.0)], [(300.0, 100.0), (300.0, 140.0)], TABLE)
+    n = u.shape[0]
+    ev, reach, dist = empty_events(n), np.zeros((n, n)), np.zeros((n, n))
+    update_geometry(u, TABLE, reach, dist)
+    mem, rng = np.zeros((n, MEM_FIELDS)), new_state(0, 0, BLUE_STREAM)
+    rnd = script_index("random")
+    run_script(rnd, u, ev, BLUE, TABLE, reach, dist, mem, rng, 0)
+    mem[1, MEM_NEXT] = 30.0  # the units' decisions fall due at different frames
+    due = random_next_decision(u, BLUE, mem)
+    assert due == RANDOM_INTERVAL
+    before = [x.copy() for x in (u, mem, rng)]
+    for frame in range(1, due):
+        run_script(rnd, u, ev, BLUE, TABLE, reach, dist, mem, rng, frame)
+        for x, y in zip(before, (u, mem, rng), strict=True):
+            np.testing.assert_array_equal(x, y)
+    run_script(rnd, u, ev, BLUE, TABLE, reach, dist, mem, rng, due)
+    assert not np.array_equal(rng, before[2]) and mem[0, MEM_NEXT] == due + RANDOM_INTERVAL
+    assert random_next_decision(u, BLUE, mem) == 30  # unit 1's turn next
+    u[1, ALIVE] = 0.0
+    assert random_next_decision(u, BLUE, mem) == due + RANDOM_INTERVAL  # the dead do not decide
+    u[0, ORDER] = ORDER_STOP  # a lost order: it decides again at once
+    state = rng.copy()
+    run_script(rnd, u, ev, BLUE, TABLE, reach, dist, mem, rng, due + 1)
+    assert not np.array_equal(rng, state) and mem[0, MEM_NEXT] == due + 1 + RANDOM_INTERVAL
 
 
 def test_the_shortcuts_hold_at_the_time_limit():

@@ -3,10 +3,12 @@
 Each game draws from its own streams, derived from (run seed, game index), so its result does not
 depend on which batch or process plays it.
 
-Two exact shortcuts make the loop fast without changing any result (a test plays every pair of
+Two exact shortcuts make the loop fast without changing any result (tests play every pair of
 scripts with and without them): a pure script (scripts.PURE_SCRIPTS) is not called again while
-nothing it reads has changed, and when both sides are pure the frames in which only timers count
-down are played in one step (rules.quiet_ticks). ``shortcuts=False`` plays every frame in full.
+nothing it reads has changed, nor is ``random`` between its decision frames while none of its units
+loses its order; and when both sides are pure or random, the frames in which only timers count
+down are played in one step (rules.quiet_ticks), stopping at random's next decision frame.
+``shortcuts=False`` plays every frame in full.
 """
 
 from __future__ import annotations
@@ -48,12 +50,17 @@ from starcraft_rl.sim.rules import (
     tick,
 )
 from starcraft_rl.sim.scenarios import reset_battle
-from starcraft_rl.sim.scripts import MEM_FIELDS, is_pure, run_script
+from starcraft_rl.sim.scripts import MEM_FIELDS, RANDOM, is_pure, random_next_decision, run_script
 
 # what a pure script of each side reads (positions, who lives, orders, the enemy's hit points):
 # it must run again after a tick that changed one of these
 BLUE_INPUTS = CH_POS | CH_ALIVE | CH_ORDER | CH_HP_RED
 RED_INPUTS = CH_POS | CH_ALIVE | CH_ORDER | CH_HP_BLUE
+# random acts only at its decision frames (scripts.random_next_decision) and when one of its units
+# lost its order (stopped: an order changed; its target died), and draws dice only then: between
+# these a call does nothing, so it is skipped too. (A death also sets CH_ORDER: the dead unit stops.)
+RANDOM_INPUTS = CH_ORDER | CH_ALIVE
+NEVER = 1 << 40
 
 
 @kernel
@@ -98,9 +105,12 @@ def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_scrip
 def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts,
                 u, ev, mem_b, mem_r, reach, dist, rng, rng_b, rng_r, out) -> None:
     """The loop of play_scripted_games, over buffers it allocated (a kernel cannot allocate)."""
-    skip_b = shortcuts and is_pure(blue_script)
-    skip_r = shortcuts and is_pure(red_script)
+    skip_b = shortcuts and (is_pure(blue_script) or blue_script == RANDOM)
+    skip_r = shortcuts and (is_pure(red_script) or red_script == RANDOM)
     jump = skip_b and skip_r
+    inputs_b = RANDOM_INPUTS if blue_script == RANDOM else BLUE_INPUTS
+    inputs_r = RANDOM_INPUTS if red_script == RANDOM else RED_INPUTS
+    due_b = due_r = NEVER  # the frame by which a random side must be called again (pure: never)
     for g in range(games.shape[0]):
         seed_stream(rng, seed, games[g], SIM_STREAM)
         seed_stream(rng_b, seed, games[g], BLUE_STREAM)
@@ -118,15 +128,20 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
         changed = CH_ALL
         jumped = False
         while True:
-            if not (skip_b and changed & BLUE_INPUTS == 0):
+            if not (skip_b and changed & inputs_b == 0 and frame < due_b):
                 run_script(blue_script, u, ev, BLUE, table, reach, dist, mem_b, rng_b, frame)
-            if not (skip_r and changed & RED_INPUTS == 0):
+                if blue_script == RANDOM:
+                    due_b = random_next_decision(u, BLUE, mem_b)
+            if not (skip_r and changed & inputs_r == 0 and frame < due_r):
                 run_script(red_script, u, ev, RED, table, reach, dist, mem_r, rng_r, frame)
+                if red_script == RANDOM:
+                    due_r = random_next_decision(u, RED, mem_r)
             # quiet ticks, if the last tick did not move anyone (after a move, the next tick
             # nearly always moves or turns someone, so the check would be wasted; skipping it
             # changes nothing but speed)
             if jump and not jumped and changed & CH_POS == 0:
-                k = quiet_ticks(u, table, reach, time_limit - frame)
+                # (not past a random side's next decision: the scripts are called again there)
+                k = quiet_ticks(u, table, reach, min(time_limit, due_b, due_r) - frame)
                 if k > 0:
                     changed = skip_quiet_ticks(u, ev, table, reach, k, rng)
                     frame += k

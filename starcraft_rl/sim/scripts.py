@@ -47,7 +47,8 @@ FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
 # geometry cache (not on their own side's hit points, timers, events, the frame number, their
 # memory or dice). Called again on a battle in which none of these changed, they write the orders
 # they wrote last time; so a loop may skip them then, and skip frames in which only timers count
-# down (rules.quiet_ticks). A script added here must keep to this.
+# down (rules.quiet_ticks). A script added here must keep to this. (``random`` is not pure, but
+# between its decisions it does nothing at all, so the loop skips it too: random_next_decision.)
 PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST)
 
 # builtin AI timing (OpenBW): idle and attack-moving units rescan every 15 frames.
@@ -213,6 +214,19 @@ def random_player(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
                     attack(u, i, j)
                     break
                 k -= 1
+
+
+@kernel
+def random_next_decision(u, team: int, mem) -> int:
+    """The first frame at which ``random_player``, just called, will act again unless one of its
+    units first loses its order (stopped, or its target died): the earliest decision frame of its
+    living units (a large number if none lives). Until then a call does nothing (no orders, no
+    draws), so a loop may skip it while no order changes and nobody dies (sim/game.py)."""
+    due = 1 << 40
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
+            due = min(due, int(mem[i, MEM_NEXT]))
+    return due
 
 
 @kernel
