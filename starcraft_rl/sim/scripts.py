@@ -86,6 +86,22 @@ def closest_enemy(u, i: int, in_range_only: bool, reach, dist) -> int:
     return best
 
 
+@inline_kernel
+def closest_enemies(u, i: int, reach, dist):
+    """(closest_enemy in weapon range, closest_enemy over all) of unit i, in one pass: the same rows
+    as the two calls."""
+    best_in, d_in, best, d_all = -1, 1e18, -1, 1e18
+    for j in range(u.shape[0]):
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == u[i, TEAM]:
+            continue
+        d = dist[i, j]
+        if d < d_all:
+            best, d_all = j, d
+        if reach[i, j] != 0.0 and d < d_in:
+            best_in, d_in = j, d
+    return best_in, best
+
+
 @kernel
 def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Every unit shoots the same enemy: the one with the fewest hit points among those that any of
@@ -133,9 +149,9 @@ def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
-        j = closest_enemy(u, i, True, reach, dist)
+        j, k = closest_enemies(u, i, reach, dist)
         if j < 0:
-            j = closest_enemy(u, i, False, reach, dist)
+            j = k
         if j >= 0:
             attack(u, i, j)
 
@@ -168,11 +184,10 @@ def kiter(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
-        j = closest_enemy(u, i, True, reach, dist)
+        j, k = closest_enemies(u, i, reach, dist)
         if j < 0:
-            j = closest_enemy(u, i, False, reach, dist)
-            if j >= 0:
-                attack(u, i, j)
+            if k >= 0:
+                attack(u, i, k)
             continue
         if u[i, COOLDOWN] == 0.0 or u[i, LOCK] > 0.0:
             attack(u, i, j)  # ready, winding up, or locked after the shot
