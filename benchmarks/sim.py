@@ -4,11 +4,11 @@ cost of a frame per unit, for focus_fire against focus_fire from 3v3 to 48v48.
 Issue 2's target on one core: 3v3 at 30,000 games per second or more, 6v6 at 10,000 or more.
 The main table uses the loop's exact shortcuts (sim/game.py: pure scripts are not rerun while
 nothing they read changed, quiet frames are played at once); a second table gives, for 3v3 and
-6v6, the speed with every frame played in full, and with ``builtin`` (a script the shortcuts do
-not apply to) on both sides, so the shortcuts' share is plain. The compile happens before any
-clock starts. ``python -m benchmarks.sim [SECONDS]``.
+6v6, the speed with every frame played in full, with ``builtin`` (a script the shortcuts do not
+apply to) on both sides, and ``random`` against ``attack_closest`` with and without the
+shortcuts, so the shortcuts' share is plain. The compile happens before any clock starts.
+``python -m benchmarks.sim [SECONDS]``.
 """
-
 from __future__ import annotations
 
 import sys
@@ -20,10 +20,11 @@ SCENARIOS = ("3v3", "6v6", "12v12", "24v24", "48v48")
 SECONDS = 3.0  # measured time per scenario
 
 
-def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire", shortcuts: bool = True) -> dict:
+def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire", shortcuts: bool = True,
+            red: str | None = None) -> dict:
     """Play batches of about 0.1 s of games (new game indices each) until ``seconds`` have passed;
     the rates of the median batch (this machine's speed varies from second to second), and the
-    totals."""
+    totals. ``script`` plays blue, and red too unless ``red`` is given."""
     from starcraft_rl.sim.battle import R_FRAMES
     from starcraft_rl.sim.game import play_scripted_games
     from starcraft_rl.sim.scenarios import make_scenario, scenario_array
@@ -32,14 +33,15 @@ def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire",
 
     s = make_scenario(scenario)
     sc, table, k = scenario_array(s), unit_table(), script_index(script)
-    play_scripted_games(0, np.arange(1, dtype=np.int64), sc, table, k, k, 2400, shortcuts)  # compile / warm up
+    r = k if red is None else script_index(red)
+    play_scripted_games(0, np.arange(1, dtype=np.int64), sc, table, k, r, 2400, shortcuts)  # compile / warm up
     games = frames = 0
     batch = 8
     elapsed = 0.0
     batches = []  # (seconds, games, frames)
     while elapsed < seconds or len(batches) < 5:
         start = time.perf_counter()
-        out = play_scripted_games(0, np.arange(games, games + batch, dtype=np.int64), sc, table, k, k, 2400, shortcuts)
+        out = play_scripted_games(0, np.arange(games, games + batch, dtype=np.int64), sc, table, k, r, 2400, shortcuts)
         took = time.perf_counter() - start
         elapsed += took
         games += batch
@@ -51,6 +53,7 @@ def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire",
     return {
         "scenario": scenario,
         "script": script,
+        "red": script if red is None else red,
         "shortcuts": shortcuts,
         "units": s.n_units,
         "games": games,
@@ -69,7 +72,7 @@ def table(rows: list[dict], label: bool = False) -> str:
         head = f"{'':>30} " + head
     lines = [head, "-" * len(head)]
     for r in rows:
-        name = f"{r['script']} vs {r['script']}" + ("" if r["shortcuts"] else ", every frame")
+        name = f"{r['script']} vs {r['red']}" + ("" if r["shortcuts"] else ", every frame")
         lines.append(
             (f"{name:>30} " if label else "")
             + f"{r['scenario']:>8} {r['games_per_second']:>10,.0f} {r['frames_per_second']:>11,.0f} "
@@ -93,11 +96,14 @@ def main(seconds: float | None = None) -> list[dict]:
         f"a frame costs {growth:.1f}x more with {last['units']} units than with {first['units']} "
         f"({last['units'] / first['units']:.0f}x the units): the geometry cache and the scripts compare every pair"
     )
-    print("\nwhat the shortcuts buy: every frame played in full, and builtin (they do not apply to it):")
+    print("\nwhat the shortcuts buy: every frame played in full, builtin (they do not apply to it), and"
+          " random (skipped between its decisions) against attack_closest:")
     extra = []
     for scenario in SCENARIOS[:2]:
         extra.append(measure(scenario, seconds, "focus_fire", shortcuts=False))
         extra.append(measure(scenario, seconds, "builtin"))
+        extra.append(measure(scenario, seconds, "random", red="attack_closest"))
+        extra.append(measure(scenario, seconds, "random", shortcuts=False, red="attack_closest"))
     print(table(extra, label=True))
     return rows + extra
 
