@@ -47,7 +47,8 @@ FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
 # geometry cache (not on their own side's hit points, timers, events, the frame number, their
 # memory or dice). Called again on a battle in which none of these changed, they write the orders
 # they wrote last time; so a loop may skip them then, and skip frames in which only timers count
-# down (rules.quiet_ticks). A script added here must keep to this.
+# down (rules.quiet_ticks). A script added here must keep to this. (``random`` is not pure, but
+# between its decisions it does nothing at all, so the loop skips it too: random_next_decision.)
 PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST)
 
 # builtin AI timing (OpenBW): idle and attack-moving units rescan every 15 frames.
@@ -83,6 +84,22 @@ def closest_enemy(u, i: int, in_range_only: bool, reach, dist) -> int:
         if dist[i, j] < best_d:
             best, best_d = j, dist[i, j]
     return best
+
+
+@inline_kernel
+def closest_enemies(u, i: int, reach, dist):
+    """(closest_enemy in weapon range, closest_enemy over all) of unit i, in one pass: the same rows
+    as the two calls."""
+    best_in, d_in, best, d_all = -1, 1e18, -1, 1e18
+    for j in range(u.shape[0]):
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == u[i, TEAM]:
+            continue
+        d = dist[i, j]
+        if d < d_all:
+            best, d_all = j, d
+        if reach[i, j] != 0.0 and d < d_in:
+            best_in, d_in = j, d
+    return best_in, best
 
 
 @kernel
@@ -132,9 +149,9 @@ def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
-        j = closest_enemy(u, i, True, reach, dist)
+        j, k = closest_enemies(u, i, reach, dist)
         if j < 0:
-            j = closest_enemy(u, i, False, reach, dist)
+            j = k
         if j >= 0:
             attack(u, i, j)
 
@@ -167,11 +184,10 @@ def kiter(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
-        j = closest_enemy(u, i, True, reach, dist)
+        j, k = closest_enemies(u, i, reach, dist)
         if j < 0:
-            j = closest_enemy(u, i, False, reach, dist)
-            if j >= 0:
-                attack(u, i, j)
+            if k >= 0:
+                attack(u, i, k)
             continue
         if u[i, COOLDOWN] == 0.0 or u[i, LOCK] > 0.0:
             attack(u, i, j)  # ready, winding up, or locked after the shot
@@ -213,6 +229,19 @@ def random_player(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
                     attack(u, i, j)
                     break
                 k -= 1
+
+
+@kernel
+def random_next_decision(u, team: int, mem) -> int:
+    """The first frame at which ``random_player``, just called, will act again unless one of its
+    units first loses its order (stopped, or its target died): the earliest decision frame of its
+    living units (a large number if none lives). Until then a call does nothing (no orders, no
+    draws), so a loop may skip it while no order changes and nobody dies (sim/game.py)."""
+    due = 1 << 40
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
+            due = min(due, int(mem[i, MEM_NEXT]))
+    return due
 
 
 @kernel
