@@ -34,6 +34,7 @@ FOLDER_PREFIX = "starcraft_rl-"
 _FOLDER = re.compile(r"starcraft_rl-[0-9a-f]{16}")
 KEEP = 8  # folders of other source versions kept, the most recently used first
 MAX_AGE_DAYS = 14.0  # folders unused for longer are removed
+MIN_IDLE_S = 3600.0  # a folder used within the last hour is never removed for the count alone
 
 
 def source_key(root: Path = PACKAGE_ROOT) -> str:
@@ -68,10 +69,13 @@ def _writable(folder: Path) -> bool:
         return False
 
 
-def prune(base: Path, current: str, keep: int = KEEP, max_age_days: float = MAX_AGE_DAYS) -> list[Path]:
-    """Remove the folders of other source versions in ``base`` beyond the ``keep`` most recently
-    used or unused for ``max_age_days``; returns those removed. Only ``starcraft_rl-<hash>``
-    folders are touched."""
+def prune(base: Path, current: str, keep: int = KEEP, max_age_days: float = MAX_AGE_DAYS,
+          min_idle_s: float = MIN_IDLE_S) -> list[Path]:
+    """Remove the folders of other source versions in ``base`` unused for ``max_age_days``, or
+    beyond the ``keep`` most recently used and unused for ``min_idle_s``; returns those removed.
+    Only ``starcraft_rl-<hash>`` folders are touched. The idle time protects a folder that another
+    process may be using right now (a sweep started from an older checkout, a second worktree):
+    deleting it under that process would make its cache writes fail."""
     others = []
     try:
         for p in base.iterdir():
@@ -81,7 +85,8 @@ def prune(base: Path, current: str, keep: int = KEEP, max_age_days: float = MAX_
         return []
     others.sort(reverse=True)
     cutoff = time.time() - max_age_days * 86400.0
-    removed = [p for k, (mtime, p) in enumerate(others) if k >= keep or mtime < cutoff]
+    idle = time.time() - min_idle_s
+    removed = [p for k, (mtime, p) in enumerate(others) if mtime < cutoff or (k >= keep and mtime < idle)]
     for p in removed:
         shutil.rmtree(p, ignore_errors=True)
     return removed

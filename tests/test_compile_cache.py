@@ -155,16 +155,20 @@ def test_old_source_versions_are_pruned(tmp_path):
     for k in range(12):
         p = tmp_path / f"starcraft_rl-{k:016x}"
         p.mkdir()
-        age = 100 * 86400.0 if k == 0 else k * 60.0  # 0: unused for 100 days; 1..11: minutes
+        age = 100 * 86400.0 if k == 0 else k * 600.0  # 0: unused for 100 days; 1..11: k x 10 minutes
         os.utime(p, (now - age, now - age))
         folders.append(p)
     mine = tmp_path / "mine"  # not ours: never touched
     mine.mkdir()
     current = folders[11].name
+    # 0 is too old; 9 and 10 are beyond the 8 most recent others, but only those idle for min_idle_s go:
+    # with 95 minutes, 10 (idle 100 min) goes and 9 (idle 90 min) stays
+    removed = prune(tmp_path, current, keep=8, max_age_days=14.0, min_idle_s=95 * 60.0)
+    assert sorted(removed) == sorted([folders[0], folders[10]])
+    assert all(p.exists() for p in folders[1:10] + [folders[11], mine])
+    # with the default idle time (1 h), 9 goes too
     removed = prune(tmp_path, current, keep=8, max_age_days=14.0)
-    # kept: the current one and the 8 most recently used others (1..8); removed: 9, 10 (beyond) and 0 (old)
-    assert sorted(removed) == sorted([folders[0], folders[9], folders[10]])
-    assert all(p.exists() for p in folders[1:9] + [folders[11], mine])
+    assert removed == [folders[9]]
     assert prune(tmp_path / "missing", current) == []
 
 
