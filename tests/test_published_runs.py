@@ -1,0 +1,51 @@
+"""The published runs are reproducible: every non-incremental experiment's seed 0, against both
+opponents, retrained from its recorded overrides for its first 1000 games, writes the first 1000
+rows of the published games.csv byte for byte. A refactor of the game loop, the agent or the
+learners that changes any number fails here."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from starcraft_rl import cli
+from starcraft_rl.run.train import train
+
+ROOT = Path(__file__).resolve().parents[1]
+GAMES = 1000
+EXPERIMENTS = ("3v3_sarsa", "3v3_nfs", "6v6_sarsa", "6v6_nfs")
+OPPONENTS = {"focus_fire": ROOT / "results" / "runs", "builtin": ROOT / "results" / "builtin" / "runs"}
+# two cases in the default run (one learner, one scenario each); the rest with the slow tests
+FAST = {("3v3_sarsa", "builtin"), ("6v6_nfs", "focus_fire")}
+CASES = [pytest.param(e, o, id=f"{e}-{o}", marks=() if (e, o) in FAST else pytest.mark.slow)
+         for e in EXPERIMENTS for o in OPPONENTS]
+
+
+def compose_train(overrides: list[str]):
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from omegaconf import OmegaConf
+
+    cli.register_configs()
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(cli.conf_dir()), version_base="1.3"):
+        return OmegaConf.to_object(compose(config_name="train", overrides=overrides))
+
+
+def first_lines(path: Path, n: int) -> bytes:
+    with open(path, "rb") as f:
+        return b"".join(f.readline() for _ in range(n))
+
+
+@pytest.mark.parametrize(("experiment", "opponent"), CASES)
+def test_published_run_reproduces_byte_for_byte(experiment, opponent, tmp_path):
+    run = OPPONENTS[opponent] / experiment / "seed0"
+    overrides = yaml.safe_load((run / ".hydra" / "overrides.yaml").read_text())
+    assert f"opponent={opponent}" in overrides and not any(o.startswith("init=") for o in overrides)
+    cfg = compose_train([o for o in overrides if not o.startswith("games=")] + [f"games={GAMES}", "progress=false"])
+    train(cfg, tmp_path)
+    got = (tmp_path / "games.csv").read_bytes()
+    assert got.count(b"\n") == GAMES + 1
+    assert got == first_lines(run / "games.csv", GAMES + 1)
