@@ -72,7 +72,7 @@ def training_rate(scenario: str, algo: str, games: int) -> float:
 
 
 def main(argv: list[str] | None = None) -> None:
-    argv = sys.argv[1:] if argv is None else argv
+    """``argv``: [GAMES] from the command line (``python -m benchmarks.learn 500``); none under benchmarks.run."""
     games = int(argv[0]) if argv else GAMES
     print("decision cost (sensing + both networks for evade and every enemy, mid-battle positions)")
     for scen in ("3v3", "6v6"):
@@ -87,4 +87,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    main(sys.argv[1:])
