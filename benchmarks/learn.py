@@ -23,37 +23,30 @@ def decision_cost(scenario: str, repeats: int = 20000) -> dict:
     mid-battle positions of scripted games (frames 30..90 of game 0), random networks."""
     from numba import njit
 
-    from starcraft_rl.viz.inspect import battle_at
-    from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
+    from starcraft_rl.agent.controller import new_scratch, score_candidates
+    from starcraft_rl.agent.params import agent_params
     from starcraft_rl.config import AgentConfig
-    from starcraft_rl.learn.qnet import init_weights
-    from starcraft_rl.play import score_candidates
+    from starcraft_rl.learn.qnet import Weights, init_weights
+    from starcraft_rl.viz.inspect import battle_at
 
     @njit(cache=False)
-    def loop(u, table, ap, n_b, diag, w1, b1, w2, b2, repeats):
-        n = u.shape[0]
-        d, h = w1.shape[1], w1.shape[2]
-        x, nz_idx, nz_val = np.zeros(d), np.zeros(d, dtype=np.int64), np.zeros(d)
-        q, cand = np.zeros(n + 1), np.zeros(n + 1, dtype=np.int64)
-        h0, pre, hb = np.zeros(h), np.zeros(h), np.zeros(h)
-        cidx, cval = np.zeros(8, dtype=np.int64), np.zeros(8)
-        ob, db = np.zeros(n, dtype=np.int64), np.zeros(n)
-        s = 0.0
+    def loop(u, table, ap, n_b, diag, w, repeats):
+        s = new_scratch(w.w1.shape[1], w.w1.shape[2], u.shape[0])
+        total = 0.0
         for r in range(repeats):
-            nc, nnz = score_candidates(u, r % n_b, table, ap, n_b, diag, -1, w1, b1, w2, b2,
-                                       x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval, ob, db)
-            s += q[0] + nnz
-        return s
+            _, nnz = score_candidates(u, r % n_b, table, ap, n_b, diag, -1, w, s)
+            total += s.q[0] + nnz
+        return total
 
     ap = agent_params(AgentConfig())
-    w = [np.ascontiguousarray(a) for a in init_weights(int(ap[AP_INPUT_SIZE]), 50, 0, 1.0, 1.0)]
+    w = Weights(*(np.ascontiguousarray(a) for a in init_weights(ap.input_size, 50, 0, 1.0, 1.0)))
     times = []
     for frame in (30, 60, 90):
         u, scn, table, _ = battle_at(scenario, 0, 0, frame, "focus_fire", "focus_fire")
         diag = float(np.hypot(scn.width, scn.height))
-        loop(u, table, ap, scn.n_blue, diag, *w, 10)
+        loop(u, table, ap, scn.n_blue, diag, w, 10)
         t0 = time.perf_counter()
-        loop(u, table, ap, scn.n_blue, diag, *w, repeats)
+        loop(u, table, ap, scn.n_blue, diag, w, repeats)
         times.append((time.perf_counter() - t0) / repeats)
     return {"us/decision": 1e6 * float(np.mean(times))}
 

@@ -14,6 +14,8 @@ from typing import Optional
 OPPONENTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random")
 ALGOS = ("sarsa", "nfs")
 FORMATS = ("text", "json")
+DEAD_REWARDS = ("mean_living", "own")
+END_REWARDS = ("all", "living")
 
 
 @dataclass
@@ -58,6 +60,11 @@ class AgentConfig:
     dead_reward: str = "mean_living"
     """reward of a unit that dies mid-action: ``mean_living`` (the mean reward of its living allies'
     actions under way, Sec. III-D2) or ``own`` (its own STMR)"""
+    end_reward: str = "all"
+    """who gets win_reward / loss_reward at the game's end, on its last decision's reward: ``all``
+    every unit that decided in the game, dead or alive (the published runs), or ``living`` only
+    those alive when the game's last frame began (survivors, and units killed in that frame).
+    Training and the environments pay by this one rule (agent/controller.py)"""
 
 
 @dataclass

@@ -1,5 +1,6 @@
 """The PettingZoo and Gymnasium environments (issue 7): PettingZoo's own API and seeding tests, random
-agents through hundreds of games, the same games as play.py for the same decisions, determinism."""
+agents through hundreds of games, training's games and rewards for the same decisions, the end-of-game
+reward rule, determinism."""
 
 from __future__ import annotations
 
@@ -14,18 +15,16 @@ pytest.importorskip("gymnasium")
 from gymnasium.utils.env_checker import check_env
 from pettingzoo.test import parallel_api_test, parallel_seed_test
 
+from starcraft_rl.agent.controller import play_agent_game
 from starcraft_rl.agent.layout import input_size
-from starcraft_rl.agent.params import AP_LOSS, AP_SCALE, AP_WIN
 from starcraft_rl.agent.sensing import sense_dense
 from starcraft_rl.config import AgentConfig
 from starcraft_rl.envs import gym_env, parallel_env
-from starcraft_rl.envs.loop import A_PREV_TARGET
 from starcraft_rl.learn.exploration import POLICY_GREEDY
-from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, init_weights
+from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, init_weights
 from starcraft_rl.learn.transitions import new_store
-from starcraft_rl.play import play_agent_game
-from starcraft_rl.sim.battle import ALIVE, N_RESULTS, R_OUTCOME
-from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.battle import ALIVE, DIED, N_RESULTS, R_OUTCOME
+from starcraft_rl.sim.game import new_record
 
 
 def random_actions(env, obs, rng) -> dict[str, int]:
@@ -66,16 +65,16 @@ def test_observation_rows_are_the_paper_inputs():
     rng = np.random.default_rng(0)
     for _ in range(8):
         obs, *_ = env.step(random_actions(env, obs, rng))
-    u, ap, n_b = env._u, env._ap, 3
+    u, ap, n_b, table, diag = env._b.u, env._ap, 3, env._setup.table, env._setup.diag
     for a in env.agents:
         i = env._index[a]
-        want = sense_dense(u, i, -1, -1, env._table, ap, 3, 3, env._diag)
+        want = sense_dense(u, i, -1, -1, table, ap, 3, 3, diag)
         np.testing.assert_array_equal(obs[a]["observation"][0], want.astype(np.float32))
         for k in range(3):
             row = obs[a]["observation"][1 + k]
             if u[n_b + k, ALIVE] == 1.0:
-                prev = int(env._A[i, A_PREV_TARGET])
-                want = sense_dense(u, i, n_b + k, prev, env._table, ap, 3, 3, env._diag)
+                prev = int(env._ag.prev_target[i])
+                want = sense_dense(u, i, n_b + k, prev, table, ap, 3, 3, diag)
                 np.testing.assert_array_equal(row, want.astype(np.float32))
             else:
                 assert not row.any() and obs[a]["action_mask"][1 + k] == 0
@@ -105,7 +104,7 @@ def test_random_agents_through_hundreds_of_games():
                 assert set(env.agents) <= left  # the agent set only shrinks, and only as units die
                 for a in set(left) - set(env.agents):
                     assert terms[a] or truncs[a]
-                    assert env._u[env._index[a], ALIVE] == 0.0 or not env.agents  # dead, or the game is over
+                    assert env._b.u[env._index[a], ALIVE] == 0.0 or not env.agents  # dead, or the game is over
                 left = set(env.agents)
                 if not env.agents:
                     outcomes.add(next(iter(infos.values()))["outcome"])
@@ -140,45 +139,77 @@ def test_same_seed_same_trajectory():
     assert env.game == 2
 
 
-@pytest.mark.parametrize("scenario", ["1v1", "1v2", "1v3"])
-def test_the_same_decisions_play_the_same_game_as_play_py(scenario):
-    """A greedy network policy in the env gives play.py's game: result, decisions and rewards.
-    With one learning unit: where several decide in the same frame, play.py lets each see the
-    orders its allies have just given, the parallel env shows them all the frame before anyone acts."""
-    w1, b1, w2, b2 = init_weights(input_size(9, 6), 50, seed=2, output_scale=1.0)
-    for game in range(6):
-        env = parallel_env(scenario, opponent="focus_fire", seed=11)
-        obs, infos = env.reset(options={"game": game})
-        decisions, decided, total = 0, set(), 0.0
-        while env.agents:
-            acts = {}
-            for a in env.agents:
-                if infos[a]["busy"]:
-                    continue
-                x = obs[a]["observation"].astype(np.float64)
-                q = [float(w2[EVADE_NET] @ np.tanh(b1[EVADE_NET] + x[0] @ w1[EVADE_NET]) + b2[EVADE_NET])]
-                for k in range(1, 7):
-                    h = np.tanh(b1[ATTACK_NET] + x[k] @ w1[ATTACK_NET])
-                    q.append(float(w2[ATTACK_NET] @ h + b2[ATTACK_NET]) if obs[a]["action_mask"][k] else -np.inf)
-                acts[a] = int(np.argmax(q))
-                decisions += 1
-                decided.add(a)
-            last = set(env.agents)
-            obs, rewards, _, _, infos = env.step(acts)
-            total += sum(rewards.values())
-        won = next(iter(infos.values()))["outcome"] == 1
-        bonus = (env._ap[AP_WIN] if won else env._ap[AP_LOSS]) * env._ap[AP_SCALE]
+def greedy_actions(obs, infos, agents, w) -> dict[str, int]:
+    """The networks' greedy choice on the env's observation rows, for the agents that must decide."""
+    w1, b1, w2, b2 = w
+    acts = {}
+    for a in agents:
+        if infos[a]["busy"]:
+            continue
+        x = obs[a]["observation"].astype(np.float64)
+        q = [float(w2[EVADE_NET] @ np.tanh(b1[EVADE_NET] + x[0] @ w1[EVADE_NET]) + b2[EVADE_NET])]
+        for k in range(1, x.shape[0]):
+            h = np.tanh(b1[ATTACK_NET] + x[k] @ w1[ATTACK_NET])
+            q.append(float(w2[ATTACK_NET] @ h + b2[ATTACK_NET]) if obs[a]["action_mask"][k] else -np.inf)
+        acts[a] = int(np.argmax(q))
+    return acts
 
-        T, R, P_idx, P_val, cnt = new_store(64, 4096)
+
+@pytest.mark.parametrize("end_reward", ["all", "living"])
+@pytest.mark.parametrize("scenario", ["1v1", "1v2", "1v3"])
+def test_the_same_decisions_play_trainings_game_and_pay_its_rewards(scenario, end_reward):
+    """A greedy network policy in the env gives training's game (agent/controller.py
+    play_agent_game): the result, the decisions, and step for step the reward of each stored
+    transition, bit for bit. With one learning unit: where several decide in the same frame,
+    training lets each see the orders its allies have just given, the parallel env shows them all
+    the frame before anyone acts."""
+    w = Weights(*init_weights(input_size(9, 6), 50, seed=2, output_scale=1.0))
+    agent = AgentConfig(end_reward=end_reward)
+    for game in range(6):
+        env = parallel_env(scenario, opponent="focus_fire", seed=11, agent_config=agent)
+        obs, infos = env.reset(options={"game": game})
+        decisions, paid = 0, []
+        while env.agents:
+            acts = greedy_actions(obs, infos, env.agents, w)
+            decisions += len(acts)
+            obs, rewards, _, _, infos = env.step(acts)
+            paid.append(rewards["marine_0"])
+
         result = np.zeros(N_RESULTS)
-        T, R, P_idx, P_val, n_dec, _ = play_agent_game(
-            11, game, env._sc, env._table, env._ap, script_index("focus_fire"), POLICY_GREEDY, 1.0, True,
-            w1, b1, w2, b2, T, R, P_idx, P_val, cnt, 2400, result, np.zeros((0, 0, 0)))
+        store, n_dec, total = play_agent_game(11, game, env._setup, w, new_store(64, 4096), POLICY_GREEDY, 1.0,
+                                              True, result, new_record(0, env._b.u.shape[0]))
         np.testing.assert_array_equal(result, env._result)
-        assert n_dec == decisions
-        # play.py pays the end-of-game reward to every unit that ever decided; the env to the last step's
-        assert math.isclose(total - bonus * len(last), R[: cnt[0]].sum() - bonus * len(decided), abs_tol=1e-9)
-        assert won == (result[R_OUTCOME] == 1.0)
+        assert n_dec == decisions == store.cnt[0] == len(paid)
+        assert paid == store.R[: store.cnt[0]].tolist()  # one transition closes in each step
+        assert math.isclose(total, sum(paid), abs_tol=1e-9)
+
+
+def test_end_reward_living_pays_only_the_units_alive_in_the_last_frame():
+    """The same 3v3 episodes under end_reward=all and =living differ only in the last step, and
+    only for agents that decided and died before the game's last frame (long steps, so that some do)."""
+    w = Weights(*init_weights(input_size(9, 6), 50, seed=3, output_scale=1.0))
+    envs = {rule: parallel_env("3v3", opponent="builtin", seed=5, decision_interval=50,
+                               agent_config=AgentConfig(end_reward=rule)) for rule in ("all", "living")}
+    differed = 0
+    for game in range(12):
+        steps = {}
+        for rule, env in envs.items():
+            obs, infos = env.reset(options={"game": game})
+            steps[rule] = []
+            while env.agents:
+                obs, rewards, _, _, infos = env.step(greedy_actions(obs, infos, env.agents, w))
+                steps[rule].append(rewards)
+        assert len(steps["all"]) == len(steps["living"])
+        assert steps["all"][:-1] == steps["living"][:-1]
+        env = envs["living"]
+        bonus = env._ap.loss_reward if env._result[R_OUTCOME] < 0.5 else env._ap.win_reward
+        for a, r in steps["all"][-1].items():
+            i = env._index[a]
+            lived = env._b.u[i, ALIVE] == 1.0 or env._b.ev[i, DIED] == 1.0
+            want = r if lived else r - bonus * env._ap.reward_scale
+            assert math.isclose(steps["living"][-1][a], want, abs_tol=1e-12)
+            differed += not lived
+    assert differed > 0  # the case the rule is about happened
 
 
 def test_decision_interval_steps_every_agent():
@@ -211,7 +242,7 @@ def test_time_limit_truncates_with_the_loss_reward():
     assert all(truncs.values()) and not any(terms.values())
     assert env.frame == 30 and next(iter(infos.values()))["outcome"] == 0
     # nobody was within reach in 30 frames, so the last step pays the loss (or draw) reward alone
-    assert all(r == env._ap[AP_LOSS] * env._ap[AP_SCALE] for r in rewards.values())
+    assert all(r == env._ap.loss_reward * env._ap.reward_scale for r in rewards.values())
 
 
 def test_gym_wrapper_controls_the_blue_side():

@@ -74,7 +74,7 @@ def test_events_rebuilt_from_the_battle_are_the_simulators(scenario, blue, red):
 def _run_folder(tmp_path, scenario="3v3"):
     """A run folder holding random networks (output weights too, so that the agent's choices vary)."""
     agent = AgentConfig()
-    d = int(agent_params(agent)[14])
+    d = agent_params(agent).input_size
     weights = tuple(np.ascontiguousarray(a) for a in init_weights(d, 8, 5, 1.0, output_scale=1.0))
     run = tmp_path / "run"
     checkpoint.save(run / "checkpoints" / "last.pt", weights, 10,

@@ -16,7 +16,6 @@ import math
 
 from numba import njit
 
-from starcraft_rl.agent.params import AP_HOLD, AP_NEAR, AP_SURROUNDED, AP_TIME_LIMIT
 from starcraft_rl.sim.battle import ALIVE, HIT_ON, HP, ORDER, ORDER_STOP, ORDER_X, ORDER_Y, TEAM, TYPE, X, Y
 from starcraft_rl.sim.scripts import attack, move
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SIGHT_RANGE, WEAPON_RANGE
@@ -32,7 +31,7 @@ ACT_RULE = 3  # phase one: the simple rule decides, frame by frame, nothing is l
 def enemy_near(u, i: int, dist, ap) -> bool:
     """Phase two begins once a living enemy's centre is within near_distance (centre xy_length)."""
     for j in range(u.shape[0]):
-        if u[j, ALIVE] == 1.0 and u[j, TEAM] != u[i, TEAM] and dist[i, j] <= ap[AP_NEAR]:
+        if u[j, ALIVE] == 1.0 and u[j, TEAM] != u[i, TEAM] and dist[i, j] <= ap.near_distance:
             return True
     return False
 
@@ -79,7 +78,7 @@ def evade_point(u, i: int, table, ap, width: float, height: float):
         return u[i, X], u[i, Y], True
     vx /= n
     vy /= n
-    if math.sqrt(vx * vx + vy * vy) < ap[AP_SURROUNDED] * rng_px:
+    if math.sqrt(vx * vx + vy * vy) < ap.surrounded_threshold * rng_px:
         return u[i, X], u[i, Y], True
     px = min(max(u[i, X] + vx, table[ti, BOX_LEFT]), width - 1.0 - table[ti, BOX_RIGHT])
     py = min(max(u[i, Y] + vy, table[ti, BOX_UP]), height - 1.0 - table[ti, BOX_DOWN])
@@ -94,7 +93,7 @@ def action_finished(u, ev, i: int, act: int, target: int, start: int, frame: int
     if act == ACT_NONE or act == ACT_RULE:
         return True
     elapsed = frame - start
-    if elapsed >= ap[AP_TIME_LIMIT]:
+    if elapsed >= ap.action_time_limit:
         return True
     if act == ACT_ATTACK:
         return u[target, ALIVE] == 0.0 or int(ev[i, HIT_ON]) == target
@@ -103,7 +102,7 @@ def action_finished(u, ev, i: int, act: int, target: int, start: int, frame: int
             return True
         dx, dy = u[i, ORDER_X] - u[i, X], u[i, ORDER_Y] - u[i, Y]
         return dx * dx + dy * dy < 1.0
-    return elapsed >= ap[AP_HOLD]  # ACT_HOLD
+    return elapsed >= ap.evade_hold_frames  # ACT_HOLD
 
 
 @njit(cache=True)

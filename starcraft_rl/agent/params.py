@@ -1,50 +1,65 @@
-"""The agent's settings as a float array for the compiled loop (indices named here, values from
-``config.AgentConfig``)."""
+"""The agent's settings as the compiled code takes them: ``AgentParams``, a typed bundle built once
+from ``config.AgentConfig`` (read by name, ``ap.near_distance``).
+
+The sensing kernels index it by position with the ``AP_*`` constants (``ap[AP_GRID]``), which are
+the fields' positions: numba reads a constant index into a named tuple at compile time.
+"""
 
 from __future__ import annotations
 
-import numpy as np
+from typing import NamedTuple
 
 from starcraft_rl.agent.layout import input_size
-from starcraft_rl.config import AgentConfig
-
-AP_MAX_UNITS = 0
-AP_GRID = 1
-AP_CELL = 2
-AP_NEAR = 3
-AP_TIME_LIMIT = 4
-AP_REACH_MARGIN = 5
-AP_SURROUNDED = 6
-AP_HOLD = 7
-AP_KAPPA = 8
-AP_KILL = 9
-AP_WIN = 10
-AP_LOSS = 11
-AP_SCALE = 12
-AP_DEAD_MEAN = 13
-AP_INPUT_SIZE = 14
-N_AP = 15
-
-DEAD_REWARDS = ("mean_living", "own")
+from starcraft_rl.config import DEAD_REWARDS, END_REWARDS, AgentConfig
 
 
-def agent_params(cfg: AgentConfig) -> np.ndarray:
-    if cfg.dead_reward not in DEAD_REWARDS:
-        raise ValueError(f"agent.dead_reward='{cfg.dead_reward}' is not one of {', '.join(DEAD_REWARDS)}")
-    p = np.zeros(N_AP)
-    p[AP_MAX_UNITS] = cfg.max_units
-    p[AP_GRID] = cfg.grid_cells
-    p[AP_CELL] = cfg.cell_size
-    p[AP_NEAR] = cfg.near_distance
-    p[AP_TIME_LIMIT] = cfg.action_time_limit
-    p[AP_REACH_MARGIN] = cfg.reach_margin
-    p[AP_SURROUNDED] = cfg.surrounded_threshold
-    p[AP_HOLD] = cfg.evade_hold_frames
-    p[AP_KAPPA] = cfg.stmr_decay
-    p[AP_KILL] = cfg.kill_reward
-    p[AP_WIN] = cfg.win_reward
-    p[AP_LOSS] = cfg.loss_reward
-    p[AP_SCALE] = cfg.reward_scale
-    p[AP_DEAD_MEAN] = 1.0 if cfg.dead_reward == "mean_living" else 0.0
-    p[AP_INPUT_SIZE] = input_size(cfg.grid_cells, cfg.max_units)
-    return p
+class AgentParams(NamedTuple):
+    max_units: int
+    grid_cells: int
+    cell_size: float
+    near_distance: float
+    action_time_limit: int
+    reach_margin: float
+    surrounded_threshold: float
+    evade_hold_frames: int
+    stmr_decay: float
+    kill_reward: float
+    win_reward: float
+    loss_reward: float
+    reward_scale: float
+    dead_reward_mean: bool
+    """agent.dead_reward == mean_living"""
+    input_size: int
+    """layout.input_size(grid_cells, max_units)"""
+    end_reward_all: bool
+    """agent.end_reward == all"""
+
+
+(AP_MAX_UNITS, AP_GRID, AP_CELL, AP_NEAR, AP_TIME_LIMIT, AP_REACH_MARGIN, AP_SURROUNDED, AP_HOLD, AP_KAPPA,
+ AP_KILL, AP_WIN, AP_LOSS, AP_SCALE, AP_DEAD_MEAN, AP_INPUT_SIZE, AP_END_ALL) = range(len(AgentParams._fields))
+N_AP = len(AgentParams._fields)
+
+
+def agent_params(cfg: AgentConfig) -> AgentParams:
+    for key, value, allowed in (("dead_reward", cfg.dead_reward, DEAD_REWARDS),
+                                ("end_reward", cfg.end_reward, END_REWARDS)):
+        if value not in allowed:
+            raise ValueError(f"agent.{key}='{value}' is not one of {', '.join(allowed)}")
+    return AgentParams(
+        max_units=int(cfg.max_units),
+        grid_cells=int(cfg.grid_cells),
+        cell_size=float(cfg.cell_size),
+        near_distance=float(cfg.near_distance),
+        action_time_limit=int(cfg.action_time_limit),
+        reach_margin=float(cfg.reach_margin),
+        surrounded_threshold=float(cfg.surrounded_threshold),
+        evade_hold_frames=int(cfg.evade_hold_frames),
+        stmr_decay=float(cfg.stmr_decay),
+        kill_reward=float(cfg.kill_reward),
+        win_reward=float(cfg.win_reward),
+        loss_reward=float(cfg.loss_reward),
+        reward_scale=float(cfg.reward_scale),
+        dead_reward_mean=cfg.dead_reward == "mean_living",
+        input_size=input_size(cfg.grid_cells, cfg.max_units),
+        end_reward_all=cfg.end_reward == "all",
+    )

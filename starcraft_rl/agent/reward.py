@@ -6,28 +6,29 @@ kappa once per frame (the paper's "when time passes ... decreases by a decaying 
 is the game's unit of time), incrementally: m <- kappa m + R_frame, so r_t = m at the action's end.
 Kills count for the unit whose bullet killed (eq. 5 per unit). A unit that dies receives the mean
 of its living allies' running rewards at that moment (Sec. III-D2; ``dead_reward=own`` keeps its
-own), as a terminal transition; at the game's end every unit's last transition, dead or alive,
-also gets the win or loss reward. All rewards are multiplied by ``reward_scale`` when stored.
+own), as a terminal transition; at the game's end the last transition of every unit that decided
+(``end_reward=all``; ``living``: of those alive when the last frame began) also gets the win or loss
+reward. All rewards are multiplied by ``reward_scale`` when paid. Where and when each rule is
+applied, for training and the environments alike: agent/controller.py.
 """
 
 from __future__ import annotations
 
 from numba import njit
 
-from starcraft_rl.agent.params import AP_KAPPA, AP_KILL
-from starcraft_rl.sim.battle import DEALT, KILLS, RECEIVED
+from starcraft_rl.sim.battle import ALIVE, DEALT, DIED, KILLS, RECEIVED
 
 
 @njit(cache=True, inline="always")
 def frame_reward(ev, i: int, ap) -> float:
     """eq. 5 for unit i in the frame just played."""
-    return ev[i, DEALT] - ev[i, RECEIVED] + ap[AP_KILL] * ev[i, KILLS]
+    return ev[i, DEALT] - ev[i, RECEIVED] + ap.kill_reward * ev[i, KILLS]
 
 
 @njit(cache=True, inline="always")
 def stmr_step(memory: float, r_frame: float, ap) -> float:
     """One frame of the short-term memory reward: kappa * memory + R."""
-    return ap[AP_KAPPA] * memory + r_frame
+    return ap.stmr_decay * memory + r_frame
 
 
 @njit(cache=True)
@@ -49,3 +50,10 @@ def stmr(rewards, kappa: float = 0.8) -> float:
     """r_t = sum_i R_i kappa^(f - i) for per-frame rewards R_0..R_f (a reference for tests)."""
     f = len(rewards) - 1
     return float(sum(r * kappa ** (f - i) for i, r in enumerate(rewards)))
+
+
+@njit(cache=True, inline="always")
+def end_reward_due(u, ev, i: int, decided: bool, ap) -> bool:
+    """Whether blue unit i gets the end-of-game reward (``agent.end_reward``): ``all``, if it decided
+    in this game; ``living``, if it also lived when the last frame began (alive, or died in it)."""
+    return decided and (ap.end_reward_all or u[i, ALIVE] == 1.0 or ev[i, DIED] == 1.0)

@@ -206,7 +206,7 @@ def sense_dense(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, n_
     """The whole input vector of unit i for candidate j (-1: evade), from Python (tests, tools)."""
     import numpy as np
 
-    x = np.zeros(int(ap[14]))
+    x = np.zeros(int(ap.input_size))
     n = u.shape[0]
     sense_shared(u, i, table, ap, n_ally0, n_enemy0, x, np.zeros(n, dtype=np.int64), np.zeros(n))
     if j >= 0:

@@ -18,6 +18,8 @@ from typing import Any
 
 from starcraft_rl.config import (
     ALGOS,
+    DEAD_REWARDS,
+    END_REWARDS,
     FORMATS,
     OPPONENTS,
     AgentConfig,
@@ -30,7 +32,6 @@ from starcraft_rl.config import (
     TrainConfig,
 )
 
-DEAD_REWARDS = ("mean_living", "own")
 MAX_WORKERS = 256
 MAX_SWEEP_JOBS = 200  # a multirun sweep larger than this is checked only for its first jobs
 
@@ -115,6 +116,7 @@ def validate_agent(cfg: AgentConfig, prefix: str = "agent.") -> None:
     within(prefix + "stmr_decay", cfg.stmr_decay, 0.0, 1.0)
     above(prefix + "reward_scale", cfg.reward_scale, 0)
     one_of(prefix + "dead_reward", cfg.dead_reward, DEAD_REWARDS)
+    one_of(prefix + "end_reward", cfg.end_reward, END_REWARDS)
 
 
 def validate_learner(cfg: LearnerConfig, prefix: str = "algo.") -> None:

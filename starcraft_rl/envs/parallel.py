@@ -27,29 +27,34 @@ in each step's dicts, but only the agents whose action finished must decide: ``i
 False for them. A busy agent's unit carries on with its action and its entry in ``actions`` is
 ignored (it may be omitted); a non-busy agent must have one. So each agent sees exactly the
 paper's decision points, and a learner that skips its busy steps sees the paper's transitions.
-Agents that must decide in the same frame decide simultaneously, on that frame's observations
-(play.py decides them one after another, each seeing the orders its allies have just given); with
-one learning unit the env plays play.py's games exactly (tests/test_envs.py).
+The frames are played by the training loop's own function (agent/controller.py ``advance``), so
+the frame order, the decision points and every reward are training's. Agents that must decide in the
+same frame decide simultaneously, on that frame's observations (training decides them one after
+another, each seeing the orders its allies have just given); with one learning unit the env plays
+training's games exactly (tests/test_envs.py).
 ``decision_interval=N`` instead makes every step N frames: every living agent decides at every step
 (the last order stands between steps: an attack goes on attacking, an evade point once reached is
 kept; action completion and ``action_time_limit`` play no part).
 
 Phase one (Sec. II-B3): with ``phase_one="rule"`` (default) an agent with no enemy within
 ``near_distance`` is driven by the paper's simple rule inside the env (attack the enemy with the
-fewest hit points) and is busy; it decides from the first frame an enemy is near, as in play.py.
+fewest hit points) and is busy; it decides from the first frame an enemy is near, as in training.
 ``reset`` plays the opening walk until the first agent must decide. ``phase_one="agent"``: the
 agents decide from the first frame.
 
-Rewards (Sec. III-D, the same rules as play.py, times ``agent_config.reward_scale``): per frame
+Rewards (Sec. III-D, training's rules, paid by the same code, times ``agent_config.reward_scale``): per frame
 R = damage dealt - damage received + kill_reward x kills (eq. 5; a kill is credited to the unit
 whose bullet killed), summed over the agent's action with the short-term memory decay kappa
 (m <- kappa m + R each frame) and paid in the step in which the action finishes (decision_interval:
 at the end of each step); a step in which no action of an agent ends pays it 0. A unit that dies is paid, in that step, the mean running
-reward of its living allies' actions under way (``dead_reward="own"``: its own). At the game's end
-every agent still in ``env.agents`` at the start of the last step (so including those that die in
-it) is also paid win_reward if blue won, loss_reward otherwise (loss, draw, timeout). Departure from
-play.py: there a unit that died earlier gets the end-of-game reward on its last transition too; an
-agent that has left a PettingZoo env can be paid nothing more. Frames in phase one pay nothing.
+reward of its living allies' actions under way (``dead_reward="own"``: its own). At the game's end,
+in the last step, win_reward if blue won, loss_reward otherwise (loss, draw, timeout) goes to the
+agents that ``agent_config.end_reward`` names, as in training: ``"all"`` (the default, the published
+runs' rule) every agent that has decided in the game, ``"living"`` those among them alive when the
+game's last frame began. An agent that never decided (phase one all game) gets none. Under ``"all"``
+an agent that died before the last step is owed it too, on its last transition, which training pays
+but a PettingZoo env cannot (the agent has left); with ``"living"`` every reward training pays is
+paid here as well. Frames in phase one pay nothing.
 
 Episode end: ``terminated`` when a side has no units left (and for each agent whose unit dies);
 ``truncated`` for the living agents when ``time_limit`` frames have been played with both sides alive.
@@ -65,31 +70,32 @@ in sim/battle.py, for centralised critics.
 
 from __future__ import annotations
 
-import math
 from typing import Any, ClassVar
 
 import gymnasium
 import numpy as np
 from pettingzoo import ParallelEnv
 
-from starcraft_rl.agent.params import AP_INPUT_SIZE, AP_LOSS, AP_SCALE, AP_WIN, agent_params
-from starcraft_rl.config import OPPONENTS, AgentConfig
-from starcraft_rl.envs.loop import (
-    A_READY,
+from starcraft_rl.agent.controller import (
     GAME_OVER,
-    N_A,
+    Decider,
     advance,
     issue_actions,
-    observe,
-    reset_agents,
-    settle,
+    make_setup,
+    new_agents,
+    new_scratch,
+    start_agents,
 )
-from starcraft_rl.sim.battle import ALIVE, HP, N_EVENTS, N_FIELDS, N_RESULTS, R_OUTCOME, R_TIMEOUT, X, Y
-from starcraft_rl.sim.geometry import update_geometry
-from starcraft_rl.sim.rng import RED_STREAM, SIM_STREAM, seed_stream
-from starcraft_rl.sim.rules import clear_events
-from starcraft_rl.sim.scenarios import Scenario, make_scenario, reset_battle, scenario_array
-from starcraft_rl.sim.scripts import MEM_FIELDS, script_index
+from starcraft_rl.agent.params import agent_params
+from starcraft_rl.config import OPPONENTS, AgentConfig
+from starcraft_rl.envs.observe import observe
+from starcraft_rl.learn.exploration import POLICY_GREEDY
+from starcraft_rl.learn.qnet import Weights
+from starcraft_rl.learn.transitions import new_store
+from starcraft_rl.sim.battle import ALIVE, HP, N_FIELDS, N_RESULTS, R_OUTCOME, R_TIMEOUT, X, Y
+from starcraft_rl.sim.game import new_battle, new_record, start_game
+from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
+from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
 
 PHASE_ONE = ("rule", "agent")
@@ -129,35 +135,25 @@ class MarineParallelEnv(ParallelEnv):
         self.render_mode = render_mode
         self.phase_one = phase_one
 
-        self._sc = scenario_array(self.scenario)
-        self._table = unit_table()
         self._ap = agent_params(self.agent_config)
-        self._opp = script_index(opponent)
+        self._setup = make_setup(scenario_array(self.scenario), unit_table(), self._ap, script_index(opponent),
+                                 self.time_limit, rule=phase_one == "rule")
         self._n_b, self._n_r = n_b, n_r
         self._n_actions = 1 + m
-        self._d = int(self._ap[AP_INPUT_SIZE])
-        self._diag = math.sqrt(self.scenario.width ** 2 + self.scenario.height ** 2)
+        self._d = self._ap.input_size
         n = n_b + n_r
-        self._u = np.zeros((n, N_FIELDS))
-        self._ev = np.zeros((n, N_EVENTS))
-        self._reach = np.zeros((n, n))
-        self._dist = np.zeros((n, n))
-        self._mem_r = np.zeros((n, MEM_FIELDS))
-        self._rng = np.zeros(1, dtype=np.uint64)
-        self._rng_r = np.zeros(1, dtype=np.uint64)
-        self._A = np.zeros((n_b, N_A), dtype=np.int64)
-        self._stmr = np.zeros(n_b)
-        self._reward = np.zeros(n_b)
-        self._open_mask = np.zeros(n_b, dtype=np.bool_)
-        self._alive_mask = np.zeros(n_b, dtype=np.bool_)
+        # the controller's bundles: the battle, the agents' state, and a Decider that leaves the
+        # decisions to the caller (its networks are never used; no transition is ever stored)
+        self._b = new_battle(n)
+        self._ag = new_agents(n_b)
+        d = self._d
+        self._decider = Decider(False, POLICY_GREEDY, 1.0, False, 0,
+                                Weights(np.zeros((2, d, 1)), np.zeros((2, 1)), np.zeros((2, 1)), np.zeros(2)),
+                                new_scratch(d, 1, n))
+        self._store = new_store(1, 1)
+        self._no_record = new_record(0, n)
         self._result = np.zeros(N_RESULTS)
         self._actions = np.full(n_b, -1, dtype=np.int64)
-        # observe() scratch
-        self._x = np.zeros(self._d)
-        self._order_buf = np.zeros(n, dtype=np.int64)
-        self._dist_buf = np.zeros(n)
-        self._cidx = np.zeros(8, dtype=np.int64)
-        self._cval = np.zeros(8)
 
         self.possible_agents = [f"marine_{i}" for i in range(n_b)]
         self.agents: list[str] = []
@@ -202,24 +198,15 @@ class MarineParallelEnv(ParallelEnv):
             self._game = -1
         options = options or {}
         self._game = int(options["game"]) if "game" in options else self._game + 1
-        u, ev = self._u, self._ev
-        seed_stream(self._rng, self._seed, self._game, SIM_STREAM)
-        seed_stream(self._rng_r, self._seed, self._game, RED_STREAM)
-        reset_battle(u, self._sc, self._table, self._rng)
-        update_geometry(u, self._table, self._reach, self._dist)
-        clear_events(ev)
-        self._mem_r[:] = 0.0
-        self._mem_r[:, 0] = -1.0
-        reset_agents(self._A, self._stmr)
-        self._reward[:] = 0.0
+        start_game(self._seed, self._game, self._setup.sc, self._setup.table, self._b)
         self._frame = 0
         self._over = False
-        rule = self.phase_one == "rule"
-        if not settle(u, ev, self._dist, self._sc, self._ap, self._A, 0, rule):
+        _, any_ready = start_agents(self._setup, self._b, self._ag, self._store, self._decider)
+        if not any_ready:
             # the opening walk: the rule moves everyone until the first agent must decide
             self._frame, why = self._advance(interval=0)
             self._over = why == GAME_OVER  # only with a time limit shorter than the walk
-        self.agents = [a for a in self.possible_agents if self._u[self._index[a], ALIVE] == 1.0]
+        self.agents = [a for a in self.possible_agents if self._b.u[self._index[a], ALIVE] == 1.0]
         obs = self._observe(self.agents)
         infos = {a: self._info(a, False) for a in self.agents}
         return obs, infos
@@ -232,7 +219,7 @@ class MarineParallelEnv(ParallelEnv):
         invalid = set()
         for a in present:
             i = self._index[a]
-            if not self._A[i, A_READY]:
+            if not self._ag.ready[i]:
                 continue
             if a not in actions:
                 raise ValueError(f"{a} must act in this step (info['busy'] is False) but has no action")
@@ -241,39 +228,33 @@ class MarineParallelEnv(ParallelEnv):
                 k = 0  # masked: evade, which is always allowed
                 invalid.add(a)
             self._actions[i] = k
-        self._reward[:] = 0.0
         if self._over:
             why = GAME_OVER
         else:
-            issue_actions(self._u, self._table, self._ap, self._sc, self._A, self._stmr, self._actions, self._frame)
+            issue_actions(self._setup, self._b, self._ag, self._actions, self._frame)
             self._frame, why = self._advance(interval=self.decision_interval or 0)
         over = why == GAME_OVER
         timeout = over and self._result[R_TIMEOUT] > 0.5
-        if over:
-            self._over = True
-            won = self._result[R_OUTCOME] > 0.5
-            bonus = self._ap[AP_WIN] if won else self._ap[AP_LOSS]
-            for a in present:
-                self._reward[self._index[a]] += bonus * self._ap[AP_SCALE]
+        self._over = self._over or over
         obs = self._observe(present)
         rewards, terminations, truncations, infos = {}, {}, {}, {}
+        reward = self._ag.reward
         for a in present:
             i = self._index[a]
-            alive = bool(self._u[i, ALIVE] == 1.0)
-            rewards[a] = float(self._reward[i])
+            alive = bool(self._b.u[i, ALIVE] == 1.0)
+            rewards[a] = float(reward[i])
             terminations[a] = (not alive) or (over and not timeout)
             truncations[a] = alive and timeout
             infos[a] = self._info(a, a in invalid)
             if over:
                 infos[a]["outcome"] = int(self._result[R_OUTCOME])
         self.agents = [a for a in present if not (terminations[a] or truncations[a])]
+        reward[:] = 0.0  # paid
         return obs, rewards, terminations, truncations, infos
 
     def _advance(self, interval: int):
-        frame, why = advance(self._u, self._ev, self._table, self._reach, self._dist, self._sc, self._ap, self._opp,
-                             self._mem_r, self._rng, self._rng_r, self._A, self._stmr, self._reward,
-                             self._open_mask, self._alive_mask, self._frame, self.time_limit, interval,
-                             self.phase_one == "rule", self._result)
+        _, frame, why = advance(self._setup, self._b, self._ag, self._store, self._decider, self._no_record,
+                                self._frame, interval, self._result)
         return int(frame), int(why)
 
     def _observe(self, agents: list[str]) -> dict[str, dict[str, np.ndarray]]:
@@ -283,19 +264,20 @@ class MarineParallelEnv(ParallelEnv):
         # fresh arrays every step: the dicts handed out are never overwritten later
         out = np.zeros((self._n_b, self._n_actions, self._d), dtype=np.float32)
         mask = np.zeros((self._n_b, self._n_actions), dtype=np.int8)
-        observe(self._u, self._table, self._ap, self._sc, self._diag, self._A, which, out, mask,
-                self._x, self._order_buf, self._dist_buf, self._cidx, self._cval)
+        setup = self._setup
+        observe(self._b.u, setup.table, setup.ap, setup.sc, setup.diag, self._ag.prev_target, which, out, mask,
+                self._decider.scratch)
         self._mask = mask
         return {a: {"observation": out[self._index[a]], "action_mask": mask[self._index[a]]} for a in agents}
 
     def _info(self, agent: str, invalid: bool) -> dict[str, Any]:
         i = self._index[agent]
-        busy = not (self._A[i, A_READY] or self._over)
-        return {"busy": bool(busy and self._u[i, ALIVE] == 1.0), "invalid_action": invalid, "frame": self._frame}
+        busy = not (self._ag.ready[i] or self._over)
+        return {"busy": bool(busy and self._b.u[i, ALIVE] == 1.0), "invalid_action": invalid, "frame": self._frame}
 
     # --- views -----------------------------------------------------------------------------------
     def state(self) -> np.ndarray:
-        return self._u.astype(np.float32)
+        return self._b.u.astype(np.float32)
 
     def render(self) -> str | None:
         if self.render_mode is None:
@@ -304,7 +286,7 @@ class MarineParallelEnv(ParallelEnv):
         for i in range(self._n_b + self._n_r):
             side = "blue" if i < self._n_b else "red "
             name = self.possible_agents[i] if i < self._n_b else f"enemy_{i - self._n_b}"
-            u = self._u[i]
+            u = self._b.u[i]
             lines.append(f"{side} {name:>10}  hp {u[HP]:4.0f}  at ({u[X]:6.1f}, {u[Y]:6.1f})"
                          + ("" if u[ALIVE] == 1.0 else "  dead"))
         return "\n".join(lines)

@@ -14,6 +14,7 @@ Weights as arrays (index 0 = attack network, 1 = evade network):
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 import torch
@@ -125,3 +126,12 @@ def from_torch(nets: list[QNet]):
     w2 = np.stack([n.out.weight.detach().double().numpy()[0] for n in nets]).copy()
     b2 = np.array([float(n.out.bias.detach()[0]) for n in nets])
     return np.ascontiguousarray(w1), b1, w2, b2
+
+
+class Weights(NamedTuple):
+    """Both networks' kernel arrays as one bundle (layout in the module docstring)."""
+
+    w1: np.ndarray
+    b1: np.ndarray
+    w2: np.ndarray
+    b2: np.ndarray

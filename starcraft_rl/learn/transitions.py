@@ -5,10 +5,13 @@ A transition k is row k of ``T`` (int64, columns below) and ``R[k]`` (its reward
 zero). Its successor (the same unit's next decision, whose input and network give Q(s', a')) is
 ``k + T[k, T_NEXT]``; ``T_NEXT == 0`` marks a terminal transition, which bootstraps nothing.
 Successors are stored relative, so dropping whole old games keeps every link valid.
-``cnt = [transitions, pool entries]`` holds the fill levels. Arrays grow by doubling.
+``cnt = [transitions, pool entries]`` holds the fill levels. Arrays grow by doubling (``reserve``),
+so the compiled code that appends returns the store, perhaps with new arrays.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -21,13 +24,23 @@ T_GAME = 4
 T_FIELDS = 5
 
 
-def new_store(capacity: int = 4096, pool: int = 4096 * 256):
+class Store(NamedTuple):
+    """The transition store as one bundle (columns and meaning above)."""
+
+    T: np.ndarray  # int64 (capacity, T_FIELDS)
+    R: np.ndarray  # float64 (capacity,) rewards
+    P_idx: np.ndarray  # int64 (pool,) input indices
+    P_val: np.ndarray  # float64 (pool,) input values
+    cnt: np.ndarray  # int64 [transitions, pool entries]
+
+
+def new_store(capacity: int = 4096, pool: int = 4096 * 256) -> Store:
     T = np.zeros((capacity, T_FIELDS), dtype=np.int64)
     R = np.zeros(capacity)
     P_idx = np.zeros(pool, dtype=np.int64)
     P_val = np.zeros(pool)
     cnt = np.zeros(2, dtype=np.int64)
-    return T, R, P_idx, P_val, cnt
+    return Store(T, R, P_idx, P_val, cnt)
 
 
 @njit(cache=True)

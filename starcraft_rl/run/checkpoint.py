@@ -13,7 +13,7 @@ import numpy as np
 import torch
 
 from starcraft_rl import __version__
-from starcraft_rl.learn.qnet import NET_NAMES, from_torch, to_torch
+from starcraft_rl.learn.qnet import NET_NAMES, Weights, from_torch, to_torch
 
 FORMAT = 1
 
@@ -99,4 +99,4 @@ def weights_from_run(run_dir: Path, input_size: int, hidden: int):
             f"networks in '{run_dir}' have {blob['input_size']} inputs and {blob['hidden']} hidden units; "
             f"this run needs {input_size} and {hidden} (agent.max_units and agent.grid_cells must match)"
         )
-    return tuple(np.ascontiguousarray(a) for a in blob["weights"]), blob
+    return Weights(*(np.ascontiguousarray(a) for a in blob["weights"])), blob

@@ -11,19 +11,20 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl.run import checkpoint
-from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
+from starcraft_rl.agent.controller import make_setup, play_agent_game
+from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import OPPONENTS, AgentConfig, EvaluateConfig
 from starcraft_rl.learn.exploration import POLICY_GREEDY, POLICY_UNIFORM
+from starcraft_rl.learn.qnet import Weights
 from starcraft_rl.learn.transitions import new_store
+from starcraft_rl.run import checkpoint
 from starcraft_rl.run.workers import map_ordered
-from starcraft_rl.play import play_agent_game
 from starcraft_rl.sim.battle import N_RESULTS
-from starcraft_rl.sim.scenarios import make_scenario, scenario_array
+from starcraft_rl.sim.game import new_record
+from starcraft_rl.sim.scenarios import SC_N_BLUE, SC_N_RED, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
 
-EMPTY_RECORD = np.zeros((0, 0, 0))
 POLICIES = {"greedy": POLICY_GREEDY, "uniform": POLICY_UNIFORM}
 
 
@@ -32,24 +33,23 @@ def _agent_config(blob: dict) -> AgentConfig:
 
 
 def _play_chunk(task) -> np.ndarray:
-    seed, games, sc, table, ap, opp, policy, weights, time_limit = task
+    seed, games, setup, policy, weights = task
     out = np.zeros((len(games), N_RESULTS))
-    T, R, P_idx, P_val, cnt = new_store(16, 16)
+    store = new_store(16, 16)  # nothing is stored: no learning
+    no_record = new_record(0, int(setup.sc[SC_N_BLUE] + setup.sc[SC_N_RED]))
     for k, g in enumerate(games):
-        play_agent_game(seed, int(g), sc, table, ap, opp, policy, 1.0, False, *weights, T, R, P_idx, P_val, cnt,
-                        time_limit, out[k], EMPTY_RECORD)
+        play_agent_game(seed, int(g), setup, weights, store, policy, 1.0, False, out[k], no_record)
     return out
 
 
 def play_policy(weights, agent: AgentConfig, scenario: str, opponent: str, games: int, seed: int,
                 policy: str = "greedy", workers: int = 1, time_limit: int = 2400) -> np.ndarray:
     """Results (games, N_RESULTS) of the networks ``weights`` playing blue with ``policy``."""
-    sc = scenario_array(make_scenario(scenario))
-    table = unit_table()
-    ap = agent_params(agent)
+    setup = make_setup(scenario_array(make_scenario(scenario)), unit_table(), agent_params(agent),
+                       script_index(opponent), time_limit)
     n_chunks = max(1, min(games, 8 * workers))
     chunks = np.array_split(np.arange(games), n_chunks)
-    tasks = [(seed, c, sc, table, ap, script_index(opponent), POLICIES[policy], weights, time_limit) for c in chunks if len(c)]
+    tasks = [(seed, c, setup, POLICIES[policy], Weights(*weights)) for c in chunks if len(c)]
     return np.concatenate(map_ordered(_play_chunk, tasks, workers))
 
 
@@ -68,9 +68,9 @@ def evaluate(cfg: EvaluateConfig) -> dict:
     n_blue, n_red = make_scenario(scenario).n_blue, make_scenario(scenario).n_red
     if max(n_blue, n_red) > agent.max_units:
         raise ValueError(f"scenario '{scenario}' needs more unit slots than the run's networks have ({agent.max_units} a side)")
-    if int(agent_params(agent)[AP_INPUT_SIZE]) != blob["input_size"]:
+    if agent_params(agent).input_size != blob["input_size"]:
         raise checkpoint.CheckpointError(f"networks in '{run}' do not fit the run's own agent settings")
-    weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+    weights = Weights(*(np.ascontiguousarray(a) for a in blob["weights"]))
     play_policy(weights, agent, scenario, cfg.opponent, 1, cfg.seed, "greedy", 1, cfg.time_limit)  # compile
     t0 = time.perf_counter()
     results = play_policy(weights, agent, scenario, cfg.opponent, cfg.games, cfg.seed, "greedy", cfg.workers, cfg.time_limit)

@@ -10,8 +10,24 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
+from typing import NamedTuple
 
-COLUMNS = ("game", "won", "draw", "frames", "ally_survivors", "enemy_survivors", "reward", "temperature", "decisions")
+
+class GameRow(NamedTuple):
+    """One game of a run: a row of games.csv."""
+
+    game: int
+    won: int  # 1 if blue won
+    draw: int  # 1 for a draw (both sides emptied in one frame, or the time limit)
+    frames: int
+    ally_survivors: int
+    enemy_survivors: int
+    reward: float  # every reward paid to blue in the game (scaled, as learned)
+    temperature: float  # the Boltzmann temperature of the game
+    decisions: int  # phase-two decisions
+
+
+COLUMNS = GameRow._fields
 
 
 def format_row(row: tuple) -> str:

@@ -1,8 +1,8 @@
 """One training run as a plain function: ``train(cfg, run_dir)``.
 
 config -> scenario, agent settings, networks (fresh, from ``init``, or resumed) -> games one by
-one in the compiled loop (play.py) -> the learner's update (online Sarsa after every game, NFS
-every ``nfs_every`` games) -> games.csv rows, checkpoints, summary.json.
+one in the agent's compiled loop (agent/controller.py) -> the learner's update (online Sarsa
+after every game, NFS every ``nfs_every`` games) -> games.csv rows, checkpoints, summary.json.
 """
 
 from __future__ import annotations
@@ -16,23 +16,25 @@ from pathlib import Path
 import numpy as np
 
 from starcraft_rl import __version__
-from starcraft_rl.run import checkpoint, folder as runlog
-from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
+from starcraft_rl.agent.controller import make_setup, play_agent_game
+from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import ALGOS, OPPONENTS, TrainConfig
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
-from starcraft_rl.learn.qnet import init_weights
+from starcraft_rl.learn.qnet import Weights, init_weights
 from starcraft_rl.learn.sarsa import sarsa_update
-from starcraft_rl.learn.transitions import drop_games_before, new_store
-from starcraft_rl.play import play_agent_game
+from starcraft_rl.learn.transitions import Store, drop_games_before, new_store
+from starcraft_rl.run import checkpoint
+from starcraft_rl.run import folder as runlog
+from starcraft_rl.run.folder import GameRow
 from starcraft_rl.sim.battle import N_RESULTS, R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
+from starcraft_rl.sim.game import new_record
 from starcraft_rl.sim.rng import new_state
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
 
 NFS_STREAM = 3  # random stream of the NFS shuffles: (seed, fit index, NFS_STREAM)
-EMPTY_RECORD = np.zeros((0, 0, 0))
 
 
 def check_train_config(cfg: TrainConfig) -> None:
@@ -70,13 +72,13 @@ class Trainer:
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.scenario = make_scenario(cfg.scenario)
-        self.sc = scenario_array(self.scenario)
-        self.table = unit_table()
         self.ap = agent_params(cfg.agent)
-        self.opp = script_index(cfg.opponent)
+        self.setup = make_setup(scenario_array(self.scenario), unit_table(), self.ap, script_index(cfg.opponent),
+                                cfg.time_limit)
+        self.no_record = new_record(0, self.scenario.n_units)
         self.store = new_store()
         self.next_game = 0
-        d = int(self.ap[AP_INPUT_SIZE])
+        d = self.ap.input_size
         h = cfg.algo.hidden
         ckpt = checkpoint.latest(self.run_dir)
         if ckpt is not None:
@@ -88,7 +90,7 @@ class Trainer:
         elif cfg.init:
             self.weights, _ = checkpoint.weights_from_run(Path(cfg.init), d, h)
         else:
-            self.weights = init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale)
+            self.weights = Weights(*init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale))
         # eq. 4's temperature applies to Q in the units named by agent.temperature_units
         self.tau_units = cfg.agent.reward_scale if cfg.agent.temperature_units == "raw" else 1.0
         self.pre = np.zeros(h)
@@ -102,24 +104,23 @@ class Trainer:
         Is[: len(P_idx)] = P_idx
         Vs[: len(P_idx)] = P_val
         cnt[:] = (len(R), len(P_idx))
-        self.store = (Ts, Rs, Is, Vs, cnt)
+        self.store = Store(Ts, Rs, Is, Vs, cnt)
 
     def temperature(self, game: int) -> float:
         a = self.cfg.algo
         return temperature(game, a.temperature_start, a.temperature_decay, a.temperature_every)
 
-    def play_one(self, game: int) -> tuple:
+    def play_one(self, game: int) -> GameRow:
         """Play and learn from one game; returns its games.csv row."""
         a = self.cfg.algo
         tau = self.temperature(game)
         w1, b1, w2, b2 = self.weights
+        first = int(self.store.cnt[0])
+        # the networks learn scaled rewards; eq. 4's temperature is in the paper's raw reward units
+        self.store, decisions, reward = play_agent_game(self.cfg.seed, game, self.setup, self.weights, self.store,
+                                                        POLICY_BOLTZMANN, tau * self.tau_units, True, self.result,
+                                                        self.no_record)
         T, R, P_idx, P_val, cnt = self.store
-        first = int(cnt[0])
-        T, R, P_idx, P_val, decisions, reward = play_agent_game(
-            # the networks learn scaled rewards; eq. 4's temperature is in the paper's raw reward units
-            self.cfg.seed, game, self.sc, self.table, self.ap, self.opp, POLICY_BOLTZMANN, tau * self.tau_units, True,
-            w1, b1, w2, b2, T, R, P_idx, P_val, cnt, self.cfg.time_limit, self.result, EMPTY_RECORD,
-        )
         if a.name == "sarsa":
             sarsa_update(w1, b1, w2, b2, T, R, P_idx, P_val, first, int(cnt[0]), a.discount, a.learning_rate, self.pre, self.hbuf)
             cnt[:] = 0
@@ -129,11 +130,9 @@ class Trainer:
                     a.nfs_passes, a.nfs_epochs, rng, self.pre, self.hbuf)
             # keep the last nfs_window games (counting this one) for the next fit
             drop_games_before(T, R, P_idx, P_val, cnt, game + 1 - a.nfs_window + a.nfs_every)
-        self.store = (T, R, P_idx, P_val, cnt)
         res = self.result
-        won = int(res[R_OUTCOME] > 0.5)
-        draw = int(res[R_OUTCOME] == 0.0)
-        return (game, won, draw, int(res[R_FRAMES]), int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), reward, tau, decisions)
+        return GameRow(game, int(res[R_OUTCOME] > 0.5), int(res[R_OUTCOME] == 0.0), int(res[R_FRAMES]),
+                       int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), float(reward), tau, int(decisions))
 
     def save(self, path: Path | None = None) -> None:
         checkpoint.save(path or self.run_dir / "checkpoints" / "last.pt", self.weights, self.next_game,
@@ -195,13 +194,13 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress) -> dict:
         last1000.extend(won[-1000:].tolist())
     start_game = trainer.next_game
     t0 = time.perf_counter()
-    rows: list[tuple] = []
+    rows: list[GameRow] = []
     last_report = 0.0
     for game in range(trainer.next_game, cfg.games):
         row = trainer.play_one(game)
         rows.append(row)
-        recent.append(row[1])
-        last1000.append(row[1])
+        recent.append(row.won)
+        last1000.append(row.won)
         done = game + 1
         if done % cfg.checkpoint_every == 0 or done == cfg.games:
             runlog.append_rows(csv, rows)
@@ -212,7 +211,7 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress) -> dict:
         if progress is not None and (now - last_report > 0.25 or done == cfg.games):
             last_report = now
             gps = (done - start_game) / max(now - t0, 1e-9)
-            progress(done, cfg.games, sum(recent) / max(len(recent), 1), row[7], gps)
+            progress(done, cfg.games, sum(recent) / max(len(recent), 1), row.temperature, gps)
     wall = time.perf_counter() - t0
     prev = {}
     summary_path = run_dir / "summary.json"

@@ -1,15 +1,23 @@
-"""The compiled loop that plays scripted games: a batch of whole games, one after the other.
+"""A game's start and end, and the compiled loop that plays scripted games: a batch of whole games,
+one after the other.
 
-Each game draws from its own streams, derived from (run seed, game index), so its result does not
-depend on which batch or process plays it.
+Every game of every caller starts with ``start_game`` (its three random streams, derived from (run
+seed, game index), so its result does not depend on which batch or process plays it; the start
+formation; the geometry cache; the events; the scripts' memory) and ends with ``game_over`` (which
+writes its result row, ``battle.R_*``). What one game's simulator holds travels as one bundle,
+``Battle``; a ``Record`` receives the battle and event matrices of every frame (replays, ``inspect``).
+The learning agent's games are played by agent/controller.py over the same bundle.
 
 Two exact shortcuts make the loop fast without changing any result (a test plays every pair of
 scripts with and without them): a pure script (scripts.PURE_SCRIPTS) is not called again while
 nothing it reads has changed, and when both sides are pure the frames in which only timers count
-down are played in one step (rules.quiet_ticks). ``shortcuts=False`` plays every frame in full.
+down are played in one step (rules.quiet_ticks). ``shortcuts=False`` plays every frame in full;
+a recording turns the second shortcut off, since it wants every frame.
 """
 
 from __future__ import annotations
+
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -32,7 +40,7 @@ from starcraft_rl.sim.battle import (
     TEAM,
 )
 from starcraft_rl.sim.geometry import update_geometry
-from starcraft_rl.sim.jit import kernel
+from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream
 from starcraft_rl.sim.rules import (
     CH_ALIVE,
@@ -47,13 +55,78 @@ from starcraft_rl.sim.rules import (
     skip_quiet_ticks,
     tick,
 )
-from starcraft_rl.sim.scenarios import reset_battle
-from starcraft_rl.sim.scripts import MEM_FIELDS, is_pure, run_script
+from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, reset_battle
+from starcraft_rl.sim.scripts import MEM_FIELDS, MEM_TARGET, is_pure, run_script
 
 # what a pure script of each side reads (positions, who lives, orders, the enemy's hit points):
 # it must run again after a tick that changed one of these
 BLUE_INPUTS = CH_POS | CH_ALIVE | CH_ORDER | CH_HP_RED
 RED_INPUTS = CH_POS | CH_ALIVE | CH_ORDER | CH_HP_BLUE
+
+
+class Battle(NamedTuple):
+    """One game's simulator state, as the compiled loops pass it (``new_battle`` allocates it)."""
+
+    u: np.ndarray  # (n_units, N_FIELDS) the battle matrix (battle.py)
+    ev: np.ndarray  # (n_units, N_EVENTS) the events of the frame just played
+    reach: np.ndarray  # (n_units, n_units) geometry cache: i can shoot j now
+    dist: np.ndarray  # (n_units, n_units) geometry cache: centre distance
+    mem_b: np.ndarray  # (n_units, MEM_FIELDS) blue script's memory
+    mem_r: np.ndarray  # (n_units, MEM_FIELDS) red script's memory
+    rng: np.ndarray  # uint64[1] the engine's dice (SIM_STREAM)
+    rng_b: np.ndarray  # uint64[1] blue's controller (a script's dice, the learner's exploration)
+    rng_r: np.ndarray  # uint64[1] red's controller
+
+
+class Record(NamedTuple):
+    """Every frame of a game: row f is the state after f ticks (row 0 the start, before anyone
+    acts); frames past the buffer's length are not kept. ``new_record(0, n)`` records nothing."""
+
+    battle: np.ndarray  # (frames, n_units, N_FIELDS)
+    events: np.ndarray  # (frames, n_units, N_EVENTS)
+
+
+@njit(cache=True)
+def new_battle(n_units: int) -> Battle:
+    """Buffers for one game of ``n_units`` units (``start_game`` fills them)."""
+    return Battle(np.zeros((n_units, N_FIELDS)), np.zeros((n_units, N_EVENTS)), np.zeros((n_units, n_units)),
+                  np.zeros((n_units, n_units)), np.zeros((n_units, MEM_FIELDS)), np.zeros((n_units, MEM_FIELDS)),
+                  np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64))
+
+
+@njit(cache=True)
+def new_record(frames: int, n_units: int) -> Record:
+    """A record of the first ``frames`` frames (the start included); 0 records nothing."""
+    return Record(np.zeros((frames, n_units, N_FIELDS)), np.zeros((frames, n_units, N_EVENTS)))
+
+
+@kernel
+def start_game(seed: int, game: int, sc, table, b) -> None:
+    """Start game ``game`` of run ``seed`` in Battle ``b``: its three random streams, the start
+    formation of scenario array ``sc``, the geometry cache, cleared events, empty script memories."""
+    seed_stream(b.rng, seed, game, SIM_STREAM)
+    seed_stream(b.rng_b, seed, game, BLUE_STREAM)
+    seed_stream(b.rng_r, seed, game, RED_STREAM)
+    reset_battle(b.u, sc, table, b.rng)
+    update_geometry(b.u, table, b.reach, b.dist)
+    clear_events(b.ev)
+    for i in range(b.u.shape[0]):
+        for k in range(MEM_FIELDS):
+            b.mem_b[i, k] = 0.0
+            b.mem_r[i, k] = 0.0
+        b.mem_b[i, MEM_TARGET] = -1.0
+        b.mem_r[i, MEM_TARGET] = -1.0
+
+
+@inline_kernel
+def record_frame(rec, frame: int, b) -> None:
+    """Keep frame ``frame`` of Battle ``b`` in Record ``rec`` if it has room."""
+    if frame < rec.battle.shape[0]:
+        for i in range(b.u.shape[0]):
+            for k in range(b.u.shape[1]):
+                rec.battle[frame, i, k] = b.u[i, k]
+            for k in range(b.ev.shape[1]):
+                rec.events[frame, i, k] = b.ev[i, k]
 
 
 @kernel
@@ -77,6 +150,19 @@ def game_result(u, frame: int, timeout: bool, out) -> None:
     out[R_TIMEOUT] = 1.0 if timeout else 0.0
 
 
+@kernel
+def game_over(u, frame: int, time_limit: int, out) -> bool:
+    """Whether the game ends after ``frame`` frames: a side has no units (both: a draw), or the time
+    limit (a draw); if so, its result row goes to ``out``."""
+    if count_alive(u, BLUE) == 0 or count_alive(u, RED) == 0:
+        game_result(u, frame, False, out)
+        return True
+    if frame >= time_limit:
+        game_result(u, frame, True, out)
+        return True
+    return False
+
+
 @njit(cache=True)
 def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_script: int, time_limit: int,
                         shortcuts: bool = True):
@@ -84,36 +170,35 @@ def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_scrip
 
     ``shortcuts`` (default) uses the exact shortcuts of the module docstring; False plays every
     frame in full, for tests and for measuring what they save."""
-    n_units = int(sc[0]) + int(sc[1])
+    n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
     out = np.zeros((games.shape[0], N_RESULTS))
-    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts,
-                np.zeros((n_units, N_FIELDS)), np.zeros((n_units, N_EVENTS)),
-                np.zeros((n_units, MEM_FIELDS)), np.zeros((n_units, MEM_FIELDS)),
-                np.zeros((n_units, n_units)), np.zeros((n_units, n_units)),
-                np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), out)
+    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, new_battle(n_units),
+                new_record(0, n_units), out)
     return out
 
 
+@njit(cache=True)
+def record_scripted_game(seed: int, game: int, sc, table, blue_script: int, red_script: int, time_limit: int, rec):
+    """Play game ``game`` as play_scripted_games does, keeping its frames in Record ``rec``
+    (``time_limit + 1`` frames hold every game); returns its result row."""
+    out = np.zeros((1, N_RESULTS))
+    games = np.full(1, game, dtype=np.int64)
+    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, True,
+                new_battle(rec.battle.shape[1]), rec, out)
+    return out[0]
+
+
 @kernel
-def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts,
-                u, ev, mem_b, mem_r, reach, dist, rng, rng_b, rng_r, out) -> None:
-    """The loop of play_scripted_games, over buffers it allocated (a kernel cannot allocate)."""
+def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, b, rec, out) -> None:
+    """The loop of play_scripted_games over Battle ``b`` (a kernel cannot allocate), recording into
+    ``rec``."""
+    u, ev, reach, dist, mem_b, mem_r, rng, rng_b, rng_r = b
     skip_b = shortcuts and is_pure(blue_script)
     skip_r = shortcuts and is_pure(red_script)
-    jump = skip_b and skip_r
+    jump = skip_b and skip_r and rec.battle.shape[0] == 0
     for g in range(games.shape[0]):
-        seed_stream(rng, seed, games[g], SIM_STREAM)
-        seed_stream(rng_b, seed, games[g], BLUE_STREAM)
-        seed_stream(rng_r, seed, games[g], RED_STREAM)
-        reset_battle(u, sc, table, rng)
-        update_geometry(u, table, reach, dist)
-        clear_events(ev)
-        for i in range(u.shape[0]):
-            for k in range(MEM_FIELDS):
-                mem_b[i, k] = 0.0
-                mem_r[i, k] = 0.0
-            mem_b[i, 0] = -1.0
-            mem_r[i, 0] = -1.0
+        start_game(seed, games[g], sc, table, b)
+        record_frame(rec, 0, b)
         frame = 0
         changed = CH_ALL
         jumped = False
@@ -131,16 +216,12 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
                     changed = skip_quiet_ticks(u, ev, table, reach, k, rng)
                     frame += k
                     jumped = True
-                    if frame >= time_limit:
-                        game_result(u, frame, True, out[g])
+                    if frame >= time_limit and game_over(u, frame, time_limit, out[g]):
                         break
                     continue
             jumped = False
-            changed = tick(u, ev, table, reach, dist, sc[2], sc[3], rng)
+            changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng)
             frame += 1
-            if changed & CH_ALIVE and (count_alive(u, BLUE) == 0 or count_alive(u, RED) == 0):
-                game_result(u, frame, False, out[g])
-                break
-            if frame >= time_limit:
-                game_result(u, frame, True, out[g])
+            record_frame(rec, frame, b)
+            if (changed & CH_ALIVE or frame >= time_limit) and game_over(u, frame, time_limit, out[g]):
                 break

@@ -99,8 +99,13 @@ def make_scenario(name: str, width: float = 0.0, height: float = 0.0, start_gap:
     return Scenario(n_blue, n_red, float(width), float(height), float(start_gap), float(jitter), bool(mirror))
 
 
+# columns of the scenario array
+SC_N_BLUE, SC_N_RED, SC_WIDTH, SC_HEIGHT, SC_START_GAP, SC_JITTER, SC_MIRROR = range(7)
+
+
 def scenario_array(s: Scenario) -> np.ndarray:
-    """The numbers the compiled loop needs: [n_blue, n_red, width, height, start_gap, jitter, mirror]."""
+    """The numbers the compiled loops need, in the columns SC_*: n_blue, n_red, width, height,
+    start_gap, jitter, mirror (1.0 or 0.0)."""
     return np.array([s.n_blue, s.n_red, s.width, s.height, s.start_gap, s.jitter, float(s.mirror)])
 
 
@@ -116,8 +121,9 @@ def _slot(k: int, n: int):
 @kernel
 def reset_battle(u, sc, table, rng) -> None:
     """Fill ``u`` (n_blue + n_red rows) with the start of a game of scenario array ``sc``."""
-    n_blue, n_red = int(sc[0]), int(sc[1])
-    width, height, gap, jitter, mirror = sc[2], sc[3], sc[4], sc[5], sc[6] > 0.5
+    n_blue, n_red = int(sc[SC_N_BLUE]), int(sc[SC_N_RED])
+    width, height, gap, jitter = sc[SC_WIDTH], sc[SC_HEIGHT], sc[SC_START_GAP], sc[SC_JITTER]
+    mirror = sc[SC_MIRROR] > 0.5
     cx, cy = width / 2.0, height / 2.0
     for i in range(n_blue + n_red):
         for k in range(N_FIELDS):

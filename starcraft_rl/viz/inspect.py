@@ -7,46 +7,34 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl.config import OPPONENTS, InspectConfig
+from starcraft_rl.config import OPPONENTS, AgentConfig, InspectConfig
 
 
-def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: str):
-    """The battle matrix of a scripted game after ``frame`` frames (or at its end, if sooner)."""
-    from starcraft_rl.sim.battle import BLUE, N_EVENTS, N_FIELDS, RED
-    from starcraft_rl.sim.geometry import update_geometry
-    from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
-    from starcraft_rl.sim.rules import count_alive, tick
-    from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
-    from starcraft_rl.sim.scripts import MEM_FIELDS, run_script, script_index
+def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: str, time_limit: int = 2400):
+    """(battle matrix, Scenario, unit table, frame) of a scripted game after ``frame`` frames, or at
+    its end if sooner; the game is the simulator's (``sim.game.record_scripted_game``)."""
+    from starcraft_rl.sim.battle import R_FRAMES
+    from starcraft_rl.sim.game import new_record, record_scripted_game
+    from starcraft_rl.sim.scenarios import make_scenario, scenario_array
+    from starcraft_rl.sim.scripts import script_index
     from starcraft_rl.sim.units import unit_table
 
     scn = make_scenario(scenario)
-    sc = scenario_array(scn)
     table = unit_table()
-    n = scn.n_units
-    u = np.zeros((n, N_FIELDS))
-    ev = np.zeros((n, N_EVENTS))
-    reach, dist = np.zeros((n, n)), np.zeros((n, n))
-    mem_b, mem_r = np.zeros((n, MEM_FIELDS)), np.zeros((n, MEM_FIELDS))
-    mem_b[:, 0] = mem_r[:, 0] = -1
-    rng, rb, rr = (new_state(seed, game, s) for s in (SIM_STREAM, BLUE_STREAM, RED_STREAM))
-    reset_battle(u, sc, table, rng)
-    update_geometry(u, table, reach, dist)
-    b, r = script_index(blue), script_index(red)
-    f = 0
-    while f < frame and count_alive(u, BLUE) and count_alive(u, RED):
-        run_script(b, u, ev, BLUE, table, reach, dist, mem_b, rb, f)
-        run_script(r, u, ev, RED, table, reach, dist, mem_r, rr, f)
-        tick(u, ev, table, reach, dist, sc[2], sc[3], rng)
-        f += 1
-    return u, scn, table, f
+    rec = new_record(min(frame, time_limit) + 1, scn.n_units)
+    result = record_scripted_game(seed, game, scenario_array(scn), table, script_index(blue), script_index(red),
+                                  time_limit, rec)
+    f = min(frame, int(result[R_FRAMES]))
+    return rec.battle[f].copy(), scn, table, f
 
 
-def draw_battle(ax, u, scn, table, highlight: int = -1):
-    """Units (boxes, facing arrows, hit-point bars), weapon ranges and attack lines on ``ax``."""
+def draw_battle(ax, u, scn, table, highlight: int = -1, reach_margin: float = AgentConfig.reach_margin):
+    """Units (boxes, facing arrows, hit-point bars), weapon reach (weapon range + ``reach_margin``,
+    the circles of the vision grids) and attack lines on ``ax``; sizes from the unit table."""
     from matplotlib.patches import Circle, Rectangle
 
-    from starcraft_rl.sim.battle import ALIVE, HP, HX, HY, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM, X, Y
+    from starcraft_rl.sim.battle import ALIVE, HP, HX, HY, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM, TYPE, X, Y
+    from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, WEAPON_RANGE
 
     ax.set_xlim(0, scn.width)
     ax.set_ylim(scn.height, 0)
@@ -56,18 +44,22 @@ def draw_battle(ax, u, scn, table, highlight: int = -1):
         alive = u[i, ALIVE] == 1.0
         colour = "tab:blue" if u[i, TEAM] == 0 else "tab:red"
         x, y = u[i, X], u[i, Y]
-        ax.add_patch(Rectangle((x - 8, y - 9), 17, 20, color=colour, alpha=0.9 if alive else 0.2, lw=0))
+        t = table[int(u[i, TYPE])]
+        left, up = t[BOX_LEFT], t[BOX_UP]
+        w, h = left + t[BOX_RIGHT] + 1, up + t[BOX_DOWN] + 1  # the box holds both extents and the centre
+        ax.add_patch(Rectangle((x - left, y - up), w, h, color=colour, alpha=0.9 if alive else 0.2, lw=0))
         if not alive:
             continue
-        ax.add_patch(Circle((x, y), 128 + 17, fill=False, color=colour, alpha=0.25, lw=0.8))
-        ax.arrow(x, y, 14 * u[i, HX], 14 * u[i, HY], width=1.2, color="k", length_includes_head=True)
-        ax.add_patch(Rectangle((x - 10, y - 16), 20 * u[i, HP] / 40, 3, color="tab:green"))
+        ax.add_patch(Circle((x, y), t[WEAPON_RANGE] + reach_margin, fill=False, color=colour, alpha=0.25, lw=0.8))
+        ax.arrow(x, y, 0.7 * h * u[i, HX], 0.7 * h * u[i, HY], width=1.2, color="k", length_includes_head=True)
+        bar = w + 3  # the hit-point bar, above the box
+        ax.add_patch(Rectangle((x - bar / 2, y - up - 7), bar * u[i, HP] / t[HP_MAX], 3, color="tab:green"))
         if u[i, ORDER] == ORDER_ATTACK:
             j = int(u[i, ORDER_TARGET])
             ax.plot([x, u[j, X]], [y, u[j, Y]], color=colour, alpha=0.5, lw=0.8)
-        ax.text(x + 10, y + 14, str(i), fontsize=7)
+        ax.text(x + w / 2 + 1.5, y + h / 2 + 4, str(i), fontsize=7)
         if i == highlight:
-            ax.add_patch(Circle((x, y), 16, fill=False, color="k", lw=1.5))
+            ax.add_patch(Circle((x, y), max(w, h) * 0.8, fill=False, color="k", lw=1.5))
     ax.set_title("battlefield (px); circles: weapon reach")
     return ax
 
@@ -103,7 +95,7 @@ def inspect(cfg: InspectConfig) -> Path:
     fig = plt.figure(figsize=(15, 6.5))
     gs = fig.add_gridspec(3, 6)
     ax = fig.add_subplot(gs[:, :3])
-    draw_battle(ax, u, scn, table, highlight=i)
+    draw_battle(ax, u, scn, table, highlight=i, reach_margin=cfg.agent.reach_margin)
     ax.set_title(f"{cfg.scenario}, seed {cfg.seed}, game {cfg.game}, frame {f}; unit {i} ringed")
     for k in range(N_GRIDS):
         a = fig.add_subplot(gs[k // 3, 3 + k % 3])

@@ -11,10 +11,10 @@ before anyone acts and frame f the state after the f-th tick. On disk it is one 
     events   float64 (frames + 1, units, N_EVENTS)
     result   float64 (N_RESULTS,): the game's result row (battle.R_*)
 
-A scripted game is played here, frame by frame, with the simulator's compiled pieces in the order
-of ``sim.play.play_scripted_games``; a trained run's game is played by ``play.play_agent_game``,
-which records the battle matrix only, so its events are rebuilt from consecutive frames
-(``events_from_battle``; a test checks the rebuilt events against the simulator's own).
+Both kinds of game are played by the loops that play every other game, with a record buffer
+(``sim.game.Record``): a scripted game by the simulator's own (``sim.game.record_scripted_game``), a
+trained run's by the agent's (``agent.controller.play_agent_game``). ``events_from_battle`` rebuilds
+the events from consecutive battle matrices (a test holds it to the simulator's own).
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ import numpy as np
 from starcraft_rl import __version__
 from starcraft_rl.config import AgentConfig
 from starcraft_rl.sim import battle as B
-from starcraft_rl.sim.scenarios import Scenario, make_scenario, reset_battle, scenario_array
+from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
 from starcraft_rl.sim.units import BULLET_DELAY, unit_table
 
 FORMAT = 1
@@ -98,75 +98,55 @@ def player_label(player: dict) -> str:
 
 
 # --- playing and recording ----------------------------------------------------------------------
+def _recording(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_limit: int, agent: AgentConfig,
+               rec, result: np.ndarray) -> Recording:
+    """The Recording of a game played into Record ``rec`` (its first frames + 1 rows hold it)."""
+    frames = int(result[B.R_FRAMES])
+    header = _header(scn, seed, game, blue, red, time_limit, agent, frames)
+    return Recording(header, rec.battle[: frames + 1].copy(), rec.events[: frames + 1].copy(), result)
+
+
 def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, time_limit: int = 2400,
                     agent: AgentConfig | None = None) -> Recording:
-    """Play game ``game`` of ``seed`` between two scripts, recording every frame. The loop is
-    ``sim.play.play_scripted_games``'s, step for step, so the result is the same game."""
-    from starcraft_rl.sim.geometry import update_geometry
-    from starcraft_rl.sim.game import game_result
-    from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
-    from starcraft_rl.sim.rules import clear_events, count_alive, tick
-    from starcraft_rl.sim.scripts import MEM_FIELDS, SCRIPTS, run_script, script_index
+    """Play game ``game`` of ``seed`` between two scripts, recording every frame: the simulator's
+    own loop (``sim.game.record_scripted_game``), so it is the game ``scrl duel`` plays."""
+    from starcraft_rl.sim.game import new_record, record_scripted_game
+    from starcraft_rl.sim.scripts import SCRIPTS, script_index
 
     for key, name in (("blue", blue), ("red", red)):
         if name not in SCRIPTS:
             raise ValueError(f"{key}={name!r} is not one of {', '.join(SCRIPTS)}")
     scn = make_scenario(scenario)
-    sc = scenario_array(scn)
-    table = unit_table()
-    n = scn.n_units
-    battle = np.zeros((time_limit + 1, n, B.N_FIELDS))
-    events = np.zeros((time_limit + 1, n, B.N_EVENTS))
-    u = np.zeros((n, B.N_FIELDS))
-    ev = np.zeros((n, B.N_EVENTS))
-    reach, dist = np.zeros((n, n)), np.zeros((n, n))
-    mem_b, mem_r = np.zeros((n, MEM_FIELDS)), np.zeros((n, MEM_FIELDS))
-    mem_b[:, 0] = mem_r[:, 0] = -1.0
-    rng, rng_b, rng_r = (new_state(seed, game, s) for s in (SIM_STREAM, BLUE_STREAM, RED_STREAM))
-    reset_battle(u, sc, table, rng)
-    update_geometry(u, table, reach, dist)
-    clear_events(ev)
-    battle[0], events[0] = u, ev
-    b, r = script_index(blue), script_index(red)
-    result = np.zeros(B.N_RESULTS)
-    frame = 0
-    while True:
-        run_script(b, u, ev, B.BLUE, table, reach, dist, mem_b, rng_b, frame)
-        run_script(r, u, ev, B.RED, table, reach, dist, mem_r, rng_r, frame)
-        tick(u, ev, table, reach, dist, sc[2], sc[3], rng)
-        frame += 1
-        battle[frame], events[frame] = u, ev
-        if count_alive(u, B.BLUE) == 0 or count_alive(u, B.RED) == 0:
-            game_result(u, frame, False, result)
-            break
-        if frame >= time_limit:
-            game_result(u, frame, True, result)
-            break
-    header = _header(scn, seed, game, {"kind": "script", "name": blue}, {"kind": "script", "name": red},
-                     time_limit, agent or AgentConfig(), frame)
-    return Recording(header, battle[: frame + 1].copy(), events[: frame + 1].copy(), result)
+    rec = new_record(time_limit + 1, scn.n_units)
+    result = record_scripted_game(seed, game, scenario_array(scn), unit_table(), script_index(blue), script_index(red),
+                                  time_limit, rec)
+    return _recording(scn, seed, game, {"kind": "script", "name": blue}, {"kind": "script", "name": red},
+                      time_limit, agent or AgentConfig(), rec, result)
 
 
 def load_run(run: str | Path):
     """(weights, AgentConfig, checkpoint blob) of a run folder's final networks; CheckpointError
     (one line) for a folder without a checkpoint or a damaged one."""
+    from starcraft_rl.learn.qnet import Weights
     from starcraft_rl.run import checkpoint
 
     blob = checkpoint.load(checkpoint.final_weights_path(Path(run)))
     agent = AgentConfig(**blob["config"]["agent"])
-    weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+    weights = Weights(*(np.ascontiguousarray(a) for a in blob["weights"]))
     return weights, agent, blob
 
 
 def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int, game: int,
                  time_limit: int = 2400, run_label: str = "") -> Recording:
     """Play game ``game`` of ``seed`` with the networks ``weights`` as blue (greedy policy, no
-    learning) against the script ``red``, recording every frame (``play.play_agent_game``)."""
-    from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
+    learning) against the script ``red``, recording every frame: the agent's own loop
+    (``agent.controller.play_agent_game``), so it is the game ``scrl evaluate`` plays."""
+    from starcraft_rl.agent.controller import make_setup, play_agent_game
+    from starcraft_rl.agent.params import agent_params
     from starcraft_rl.learn.exploration import POLICY_GREEDY
+    from starcraft_rl.learn.qnet import Weights
     from starcraft_rl.learn.transitions import new_store
-    from starcraft_rl.play import play_agent_game
-    from starcraft_rl.sim.rng import SIM_STREAM, new_state
+    from starcraft_rl.sim.game import new_record
     from starcraft_rl.sim.scripts import SCRIPTS, script_index
 
     if red not in SCRIPTS:
@@ -176,24 +156,15 @@ def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int
         raise ValueError(f"scenario '{scenario}' needs more unit slots than the run's networks have "
                          f"({agent.max_units} a side)")
     ap = agent_params(agent)
-    if int(ap[AP_INPUT_SIZE]) != weights[0].shape[1]:
+    if ap.input_size != weights[0].shape[1]:
         raise ValueError(f"the networks have {weights[0].shape[1]} inputs; the run's agent settings need "
-                         f"{int(ap[AP_INPUT_SIZE])}")
-    sc = scenario_array(scn)
-    table = unit_table()
-    n = scn.n_units
-    start = np.zeros((n, B.N_FIELDS))
-    reset_battle(start, sc, table, new_state(seed, game, SIM_STREAM))  # play_agent_game's own start
-    record = np.zeros((time_limit, n, B.N_FIELDS))
+                         f"{ap.input_size}")
+    setup = make_setup(scenario_array(scn), unit_table(), ap, script_index(red), time_limit)
+    rec = new_record(time_limit + 1, scn.n_units)
     result = np.zeros(B.N_RESULTS)
-    T, R, P_idx, P_val, cnt = new_store(16, 16)
-    play_agent_game(seed, game, sc, table, ap, script_index(red), POLICY_GREEDY, 1.0, False, *weights,
-                    T, R, P_idx, P_val, cnt, time_limit, result, record)
-    frames = int(result[B.R_FRAMES])
-    battle = np.concatenate([start[None], record[:frames]])
+    play_agent_game(seed, game, setup, Weights(*weights), new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)
     blue = {"kind": "run", "run": run_label, "policy": "greedy"}
-    header = _header(scn, seed, game, blue, {"kind": "script", "name": red}, time_limit, agent, frames)
-    return Recording(header, battle, events_from_battle(battle, table), result)
+    return _recording(scn, seed, game, blue, {"kind": "script", "name": red}, time_limit, agent, rec, result)
 
 
 def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:

@@ -1,0 +1,50 @@
+"""The agent's controller (agent/controller.py): the end-of-game reward rule as training pays it."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from starcraft_rl.agent.controller import make_setup, play_agent_game
+from starcraft_rl.agent.params import agent_params
+from starcraft_rl.config import AgentConfig
+from starcraft_rl.learn.exploration import POLICY_BOLTZMANN
+from starcraft_rl.learn.qnet import Weights, init_weights
+from starcraft_rl.learn.transitions import new_store
+from starcraft_rl.sim.battle import ALIVE, DIED, N_RESULTS, R_FRAMES, R_OUTCOME
+from starcraft_rl.sim.game import new_record
+from starcraft_rl.sim.scenarios import make_scenario, scenario_array
+from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.units import unit_table
+
+
+def test_end_reward_living_leaves_out_the_units_dead_before_the_last_frame():
+    """The same training games under end_reward=all and =living: the same play and transitions;
+    the rewards differ by the end-of-game reward exactly on the last transitions of the units
+    that died before the game's last frame."""
+    scn = make_scenario("3v3")
+    w = Weights(*init_weights(agent_params(AgentConfig()).input_size, 50, seed=4, output_scale=1.0))
+    left_out = 0
+    for game in range(10):
+        runs = {}
+        for rule in ("all", "living"):
+            ap = agent_params(AgentConfig(end_reward=rule))
+            setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("builtin"), 2400)
+            result, rec = np.zeros(N_RESULTS), new_record(2401, scn.n_units)
+            store, _, paid = play_agent_game(1, game, setup, w, new_store(64, 4096), POLICY_BOLTZMANN, 0.5,
+                                                     True, result, rec)
+            runs[rule] = (store, result, rec, paid)
+        (s_all, r_all, rec, paid_all), (s_liv, r_liv, _, paid_liv) = runs["all"], runs["living"]
+        n = s_all.cnt[0]
+        np.testing.assert_array_equal(r_all, r_liv)
+        np.testing.assert_array_equal(s_all.T[:n], s_liv.T[:n])
+        ap = agent_params(AgentConfig())
+        bonus = (ap.win_reward if r_all[R_OUTCOME] > 0.5 else ap.loss_reward) * ap.reward_scale
+        diff = s_all.R[:n] - s_liv.R[:n]
+        end = int(r_all[R_FRAMES])
+        dead_before = [i for i in range(scn.n_blue)
+                       if rec.battle[end, i, ALIVE] == 0.0 and rec.events[end, i, DIED] == 0.0]
+        assert np.count_nonzero(diff) == len(dead_before)  # every blue unit decides in these games
+        assert np.allclose(diff[diff != 0], bonus, atol=1e-12)
+        assert np.isclose(paid_all - paid_liv, bonus * len(dead_before))
+        left_out += len(dead_before)
+    assert left_out > 0
