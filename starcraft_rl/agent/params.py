@@ -7,13 +7,15 @@ the fields' positions: numba reads a constant index into a named tuple at compil
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import NamedTuple, get_type_hints
 
 from starcraft_rl.agent.layout import input_size
 from starcraft_rl.config import DEAD_REWARDS, END_REWARDS, AgentConfig
 
 
 class AgentParams(NamedTuple):
+    """The AgentConfig fields of the same names (config.py documents them), and three derived."""
+
     max_units: int
     grid_cells: int
     cell_size: float
@@ -45,21 +47,7 @@ def agent_params(cfg: AgentConfig) -> AgentParams:
                                 ("end_reward", cfg.end_reward, END_REWARDS)):
         if value not in allowed:
             raise ValueError(f"agent.{key}='{value}' is not one of {', '.join(allowed)}")
-    return AgentParams(
-        max_units=int(cfg.max_units),
-        grid_cells=int(cfg.grid_cells),
-        cell_size=float(cfg.cell_size),
-        near_distance=float(cfg.near_distance),
-        action_time_limit=int(cfg.action_time_limit),
-        reach_margin=float(cfg.reach_margin),
-        surrounded_threshold=float(cfg.surrounded_threshold),
-        evade_hold_frames=int(cfg.evade_hold_frames),
-        stmr_decay=float(cfg.stmr_decay),
-        kill_reward=float(cfg.kill_reward),
-        win_reward=float(cfg.win_reward),
-        loss_reward=float(cfg.loss_reward),
-        reward_scale=float(cfg.reward_scale),
-        dead_reward_mean=cfg.dead_reward == "mean_living",
-        input_size=input_size(cfg.grid_cells, cfg.max_units),
-        end_reward_all=cfg.end_reward == "all",
-    )
+    hints = get_type_hints(AgentParams)
+    same = {name: hints[name](getattr(cfg, name)) for name in AgentParams._fields if hasattr(cfg, name)}
+    return AgentParams(**same, dead_reward_mean=cfg.dead_reward == "mean_living",
+                       input_size=input_size(cfg.grid_cells, cfg.max_units), end_reward_all=cfg.end_reward == "all")
