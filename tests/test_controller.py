@@ -48,3 +48,26 @@ def test_end_reward_living_leaves_out_the_units_dead_before_the_last_frame():
         assert np.isclose(paid_all - paid_liv, bonus * len(dead_before))
         left_out += len(dead_before)
     assert left_out > 0
+
+
+def test_a_full_store_grows_mid_game_without_changing_anything():
+    """advance cannot allocate: when the store is full it stops and play_agent_game grows it; the
+    decisions and rewards are those of a store that never fills."""
+    scn = make_scenario("6v6")
+    ap = agent_params(AgentConfig())
+    setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("focus_fire"), 2400)
+    w = Weights(*init_weights(ap.input_size, 50, seed=7, output_scale=1.0))
+    runs = []
+    for store in (new_store(2, ap.input_size), new_store(4096, 1 << 20)):
+        for game in range(5):
+            store, decisions, paid = play_agent_game(2, game, setup, w, store, POLICY_BOLTZMANN, 0.5, True,
+                                                     np.zeros(N_RESULTS), new_record(0, scn.n_units))
+        runs.append((store, decisions, paid))
+    (small, d1, p1), (big, d2, p2) = runs
+    n, m = big.cnt
+    assert small.T.shape[0] >= n > 2 and (d1, p1) == (d2, p2)
+    np.testing.assert_array_equal(small.cnt, big.cnt)
+    for name in ("T", "R"):
+        np.testing.assert_array_equal(getattr(small, name)[:n], getattr(big, name)[:n])
+    for name in ("P_idx", "P_val"):
+        np.testing.assert_array_equal(getattr(small, name)[:m], getattr(big, name)[:m])

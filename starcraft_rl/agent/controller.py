@@ -3,7 +3,7 @@
 Training, evaluation, replays (``play_agent_game``) and the environments (envs/parallel.py) all
 play the agent's games through ``advance``. A game is, frame after frame:
 
-    (1) decisions (``decide_due``): every living blue unit whose action has finished
+    (1) decisions (``next_due``): every living blue unit whose action has finished
         (actions.action_finished) closes it, which pays its short-term memory reward, and starts
         the next: the simple rule's while no enemy is near (phase one, Sec. II-B3), otherwise one
         it must decide (phase two)
@@ -14,8 +14,9 @@ play the agent's games through ``advance``. A game is, frame after frame:
     (6) if the game is over (sim.game.game_over): every action still under way is closed and the
         end-of-game reward paid by ``agent.end_reward`` (reward.end_reward_due); else (1) again
 
-The game starts with ``decide_due`` at frame 0; ``advance`` plays (2) to (6) and (1) of the next
-frame until a decision is due or the game ends. Who decides is the ``Decider``'s ``inline``:
+``start_agents`` starts the agents of a game (after sim.game.start_game) with (1) at frame 0 due;
+``advance`` takes it, then plays (2) to (6) and (1) of each next frame until a decision is due or
+the game ends. Who decides is the ``Decider``'s ``inline``:
 
 - inline (``play_agent_game``): the networks decide inside (1), unit after unit in row order, each
   seeing the orders its allies have just given; phase-two decisions are appended to the
@@ -27,6 +28,12 @@ frame until a decision is due or the game ends. Who decides is the ``Decider``'s
 
 Every reward is paid once, here, into the unit's ``reward`` (times ``reward_scale``), the game's
 ``paid`` total (games.csv ``reward``) and, for a stored transition, its R.
+
+Speed: ``advance`` and the frame steps are compiled without numba's reference counting (sim/jit.py),
+all in one function, so a frame costs what the simulator's tick and the agent's rules cost and
+nothing for passing the bundles around; it cannot allocate, so when the transition store is full it
+returns NEED_ROOM and ``play_agent_game`` grows the store and calls it again (the decisions go on
+where they stopped).
 """
 
 from __future__ import annotations
@@ -52,6 +59,7 @@ from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, 
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
 from starcraft_rl.sim.battle import ALIVE, DIED, R_OUTCOME, RED
 from starcraft_rl.sim.game import game_over, new_battle, record_frame, start_game
+from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rules import tick
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH
 from starcraft_rl.sim.scripts import attack, run_script
@@ -60,6 +68,7 @@ from starcraft_rl.sim.scripts import attack, run_script
 DECISION = 0  # a unit must decide (action-completion steps)
 INTERVAL = 1  # ``interval`` frames have been played
 GAME_OVER = 2
+NEED_ROOM = 3  # the transition store must grow before the next decision is stored
 
 CANDIDATE_ENTRIES = 8  # room for candidate_features' (index, value) pairs (it writes at most 5)
 
@@ -94,6 +103,7 @@ class AgentState(NamedTuple):
     alive: np.ndarray  # bool: scratch, the living units (dead_unit_reward)
     paid: np.ndarray  # float64[1]: every reward paid in this game
     decisions: np.ndarray  # int64[1]: phase-two decisions taken inline in this game
+    due: np.ndarray  # int64[2]: step (1) of the current frame still to do: [from row (-1: none), everyone]
 
 
 class Scratch(NamedTuple):
@@ -133,14 +143,16 @@ def new_agents(n_blue: int) -> AgentState:
                     np.zeros(n_blue, dtype=np.bool_), np.zeros(n_blue), np.zeros(n_blue, dtype=np.bool_),
                     np.zeros(n_blue, dtype=np.bool_), np.zeros(n_blue, dtype=np.int64),
                     np.zeros(n_blue, dtype=np.int64), np.zeros(n_blue, dtype=np.int64), np.zeros(n_blue),
-                    np.zeros(n_blue, dtype=np.bool_), np.zeros(1), np.zeros(1, dtype=np.int64))
-    reset_agents(ag)
+                    np.zeros(n_blue, dtype=np.bool_), np.zeros(1), np.zeros(1, dtype=np.int64),
+                    np.zeros(2, dtype=np.int64))
+    start_agents(ag)
     return ag
 
 
-@njit(cache=True)
-def reset_agents(ag) -> None:
-    """The state at a game's start: no action, nothing open, nothing paid."""
+@kernel
+def start_agents(ag) -> None:
+    """A game's start (after sim.game.start_game): no action, nothing open, nothing paid; step (1)
+    of frame 0 is due (``advance`` takes it first)."""
     for i in range(ag.act.shape[0]):
         ag.act[i] = ACT_NONE
         ag.target[i] = -1
@@ -156,6 +168,8 @@ def reset_agents(ag) -> None:
         ag.reward[i] = 0.0
     ag.paid[0] = 0.0
     ag.decisions[0] = 0
+    ag.due[0] = 0
+    ag.due[1] = 0
 
 
 @njit(cache=True)
@@ -168,7 +182,7 @@ def new_scratch(input_size: int, hidden: int, n_units: int) -> Scratch:
 
 
 # --- scoring a decision ---------------------------------------------------------------------------
-@njit(cache=True)
+@kernel
 def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: int, w, s):
     """Q of every candidate of blue unit i: s.q[0] evade (s.cand[0] = -1), s.q[k] attack s.cand[k].
 
@@ -179,6 +193,7 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
     n = u.shape[0]
     x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval = (s.x, s.nz_idx, s.nz_val, s.q, s.cand, s.h0, s.pre,
                                                            s.hb, s.cidx, s.cval)
+    w1 = w.w1
     d_in = x.shape[0]
     hdim = h0.shape[0]
     sense_shared(u, i, table, ap, n_b, n - n_b, x, s.order_buf, s.dist_buf)
@@ -188,10 +203,10 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
             nz_idx[nnz] = k
             nz_val[nnz] = x[k]
             nnz += 1
-    hidden_pre(w.w1, w.b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre)
+    hidden_pre(w1, w.b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre)
     q[0] = output_from_pre(w.w2, w.b2, EVADE_NET, pre, hb)
     cand[0] = -1
-    hidden_pre(w.w1, w.b1, ATTACK_NET, nz_idx, nz_val, 0, nnz, h0)
+    hidden_pre(w1, w.b1, ATTACK_NET, nz_idx, nz_val, 0, nnz, h0)
     nc = 1
     for j in range(n_b, n):
         if u[j, ALIVE] == 0.0:
@@ -201,7 +216,7 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
             pre[c] = h0[c]
         for e in range(m):
             for c in range(hdim):
-                pre[c] += w.w1[ATTACK_NET, cidx[e], c] * cval[e]
+                pre[c] += w1[ATTACK_NET, cidx[e], c] * cval[e]
         q[nc] = output_from_pre(w.w2, w.b2, ATTACK_NET, pre, hb)
         cand[nc] = j
         nc += 1
@@ -209,13 +224,13 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
 
 
 # --- the frame steps --------------------------------------------------------------------------------
-@njit(cache=True, inline="always")
+@inline_kernel
 def _pay(ag, i: int, x: float) -> None:
     ag.reward[i] += x
     ag.paid[0] += x
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def close_action(ag, R, i: int, scale: float) -> None:
     """Unit i's action is over: its short-term memory reward is paid (Sec. III-D)."""
     if ag.open[i]:
@@ -228,7 +243,7 @@ def close_action(ag, R, i: int, scale: float) -> None:
         ag.open[i] = False
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def begin_action(u, ag, i: int, j: int, frame: int, table, ap, width: float, height: float) -> None:
     """Unit i starts the action it decided: attack enemy row j (j >= 0) or evade (j < 0); an evading
     unit that is surrounded or cornered holds still instead (actions.evade_point)."""
@@ -243,7 +258,7 @@ def begin_action(u, ag, i: int, j: int, frame: int, table, ap, width: float, hei
         ag.prev_target[i] = j
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def _phase_one(u, i: int, dist, ap, rule: bool) -> bool:
     """Unit i is in phase one (no enemy near, Sec. II-B3) and the simple rule gives its order."""
     if rule and not enemy_near(u, i, dist, ap):
@@ -254,17 +269,23 @@ def _phase_one(u, i: int, dist, ap, rule: bool) -> bool:
     return False
 
 
-@njit(cache=True)
-def _store_decision(setup, b, ag, store, dec, i: int, j: int, nnz: int):
-    """Append unit i's decision (its shared input in scratch, candidate j) as a transition and link
-    its previous one to it. Returns the store (its arrays may be new)."""
-    s = dec.scratch
+@inline_kernel
+def _has_room(store, input_size: int) -> bool:
+    """Room in the store for one more decision (its input has at most input_size + the candidate's
+    entries)."""
+    cnt = store.cnt
+    return cnt[0] + 1 <= store.T.shape[0] and cnt[1] + input_size + CANDIDATE_ENTRIES <= store.P_idx.shape[0]
+
+
+@inline_kernel
+def _store_decision(setup, b, ag, store, dec, i: int, j: int, nnz: int) -> None:
+    """Append unit i's decision (its shared input in scratch, candidate j) as a transition (the
+    store has room) and link its previous one to it."""
+    s, T, R, P_idx, P_val, cnt = dec.scratch, store.T, store.R, store.P_idx, store.P_val, store.cnt
     m = 0
     if j >= 0:
         m = candidate_features(b.u, i, j, ag.prev_target[i], setup.table, setup.ap, int(setup.sc[SC_N_BLUE]),
                                setup.diag, s.cidx, s.cval)
-    cnt = store.cnt
-    T, R, P_idx, P_val = reserve(store.T, store.R, store.P_idx, store.P_val, cnt, 1, nnz + m)
     t = cnt[0]
     p0 = cnt[1]
     for e in range(nnz):
@@ -286,13 +307,12 @@ def _store_decision(setup, b, ag, store, dec, i: int, j: int, nnz: int):
     ag.pending[i] = -1
     ag.row[i] = t
     ag.last[i] = t
-    return Store(T, R, P_idx, P_val, cnt)
 
 
-@njit(cache=True)
-def _decide(setup, b, ag, store, dec, i: int, frame: int):
+@kernel
+def _decide(setup, b, ag, store, dec, i: int, frame: int) -> None:
     """The networks decide for unit i (evade or attack a living enemy) with the Decider's policy;
-    the decision is stored if learning and the action begins. Returns the store."""
+    the decision is stored if learning (the store has room) and the action begins."""
     u, sc, s = b.u, setup.sc, dec.scratch
     nc, nnz = score_candidates(u, i, setup.table, setup.ap, int(sc[SC_N_BLUE]), setup.diag, ag.prev_target[i],
                                dec.weights, s)
@@ -300,38 +320,32 @@ def _decide(setup, b, ag, store, dec, i: int, frame: int):
     j = s.cand[k]
     ag.decisions[0] += 1
     if dec.learn:
-        store = _store_decision(setup, b, ag, store, dec, i, j, nnz)
+        _store_decision(setup, b, ag, store, dec, i, j, nnz)
     begin_action(u, ag, i, j, frame, setup.table, setup.ap, sc[SC_WIDTH], sc[SC_HEIGHT])
-    return store
 
 
-@njit(cache=True, inline="always")
-def decide_due(setup, b, ag, store, dec, frame: int, everyone: bool):
-    """Step (1) at ``frame``: every living blue unit whose action has finished (``everyone``: every
-    living unit) closes it and starts the next, the rule's or a decided one (inline) or is marked
-    ready. Returns (store, whether any unit is ready)."""
+@inline_kernel
+def next_due(setup, b, ag, R, frame: int, everyone: bool, first: int) -> int:
+    """Step (1) at ``frame`` from blue row ``first`` on: every living unit whose action has
+    finished (``everyone``: every living unit) closes it; the rule gives the next order of those in
+    phase one. Returns the row of the first that must decide (n_blue if none): it decides, then
+    step (1) goes on from the next row, so that units decide in row order."""
     u, ap = b.u, setup.ap
-    scale = ap.reward_scale
-    any_ready = False
-    for i in range(int(setup.sc[SC_N_BLUE])):
+    n_b = int(setup.sc[SC_N_BLUE])
+    for i in range(first, n_b):
         if u[i, ALIVE] == 0.0:
             continue
         if not everyone and not action_finished(u, b.ev, i, ag.act[i], ag.target[i], ag.start[i], frame, ap):
             continue
-        close_action(ag, store.R, i, scale)
+        close_action(ag, R, i, ap.reward_scale)
         if _phase_one(u, i, b.dist, ap, setup.rule):
             ag.act[i] = ACT_RULE
             continue
-        if dec.inline:
-            store = _decide(setup, b, ag, store, dec, i, frame)
-        else:
-            ag.act[i] = ACT_NONE
-            ag.ready[i] = True
-            any_ready = True
-    return store, any_ready
+        return i
+    return n_b
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def stmr_frame(ev, ag, ap, n_b: int) -> None:
     """Step (4): eq. 5 of the frame just played, into every running short-term memory reward."""
     for i in range(n_b):
@@ -339,7 +353,7 @@ def stmr_frame(ev, ag, ap, n_b: int) -> None:
             ag.stmr[i] = stmr_step(ag.stmr[i], frame_reward(ev, i, ap), ap)
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def dead_units(u, ev, ag, R, ap, n_b: int) -> None:
     """Step (5): a unit that died this frame is paid the mean running reward of its living allies'
     actions under way (Sec. III-D2; ``dead_reward=own``: its own), a terminal transition."""
@@ -359,7 +373,7 @@ def dead_units(u, ev, ag, R, ap, n_b: int) -> None:
         ag.ready[i] = False
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def end_game(u, ev, ag, R, ap, n_b: int, won: bool) -> None:
     """Step (6) at the game's end: every action under way is closed, and the units that are due it
     (reward.end_reward_due) get win_reward if blue won, loss_reward otherwise, on their last
@@ -375,50 +389,72 @@ def end_game(u, ev, ag, R, ap, n_b: int, won: bool) -> None:
                 R[ag.last[i]] += bonus
 
 
-@njit(cache=True)
+@inline_kernel
+def play_frame(setup, b, ag, R, rec, frame: int, result) -> bool:
+    """Steps (2) to (6) of the frame after ``frame``: returns whether the game is over (its result
+    row is then in ``result``)."""
+    u, ev = b.u, b.ev
+    sc, table, ap = setup.sc, setup.table, setup.ap
+    n_b = int(sc[SC_N_BLUE])
+    run_script(setup.opponent, u, ev, RED, table, b.reach, b.dist, b.mem_r, b.rng_r, frame)
+    tick(u, ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
+    frame += 1
+    record_frame(rec, frame, b)
+    stmr_frame(ev, ag, ap, n_b)
+    dead_units(u, ev, ag, R, ap, n_b)
+    if game_over(u, frame, setup.time_limit, result):
+        end_game(u, ev, ag, R, ap, n_b, result[R_OUTCOME] > 0.5)
+        return True
+    return False
+
+
+@kernel
 def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
-    """Play frames from ``frame`` until a decision is due or the game ends; returns (store, frame,
-    why) with why DECISION, INTERVAL or GAME_OVER (the result row is then in ``result``).
+    """Take the due step (1), then play frames until a decision is due or the game ends; returns
+    (frame, why): DECISION, INTERVAL, GAME_OVER (the result row is then in ``result``) or
+    NEED_ROOM (grow the store and call again).
 
     interval 0 (action-completion steps, Sec. III-C): stop after the first frame at which a unit
     must decide (never, inline). interval > 0: stop after ``interval`` frames; every living unit's
     action is then over and all but those in phase one must decide; in between, units in phase one
     follow the rule every frame. Every frame goes to Record ``rec`` (if it has room).
     """
-    u, ev = b.u, b.ev
-    sc, table, ap = setup.sc, setup.table, setup.ap
-    n_b = int(sc[SC_N_BLUE])
+    n_b = int(setup.sc[SC_N_BLUE])
     played = 0
     while True:
-        run_script(setup.opponent, u, ev, RED, table, b.reach, b.dist, b.mem_r, b.rng_r, frame)
-        tick(u, ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
-        frame += 1
-        played += 1
-        record_frame(rec, frame, b)
-        stmr_frame(ev, ag, ap, n_b)
-        dead_units(u, ev, ag, store.R, ap, n_b)
-        if game_over(u, frame, setup.time_limit, result):
-            end_game(u, ev, ag, store.R, ap, n_b, result[R_OUTCOME] > 0.5)
-            return store, frame, GAME_OVER
-        if interval > 0:
-            for i in range(n_b):
-                if u[i, ALIVE] == 1.0 and ag.act[i] == ACT_RULE:
-                    _phase_one(u, i, b.dist, ap, setup.rule)
-            if played < interval:
-                continue
-            store, _ = decide_due(setup, b, ag, store, dec, frame, True)
-            return store, frame, INTERVAL
-        store, any_ready = decide_due(setup, b, ag, store, dec, frame, False)
+        if ag.due[0] < 0:  # step (1) is done: play the next frame
+            over = play_frame(setup, b, ag, store.R, rec, frame, result)
+            frame += 1
+            played += 1
+            if over:
+                return frame, GAME_OVER
+            if interval > 0:
+                for i in range(n_b):
+                    if b.u[i, ALIVE] == 1.0 and ag.act[i] == ACT_RULE:
+                        _phase_one(b.u, i, b.dist, setup.ap, setup.rule)
+                if played < interval:
+                    continue
+            ag.due[0] = 0
+            ag.due[1] = 1 if interval > 0 else 0
+        everyone = ag.due[1] == 1
+        any_ready = False
+        i = next_due(setup, b, ag, store.R, frame, everyone, ag.due[0])
+        while i < n_b:
+            if dec.inline:
+                if dec.learn and not _has_room(store, setup.ap.input_size):
+                    ag.due[0] = i
+                    return frame, NEED_ROOM
+                _decide(setup, b, ag, store, dec, i, frame)
+            else:
+                ag.act[i] = ACT_NONE
+                ag.ready[i] = True
+                any_ready = True
+            i = next_due(setup, b, ag, store.R, frame, everyone, i + 1)
+        ag.due[0] = -1
+        if everyone:
+            return frame, INTERVAL
         if any_ready:
-            return store, frame, DECISION
-
-
-@njit(cache=True)
-def start_agents(setup, b, ag, store, dec):
-    """A game's frame 0, after sim.game.start_game: reset the agents and take step (1). Returns
-    (store, whether any unit is ready)."""
-    reset_agents(ag)
-    return decide_due(setup, b, ag, store, dec, 0, False)
+            return frame, DECISION
 
 
 @njit(cache=True)
@@ -450,8 +486,12 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
     record_frame(rec, 0, b)
     ag = new_agents(n_b)
     dec = Decider(True, policy, tau, learn, game, weights, new_scratch(setup.ap.input_size, weights.w1.shape[2], n))
-    store, _ = start_agents(setup, b, ag, store, dec)
-    store, _, _ = advance(setup, b, ag, store, dec, rec, 0, 0, result)
+    frame, why = advance(setup, b, ag, store, dec, rec, 0, 0, result)
+    while why == NEED_ROOM:
+        T, R, P_idx, P_val = reserve(store.T, store.R, store.P_idx, store.P_val, store.cnt, 1,
+                                     setup.ap.input_size + CANDIDATE_ENTRIES)
+        store = Store(T, R, P_idx, P_val, store.cnt)
+        frame, why = advance(setup, b, ag, store, dec, rec, frame, 0, result)
     return store, ag.decisions[0], ag.paid[0]
 
 

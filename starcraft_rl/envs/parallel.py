@@ -201,11 +201,11 @@ class MarineParallelEnv(ParallelEnv):
         start_game(self._seed, self._game, self._setup.sc, self._setup.table, self._b)
         self._frame = 0
         self._over = False
-        _, any_ready = start_agents(self._setup, self._b, self._ag, self._store, self._decider)
-        if not any_ready:
-            # the opening walk: the rule moves everyone until the first agent must decide
-            self._frame, why = self._advance(interval=0)
-            self._over = why == GAME_OVER  # only with a time limit shorter than the walk
+        start_agents(self._ag)
+        # frame 0's decisions; if no agent must decide, the opening walk (the rule moves everyone)
+        # until the first must
+        self._frame, why = self._advance(interval=0)
+        self._over = why == GAME_OVER  # only with a time limit shorter than the walk
         self.agents = [a for a in self.possible_agents if self._b.u[self._index[a], ALIVE] == 1.0]
         obs = self._observe(self.agents)
         infos = {a: self._info(a, False) for a in self.agents}
@@ -253,7 +253,7 @@ class MarineParallelEnv(ParallelEnv):
         return obs, rewards, terminations, truncations, infos
 
     def _advance(self, interval: int):
-        _, frame, why = advance(self._setup, self._b, self._ag, self._store, self._decider, self._no_record,
+        frame, why = advance(self._setup, self._b, self._ag, self._store, self._decider, self._no_record,
                                 self._frame, interval, self._result)
         return int(frame), int(why)
 
