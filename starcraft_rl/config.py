@@ -29,6 +29,8 @@ TEMPERATURE_UNITS = ("raw", "scaled")
 """``agent.temperature_units``: see AgentConfig"""
 DEAD_REWARDS = ("mean_living", "own")
 """``agent.dead_reward``: see AgentConfig"""
+END_REWARDS = ("all", "living")
+"""``agent.end_reward``: see AgentConfig"""
 
 # Upper bounds: far above any run of the paper, low enough that a typo fails at once rather than
 # after hours or a memory error.
@@ -263,6 +265,12 @@ class AgentConfig:
     """reward of a unit that dies mid-action (DEAD_REWARDS): ``mean_living`` (the mean reward of its
     living allies' actions under way, Sec. III-D2) or ``own`` (its own STMR)"""
 
+    end_reward: str = "all"
+    """who gets win_reward / loss_reward at the game's end (END_REWARDS), on its last decision's reward:
+    ``all`` every unit that decided in the game, dead or alive (the published runs), or ``living``
+    only those alive when the game's last frame began (survivors, and units killed in that frame).
+    Training and the environments pay by this one rule (agent/controller.py)"""
+
     def check(self, prefix: str = "agent.") -> None:
         count(prefix + "max_units", self.max_units, 1, max_side(), "input slots a side")
         count(prefix + "grid_cells", self.grid_cells, 1, MAX_GRID_CELLS)
@@ -278,6 +286,7 @@ class AgentConfig:
         above(prefix + "reward_scale", self.reward_scale, 0)
         one_of(prefix + "temperature_units", self.temperature_units, TEMPERATURE_UNITS)
         one_of(prefix + "dead_reward", self.dead_reward, DEAD_REWARDS)
+        one_of(prefix + "end_reward", self.end_reward, END_REWARDS)
 
 
 @dataclass

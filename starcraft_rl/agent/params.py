@@ -1,49 +1,51 @@
-"""The agent's settings as a float array for the compiled loop (indices named here, values from
-``config.AgentConfig``)."""
+"""The agent's settings as the compiled code takes them: ``AgentParams``, a typed bundle built once
+from ``config.AgentConfig`` (read by name, ``ap.near_distance``).
+
+The sensing kernels index it by position with the ``AP_*`` constants (``ap[AP_GRID]``), which are
+the fields' positions: numba reads a constant index into a named tuple at compile time.
+"""
 
 from __future__ import annotations
 
-import numpy as np
+from typing import NamedTuple, get_type_hints
 
 from starcraft_rl.agent.layout import input_size
 from starcraft_rl.config import AgentConfig
 
-AP_MAX_UNITS = 0
-AP_GRID = 1
-AP_CELL = 2
-AP_NEAR = 3
-AP_TIME_LIMIT = 4
-AP_REACH_MARGIN = 5
-AP_SURROUNDED = 6
-AP_HOLD = 7
-AP_KAPPA = 8
-AP_KILL = 9
-AP_WIN = 10
-AP_LOSS = 11
-AP_SCALE = 12
-AP_DEAD_MEAN = 13
-AP_INPUT_SIZE = 14
-N_AP = 15
+
+class AgentParams(NamedTuple):
+    """The AgentConfig fields of the same names (config.py documents them), and three derived."""
+
+    max_units: int
+    grid_cells: int
+    cell_size: float
+    near_distance: float
+    action_time_limit: int
+    reach_margin: float
+    surrounded_threshold: float
+    evade_hold_frames: int
+    stmr_decay: float
+    kill_reward: float
+    win_reward: float
+    loss_reward: float
+    reward_scale: float
+    dead_reward_mean: bool
+    """agent.dead_reward == mean_living"""
+    input_size: int
+    """layout.input_size(grid_cells, max_units)"""
+    end_reward_all: bool
+    """agent.end_reward == all"""
 
 
+(AP_MAX_UNITS, AP_GRID, AP_CELL, AP_NEAR, AP_TIME_LIMIT, AP_REACH_MARGIN, AP_SURROUNDED, AP_HOLD, AP_KAPPA,
+ AP_KILL, AP_WIN, AP_LOSS, AP_SCALE, AP_DEAD_MEAN, AP_INPUT_SIZE, AP_END_ALL) = range(len(AgentParams._fields))
+N_AP = len(AgentParams._fields)
 
-def agent_params(cfg: AgentConfig) -> np.ndarray:
-    """The array; UsageError (config.py) if a setting is out of bounds."""
+
+def agent_params(cfg: AgentConfig) -> AgentParams:
+    """The bundle; UsageError (config.py) if a setting is out of bounds."""
     cfg.check()
-    p = np.zeros(N_AP)
-    p[AP_MAX_UNITS] = cfg.max_units
-    p[AP_GRID] = cfg.grid_cells
-    p[AP_CELL] = cfg.cell_size
-    p[AP_NEAR] = cfg.near_distance
-    p[AP_TIME_LIMIT] = cfg.action_time_limit
-    p[AP_REACH_MARGIN] = cfg.reach_margin
-    p[AP_SURROUNDED] = cfg.surrounded_threshold
-    p[AP_HOLD] = cfg.evade_hold_frames
-    p[AP_KAPPA] = cfg.stmr_decay
-    p[AP_KILL] = cfg.kill_reward
-    p[AP_WIN] = cfg.win_reward
-    p[AP_LOSS] = cfg.loss_reward
-    p[AP_SCALE] = cfg.reward_scale
-    p[AP_DEAD_MEAN] = 1.0 if cfg.dead_reward == "mean_living" else 0.0
-    p[AP_INPUT_SIZE] = input_size(cfg.grid_cells, cfg.max_units)
-    return p
+    hints = get_type_hints(AgentParams)
+    same = {name: hints[name](getattr(cfg, name)) for name in AgentParams._fields if hasattr(cfg, name)}
+    return AgentParams(**same, dead_reward_mean=cfg.dead_reward == "mean_living",
+                       input_size=input_size(cfg.grid_cells, cfg.max_units), end_reward_all=cfg.end_reward == "all")

@@ -28,7 +28,7 @@ import numpy as np
 import torch
 
 from starcraft_rl import __version__
-from starcraft_rl.learn.qnet import NET_NAMES, from_torch, to_torch
+from starcraft_rl.learn.qnet import NET_NAMES, Weights, from_torch, to_torch
 
 FORMAT = 1
 WEIGHTS_FORMAT = 1
@@ -115,7 +115,7 @@ def load_weights(path: Path) -> tuple[tuple, dict]:
     try:
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"][()]))
-            weights = tuple(np.ascontiguousarray(z[name]) for name in WEIGHT_NAMES)
+            weights = Weights(*(np.ascontiguousarray(z[name]) for name in WEIGHT_NAMES))
     except FileNotFoundError:
         raise CheckpointError(f"weights '{path}' do not exist") from None
     except (zipfile.BadZipFile, OSError, ValueError, KeyError, EOFError) as e:
@@ -130,7 +130,7 @@ def load_weights(path: Path) -> tuple[tuple, dict]:
 class Networks(NamedTuple):
     """A run folder's networks as ``final_networks`` found them."""
 
-    weights: tuple
+    weights: Weights
     """(w1, b1, w2, b2), float64, contiguous"""
     config: dict
     """the run's config (TrainConfig as a dict)"""
@@ -158,7 +158,7 @@ def final_networks(run_dir: Path, key: str = "run") -> Networks:
     if last is not None:
         blob = load(last)
         if not found or int(blob["next_game"]) > found[0].games:
-            weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+            weights = Weights(*(np.ascontiguousarray(a) for a in blob["weights"]))
             found = [Networks(weights, blob["config"], int(blob["next_game"]), last)]
     return found[0]
 

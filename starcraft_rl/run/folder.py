@@ -38,7 +38,22 @@ from typing import Any, NamedTuple
 
 from starcraft_rl.config import TrainConfig, UsageError
 
-COLUMNS = ("game", "won", "draw", "frames", "ally_survivors", "enemy_survivors", "reward", "temperature", "decisions")
+
+class GameRow(NamedTuple):
+    """One game of a run: a row of games.csv."""
+
+    game: int
+    won: int  # 1 if blue won
+    draw: int  # 1 for a draw (both sides emptied in one frame, or the time limit)
+    frames: int
+    ally_survivors: int
+    enemy_survivors: int
+    reward: float  # every reward paid to blue in the game (scaled, as learned)
+    temperature: float  # the Boltzmann temperature of the game
+    decisions: int  # phase-two decisions
+
+
+COLUMNS = GameRow._fields
 HEADER = ",".join(COLUMNS) + "\n"
 IDENTITY_FILE = "identity.json"
 LOCK_FILE = ".lock"

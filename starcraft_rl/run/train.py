@@ -1,7 +1,7 @@
 """One training run as a plain function: ``train(cfg, run_dir)``.
 
 config -> the run folder checked and locked (run/folder.py) -> networks (fresh, from ``init``, or
-resumed) -> games one by one in the compiled loop (play.py) -> the learner's update (online Sarsa
+resumed) -> games one by one in the agent's compiled loop (agent/controller.py) -> the learner's update (online Sarsa
 after every game, NFS every ``nfs_every`` games) -> games.csv rows and checkpoints -> at the
 target, weights.npz and summary.json. Ctrl-C lets the game under way finish, saves a checkpoint
 there and raises ``TrainingInterrupted``; the same call resumes it.
@@ -21,23 +21,25 @@ from pathlib import Path
 import numpy as np
 
 from starcraft_rl import __version__
-from starcraft_rl.run import checkpoint, folder as runlog
-from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
+from starcraft_rl.agent.controller import make_setup, play_agent_game
+from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import TrainConfig, writable_folder
+from starcraft_rl.run import checkpoint
+from starcraft_rl.run import folder as runlog
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
-from starcraft_rl.learn.qnet import init_weights
+from starcraft_rl.learn.qnet import Weights, init_weights
 from starcraft_rl.learn.sarsa import sarsa_update
-from starcraft_rl.learn.transitions import drop_games_before, new_store
-from starcraft_rl.play import play_agent_game
+from starcraft_rl.learn.transitions import Store, drop_games_before, new_store
+from starcraft_rl.run.folder import GameRow
 from starcraft_rl.sim.battle import N_RESULTS, R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
+from starcraft_rl.sim.game import new_record
 from starcraft_rl.sim.rng import new_state
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
 
 NFS_STREAM = 3  # random stream of the NFS shuffles: (seed, fit index, NFS_STREAM)
-EMPTY_RECORD = np.zeros((0, 0, 0))
 LIVE_ROWS_EVERY = 100  # games between writes of games.csv rows (checkpoints: cfg.checkpoint_every)
 
 
@@ -81,20 +83,20 @@ class Trainer:
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         self.scenario = make_scenario(cfg.scenario)
-        self.sc = scenario_array(self.scenario)
-        self.table = unit_table()
         self.ap = agent_params(cfg.agent)
-        self.opp = script_index(cfg.opponent)
+        self.setup = make_setup(scenario_array(self.scenario), unit_table(), self.ap, script_index(cfg.opponent),
+                                cfg.time_limit)
+        self.no_record = new_record(0, self.scenario.n_units)
         self.store = new_store()
         self.next_game = 0
         self.wall_before = 0.0
         """seconds spent on the games before this sitting (from the checkpoint)"""
-        d = int(self.ap[AP_INPUT_SIZE])
+        d = self.ap.input_size
         h = cfg.algo.hidden
         ckpt = checkpoint.latest(self.run_dir)
         if ckpt is not None:
             blob = checkpoint.load(ckpt)
-            self.weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
+            self.weights = Weights(*(np.ascontiguousarray(a) for a in blob["weights"]))
             if self.weights[0].shape[1:] != (d, h):
                 raise checkpoint.CheckpointError(f"checkpoint '{ckpt}' does not fit this run's networks")
             self.next_game = int(blob["next_game"])
@@ -105,7 +107,7 @@ class Trainer:
         elif cfg.init:
             self.weights = checkpoint.weights_from_run(Path(cfg.init), d, h).weights
         else:
-            self.weights = init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale)
+            self.weights = Weights(*init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale))
         # eq. 4's temperature applies to Q in the units named by agent.temperature_units
         self.tau_units = cfg.agent.reward_scale if cfg.agent.temperature_units == "raw" else 1.0
         self.pre = np.zeros(h)
@@ -119,24 +121,23 @@ class Trainer:
         Is[: len(P_idx)] = P_idx
         Vs[: len(P_idx)] = P_val
         cnt[:] = (len(R), len(P_idx))
-        self.store = (Ts, Rs, Is, Vs, cnt)
+        self.store = Store(Ts, Rs, Is, Vs, cnt)
 
     def temperature(self, game: int) -> float:
         a = self.cfg.algo
         return temperature(game, a.temperature_start, a.temperature_decay, a.temperature_every)
 
-    def play_one(self, game: int) -> tuple:
+    def play_one(self, game: int) -> GameRow:
         """Play and learn from one game; returns its games.csv row."""
         a = self.cfg.algo
         tau = self.temperature(game)
         w1, b1, w2, b2 = self.weights
+        first = int(self.store.cnt[0])
+        # the networks learn scaled rewards; eq. 4's temperature is in the paper's raw reward units
+        self.store, decisions, reward = play_agent_game(self.cfg.seed, game, self.setup, self.weights, self.store,
+                                                        POLICY_BOLTZMANN, tau * self.tau_units, True, self.result,
+                                                        self.no_record)
         T, R, P_idx, P_val, cnt = self.store
-        first = int(cnt[0])
-        T, R, P_idx, P_val, decisions, reward = play_agent_game(
-            # the networks learn scaled rewards; eq. 4's temperature is in the paper's raw reward units
-            self.cfg.seed, game, self.sc, self.table, self.ap, self.opp, POLICY_BOLTZMANN, tau * self.tau_units, True,
-            w1, b1, w2, b2, T, R, P_idx, P_val, cnt, self.cfg.time_limit, self.result, EMPTY_RECORD,
-        )
         if a.name == "sarsa":
             sarsa_update(w1, b1, w2, b2, T, R, P_idx, P_val, first, int(cnt[0]), a.discount, a.learning_rate, self.pre, self.hbuf)
             cnt[:] = 0
@@ -146,11 +147,9 @@ class Trainer:
                     a.nfs_passes, a.nfs_epochs, rng, self.pre, self.hbuf)
             # keep the last nfs_window games (counting this one) for the next fit
             drop_games_before(T, R, P_idx, P_val, cnt, game + 1 - a.nfs_window + a.nfs_every)
-        self.store = (T, R, P_idx, P_val, cnt)
         res = self.result
-        won = int(res[R_OUTCOME] > 0.5)
-        draw = int(res[R_OUTCOME] == 0.0)
-        return (game, won, draw, int(res[R_FRAMES]), int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), reward, tau, decisions)
+        return GameRow(game, int(res[R_OUTCOME] > 0.5), int(res[R_OUTCOME] == 0.0), int(res[R_FRAMES]),
+                       int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), float(reward), tau, int(decisions))
 
     def save(self, wall_time_s: float | None = None) -> None:
         """A checkpoint at ``next_game``, with the seconds spent on all games before it."""
@@ -251,7 +250,7 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
         last1000.extend(won[-1000:].tolist())
     start_game = trainer.next_game
     t0 = time.perf_counter()
-    rows: list[tuple] = []
+    rows: list[GameRow] = []
     last_report = 0.0
     done = start_game
     for game in range(start_game, cfg.games):
@@ -259,8 +258,8 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
             break
         row = trainer.play_one(game)
         rows.append(row)
-        recent.append(row[1])
-        last1000.append(row[1])
+        recent.append(row.won)
+        last1000.append(row.won)
         done = game + 1
         if done % cfg.checkpoint_every == 0 or done == cfg.games:
             runlog.append_rows(csv, rows)
@@ -277,7 +276,7 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
         if progress is not None and (now - last_report > 0.25 or done == cfg.games):
             last_report = now
             gps = (done - start_game) / max(now - t0, 1e-9)
-            progress(done, cfg.games, sum(recent) / max(len(recent), 1), row[7], gps)
+            progress(done, cfg.games, sum(recent) / max(len(recent), 1), row.temperature, gps)
     wall = trainer.wall_before + time.perf_counter() - t0
     if done < cfg.games:  # stopped by Ctrl-C: keep every finished game
         runlog.append_rows(csv, rows)
