@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 from starcraft_rl.agent.layout import (
@@ -111,32 +112,38 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
                     x[G_ALLY_POS * g2 + c] += 1.0 / n_ally0
                     x[G_ALLY_HP * g2 + c] += hpf
                 x[G_ENEMY_TARGETS * g2 + c] += attackers_of(u, k) / n_enemy0
-    # reach grids: dangerousness (Fig. 2) and support, at each cell centre
+    # reach grids: dangerousness (Fig. 2) and support, at each cell centre. The centres first, then
+    # unit by unit over all cells, a loop without branches that vectorises; each cell still sums
+    # its units in row order, as a loop over cells would (so the same bits).
+    cx = np.empty(g2)
+    cy = np.empty(g2)
     for row in range(g):
+        right = (row - g / 2.0 + 0.5) * cs
         for col in range(g):
             fwd = (col - g / 2.0 + 0.5) * cs
-            right = (row - g / 2.0 + 0.5) * cs
-            cx = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
-            cy = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
-            danger = 0.0
-            support = 0.0
-            for k in range(n):
-                if u[k, ALIVE] == 0.0 or k == i:
-                    continue
-                tk = int(u[k, TYPE])
-                r = table[tk, WEAPON_RANGE] + margin
-                dx, dy = cx - u[k, X], cy - u[k, Y]
-                if dx * dx + dy * dy > r * r:
-                    continue
-                if u[k, TEAM] != team:
-                    danger += table[tk, DAMAGE]
-                else:
-                    support += 1.0
-            c = row * g + col
-            if danger > 0.0:
-                x[G_DANGER * g2 + c] = min(1.0, danger / hp_i)
-            if support > 0.0:
-                x[G_SUPPORT * g2 + c] = support / n_ally0
+            cx[row * g + col] = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
+            cy[row * g + col] = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
+    for k in range(n):
+        if u[k, ALIVE] == 0.0 or k == i:
+            continue
+        tk = int(u[k, TYPE])
+        r = table[tk, WEAPON_RANGE] + margin
+        rr = r * r
+        xk, yk = u[k, X], u[k, Y]
+        if u[k, TEAM] != team:
+            off, add = G_DANGER * g2, table[tk, DAMAGE]
+        else:
+            off, add = G_SUPPORT * g2, 1.0
+        for c in range(g2):
+            dx = cx[c] - xk
+            dy = cy[c] - yk
+            # x + 0.0 == x (x >= 0): a cell out of reach is left as it was
+            x[off + c] += 0.0 if dx * dx + dy * dy > rr else add
+    for c in range(g2):
+        if x[G_DANGER * g2 + c] > 0.0:
+            x[G_DANGER * g2 + c] = min(1.0, x[G_DANGER * g2 + c] / hp_i)
+        if x[G_SUPPORT * g2 + c] > 0.0:
+            x[G_SUPPORT * g2 + c] = x[G_SUPPORT * g2 + c] / n_ally0
     base = N_GRIDS * g2
     x[base + S_HP] = u[i, HP] / table[ti, HP_MAX]
     x[base + S_WEAPON] = u[i, COOLDOWN] / (table[ti, NOMINAL_COOLDOWN] + 2.0)
@@ -204,8 +211,6 @@ def candidate_features(u, i: int, j: int, prev_target: int, table, ap, n_ally0: 
 
 def sense_dense(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, n_enemy0: int, diag: float):
     """The whole input vector of unit i for candidate j (-1: evade), from Python (tests, tools)."""
-    import numpy as np
-
     x = np.zeros(int(ap[14]))
     n = u.shape[0]
     sense_shared(u, i, table, ap, n_ally0, n_enemy0, x, np.zeros(n, dtype=np.int64), np.zeros(n))

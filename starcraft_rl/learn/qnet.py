@@ -17,45 +17,42 @@ import math
 
 import numpy as np
 import torch
-from numba import njit
+
+from starcraft_rl.learn.tanh import tanh_into
+from starcraft_rl.learn.vector import accumulate_rows, step_rows
+from starcraft_rl.sim.jit import kernel
 
 ATTACK_NET = 0
 EVADE_NET = 1
 NET_NAMES = ("attack", "evade")
 
 
-@njit(cache=True)
+@kernel
 def hidden_pre(w1, b1, net: int, idx, val, start: int, nnz: int, h) -> None:
-    """h = b1 + sum_k w1[idx_k] * val_k over the sparse input idx/val[start:start+nnz]."""
-    hdim = h.shape[0]
-    for j in range(hdim):
-        h[j] = b1[net, j]
-    for k in range(start, start + nnz):
-        i = idx[k]
-        v = val[k]
-        for j in range(hdim):
-            h[j] += w1[net, i, j] * v
+    """h = b1 + sum_k w1[idx_k] * val_k over the sparse input idx/val[start:start+nnz], summed in
+    input order (learn/vector.py keeps h in registers)."""
+    accumulate_rows(h, b1[net], w1, net, idx, val, start, nnz)
 
 
-@njit(cache=True)
+@kernel
 def output_from_pre(w2, b2, net: int, pre, h) -> float:
-    """Q = b2 + w2 . tanh(pre); the activations are written to h."""
+    """Q = b2 + w2 . tanh(pre); the activations are written to h (learn/tanh.py: the C library's
+    tanh, 8 at a time)."""
+    tanh_into(pre, h)
     q = b2[net]
     for j in range(pre.shape[0]):
-        a = math.tanh(pre[j])
-        h[j] = a
-        q += w2[net, j] * a
+        q += w2[net, j] * h[j]
     return q
 
 
-@njit(cache=True)
+@kernel
 def q_value(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, pre, h) -> float:
     """Q of a sparse input; ``pre``/``h`` are scratch arrays of length H."""
     hidden_pre(w1, b1, net, idx, val, start, nnz, pre)
     return output_from_pre(w2, b2, net, pre, h)
 
 
-@njit(cache=True)
+@kernel
 def sgd_step(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, target: float, lr: float, pre, h) -> float:
     """One gradient step on 0.5 (Q(x) - target)^2 for a sparse input; returns Q before the step.
 
@@ -73,11 +70,7 @@ def sgd_step(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, target: f
     b2[net] -= lr * err
     for j in range(hdim):
         b1[net, j] -= lr * pre[j]
-    for k in range(start, start + nnz):
-        i = idx[k]
-        v = lr * val[k]
-        for j in range(hdim):
-            w1[net, i, j] -= v * pre[j]
+    step_rows(w1, net, idx, val, start, nnz, lr, pre)  # w1[idx_k] -= (lr val_k) pre
     return q
 
 
