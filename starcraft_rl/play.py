@@ -27,6 +27,7 @@ from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.learn.exploration import choose
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, hidden_pre, output_from_pre
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, reserve
+from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.sim.battle import (
     ALIVE,
     BLUE,
@@ -37,6 +38,7 @@ from starcraft_rl.sim.battle import (
     RED,
 )
 from starcraft_rl.sim.geometry import update_geometry
+from starcraft_rl.sim.jit import kernel
 from starcraft_rl.sim.game import game_result
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream
 from starcraft_rl.sim.rules import clear_events, count_alive, tick
@@ -50,12 +52,12 @@ F_STMR = 0
 N_F = 1
 
 
-@njit(cache=True)
+@kernel
 def _close(R, k: int, reward: float, scale: float) -> None:
     R[k] = reward * scale
 
 
-@njit(cache=True)
+@kernel
 def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: int, w1, b1, w2, b2,
                      x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval, order_buf, dist_buf):
     """Q of every candidate of blue unit i: q[0] evade (cand[0] = -1), q[k] attack cand[k].
@@ -65,15 +67,8 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
     candidate entries. Returns (number of candidates, number of shared non-zeros).
     """
     n = u.shape[0]
-    d_in = x.shape[0]
-    hdim = h0.shape[0]
     sense_shared(u, i, table, ap, n_b, n - n_b, x, order_buf, dist_buf)
-    nnz = 0
-    for k in range(d_in):
-        if x[k] != 0.0:
-            nz_idx[nnz] = k
-            nz_val[nnz] = x[k]
-            nnz += 1
+    nnz = nonzeros(x, nz_idx, nz_val)
     hidden_pre(w1, b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre)
     q[0] = output_from_pre(w2, b2, EVADE_NET, pre, hb)
     cand[0] = -1
@@ -83,11 +78,7 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
         if u[j, ALIVE] == 0.0:
             continue
         m = candidate_features(u, i, j, prev_target, table, ap, n_b, diag, cidx, cval)
-        for c in range(hdim):
-            pre[c] = h0[c]
-        for e in range(m):
-            for c in range(hdim):
-                pre[c] += w1[ATTACK_NET, cidx[e], c] * cval[e]
+        accumulate_rows(pre, h0, w1, ATTACK_NET, cidx, cval, 0, m)
         q[nc] = output_from_pre(w2, b2, ATTACK_NET, pre, hb)
         cand[nc] = j
         nc += 1

@@ -14,10 +14,9 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
 from starcraft_rl.agent.params import AP_HOLD, AP_NEAR, AP_SURROUNDED, AP_TIME_LIMIT
 from starcraft_rl.sim.battle import ALIVE, HIT_ON, HP, ORDER, ORDER_STOP, ORDER_X, ORDER_Y, TEAM, TYPE, X, Y
+from starcraft_rl.sim.jit import kernel
 from starcraft_rl.sim.scripts import attack, move
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SIGHT_RANGE, WEAPON_RANGE
 
@@ -28,7 +27,7 @@ ACT_HOLD = 2  # evade while surrounded: stay
 ACT_RULE = 3  # phase one: the simple rule decides, frame by frame, nothing is learned
 
 
-@njit(cache=True)
+@kernel
 def enemy_near(u, i: int, dist, ap) -> bool:
     """Phase two begins once a living enemy's centre is within near_distance (centre xy_length)."""
     for j in range(u.shape[0]):
@@ -37,7 +36,7 @@ def enemy_near(u, i: int, dist, ap) -> bool:
     return False
 
 
-@njit(cache=True)
+@kernel
 def rule_target(u, i: int, dist) -> int:
     """Phase one (Sec. II-B3): the enemy with the fewest hit points, ties by distance, then row."""
     best, best_hp, best_d = -1, 1e18, 1e18
@@ -49,7 +48,7 @@ def rule_target(u, i: int, dist) -> int:
     return best
 
 
-@njit(cache=True)
+@kernel
 def evade_point(u, i: int, table, ap, width: float, height: float):
     """Sec. III-B: the vectors from the enemies to the unit, each scaled to weapon range, averaged;
     the unit moves that far along the average, away from the enemies. Enemies within sight range
@@ -88,7 +87,7 @@ def evade_point(u, i: int, table, ap, width: float, height: float):
     return px, py, False
 
 
-@njit(cache=True)
+@kernel
 def action_finished(u, ev, i: int, act: int, target: int, start: int, frame: int, ap) -> bool:
     """Whether unit i's current action is over at ``frame`` (events ``ev`` of the frame just played)."""
     if act == ACT_NONE or act == ACT_RULE:
@@ -106,7 +105,7 @@ def action_finished(u, ev, i: int, act: int, target: int, start: int, frame: int
     return elapsed >= ap[AP_HOLD]  # ACT_HOLD
 
 
-@njit(cache=True)
+@kernel
 def start_action(u, i: int, j: int, table, ap, width: float, height: float) -> int:
     """Give unit i the order of its chosen action (j >= 0: attack enemy row j; j < 0: evade) and
     return the action's ACT_* code: an evading unit that is surrounded or cornered holds still."""

@@ -12,25 +12,24 @@ also gets the win or loss reward. All rewards are multiplied by ``reward_scale``
 
 from __future__ import annotations
 
-from numba import njit
-
 from starcraft_rl.agent.params import AP_KAPPA, AP_KILL
 from starcraft_rl.sim.battle import DEALT, KILLS, RECEIVED
+from starcraft_rl.sim.jit import inline_kernel, kernel
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def frame_reward(ev, i: int, ap) -> float:
     """eq. 5 for unit i in the frame just played."""
     return ev[i, DEALT] - ev[i, RECEIVED] + ap[AP_KILL] * ev[i, KILLS]
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def stmr_step(memory: float, r_frame: float, ap) -> float:
     """One frame of the short-term memory reward: kappa * memory + R."""
     return ap[AP_KAPPA] * memory + r_frame
 
 
-@njit(cache=True)
+@kernel
 def dead_unit_reward(memory, open_mask, alive_mask, i: int, use_mean: bool) -> float:
     """Reward of unit i, which died this frame (Sec. III-D2): the mean running reward of the living
     allies with an action under way, or its own if none (or if ``use_mean`` is off)."""

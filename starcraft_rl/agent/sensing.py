@@ -11,9 +11,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-from numba import njit
-
 from starcraft_rl.agent.layout import (
     G_ALLY_HP,
     G_ALLY_POS,
@@ -49,11 +46,12 @@ from starcraft_rl.sim.battle import (
     X,
     Y,
 )
+from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 from starcraft_rl.sim.units import DAMAGE, HP_MAX, WEAPON_RANGE
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def grid_cell(u, i: int, px: float, py: float, ap) -> int:
     """Index (row * G + col) of the cell of unit i's grid that holds point (px, py); -1 if outside.
     Column counts forward along the unit's facing, row to its right."""
@@ -69,7 +67,7 @@ def grid_cell(u, i: int, px: float, py: float, ap) -> int:
     return row * g + col
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def attackers_of(u, j: int) -> int:
     """Living units whose order is to attack unit j."""
     n = 0
@@ -79,7 +77,7 @@ def attackers_of(u, j: int) -> int:
     return n
 
 
-@njit(cache=True)
+@kernel
 def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf, dist_buf) -> None:
     """Write into ``x`` (length input_size, overwritten) every entry that does not depend on the
     candidate. ``order_buf``/``dist_buf`` are scratch arrays of length n_units."""
@@ -94,29 +92,12 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
     ti = int(u[i, TYPE])
     hp_i = max(u[i, HP], 1e-9)
     n = u.shape[0]
-    # unit grids
-    for k in range(n):
-        if u[k, ALIVE] == 0.0:
-            continue
-        c = grid_cell(u, i, u[k, X], u[k, Y], ap)
-        tk = int(u[k, TYPE])
-        hpf = u[k, HP] / table[tk, HP_MAX]
-        if u[k, TEAM] != team:
-            if c >= 0:
-                x[G_ENEMY_POS * g2 + c] += 1.0 / n_enemy0
-                x[G_ENEMY_HP * g2 + c] += hpf
-                x[G_ALLY_TARGETS * g2 + c] += attackers_of(u, k) / n_ally0
-        else:
-            if c >= 0:
-                if k != i:
-                    x[G_ALLY_POS * g2 + c] += 1.0 / n_ally0
-                    x[G_ALLY_HP * g2 + c] += hpf
-                x[G_ENEMY_TARGETS * g2 + c] += attackers_of(u, k) / n_enemy0
     # reach grids: dangerousness (Fig. 2) and support, at each cell centre. The centres first, then
     # unit by unit over all cells, a loop without branches that vectorises; each cell still sums
-    # its units in row order, as a loop over cells would (so the same bits).
-    cx = np.empty(g2)
-    cy = np.empty(g2)
+    # its units in row order, as a loop over cells would (so the same bits). The centres are kept
+    # in the two position grids, still zero at this point, and cleared after.
+    cx = x[G_ENEMY_POS * g2 : G_ENEMY_POS * g2 + g2]
+    cy = x[G_ALLY_POS * g2 : G_ALLY_POS * g2 + g2]
     for row in range(g):
         right = (row - g / 2.0 + 0.5) * cs
         for col in range(g):
@@ -144,6 +125,27 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
             x[G_DANGER * g2 + c] = min(1.0, x[G_DANGER * g2 + c] / hp_i)
         if x[G_SUPPORT * g2 + c] > 0.0:
             x[G_SUPPORT * g2 + c] = x[G_SUPPORT * g2 + c] / n_ally0
+    for c in range(g2):
+        cx[c] = 0.0
+        cy[c] = 0.0
+    # unit grids
+    for k in range(n):
+        if u[k, ALIVE] == 0.0:
+            continue
+        c = grid_cell(u, i, u[k, X], u[k, Y], ap)
+        tk = int(u[k, TYPE])
+        hpf = u[k, HP] / table[tk, HP_MAX]
+        if u[k, TEAM] != team:
+            if c >= 0:
+                x[G_ENEMY_POS * g2 + c] += 1.0 / n_enemy0
+                x[G_ENEMY_HP * g2 + c] += hpf
+                x[G_ALLY_TARGETS * g2 + c] += attackers_of(u, k) / n_ally0
+        else:
+            if c >= 0:
+                if k != i:
+                    x[G_ALLY_POS * g2 + c] += 1.0 / n_ally0
+                    x[G_ALLY_HP * g2 + c] += hpf
+                x[G_ENEMY_TARGETS * g2 + c] += attackers_of(u, k) / n_enemy0
     base = N_GRIDS * g2
     x[base + S_HP] = u[i, HP] / table[ti, HP_MAX]
     x[base + S_WEAPON] = u[i, COOLDOWN] / (table[ti, NOMINAL_COOLDOWN] + 2.0)
@@ -173,7 +175,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
             x[off + s] = u[k, HP] / table[int(u[k, TYPE]), HP_MAX]
 
 
-@njit(cache=True)
+@kernel
 def candidate_features(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, diag: float, cidx, cval) -> int:
     """The attack-only entries for candidate enemy j, as (index, value) pairs in cidx/cval; returns
     how many (at most 5). They are zero in the shared part, so adding them completes the vector."""
@@ -211,6 +213,8 @@ def candidate_features(u, i: int, j: int, prev_target: int, table, ap, n_ally0: 
 
 def sense_dense(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, n_enemy0: int, diag: float):
     """The whole input vector of unit i for candidate j (-1: evade), from Python (tests, tools)."""
+    import numpy as np
+
     x = np.zeros(int(ap[14]))
     n = u.shape[0]
     sense_shared(u, i, table, ap, n_ally0, n_enemy0, x, np.zeros(n, dtype=np.int64), np.zeros(n))

@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
+from starcraft_rl.sim.jit import kernel
 from starcraft_rl.sim.rng import uniform
 
 POLICY_BOLTZMANN = 0
@@ -20,7 +20,7 @@ def temperature(game: int, start: float, decay: float, every: int) -> float:
     return start * decay ** (game // every)
 
 
-@njit(cache=True)
+@kernel
 def boltzmann_probabilities(q, n: int, tau: float, out) -> None:
     """P(a) = exp(Q(a)/tau) / sum_b exp(Q(b)/tau) over q[:n] (eq. 4), computed stably."""
     m = q[0]
@@ -34,7 +34,7 @@ def boltzmann_probabilities(q, n: int, tau: float, out) -> None:
         out[k] /= s
 
 
-@njit(cache=True)
+@kernel
 def choose(q, n: int, tau: float, policy: int, rng, probs) -> int:
     """Pick one of n candidates: Boltzmann (eq. 4), greedy (first maximum) or uniform."""
     if policy == POLICY_GREEDY:

@@ -11,13 +11,12 @@ transition's target is its reward alone.
 
 from __future__ import annotations
 
-from numba import njit
-
 from starcraft_rl.learn.qnet import q_value, sgd_step
 from starcraft_rl.learn.transitions import T_NET, T_NEXT, T_NNZ, T_START
+from starcraft_rl.sim.jit import kernel
 
 
-@njit(cache=True)
+@kernel
 def sarsa_target(w1, b1, w2, b2, T, R, P_idx, P_val, k: int, gamma: float, pre, h) -> float:
     """r_k + gamma Q(s', a') for transition k (r_k alone if terminal)."""
     nxt = T[k, T_NEXT]
@@ -27,7 +26,7 @@ def sarsa_target(w1, b1, w2, b2, T, R, P_idx, P_val, k: int, gamma: float, pre, 
     return R[k] + gamma * q_value(w1, b1, w2, b2, T[m, T_NET], P_idx, P_val, T[m, T_START], T[m, T_NNZ], pre, h)
 
 
-@njit(cache=True)
+@kernel
 def sarsa_update(w1, b1, w2, b2, T, R, P_idx, P_val, first: int, last: int, gamma: float, lr: float, pre, h) -> float:
     """Apply eq. 3 to transitions first..last-1 in order; returns the mean squared TD error."""
     se = 0.0

@@ -13,6 +13,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from starcraft_rl.sim.jit import kernel
+
 T_NET = 0  # 0 attack network, 1 evade network
 T_START = 1
 T_NNZ = 2
@@ -52,7 +54,7 @@ def reserve(T, R, P_idx, P_val, cnt, more_t: int, more_p: int):
     return T, R, P_idx, P_val
 
 
-@njit(cache=True)
+@kernel
 def drop_games_before(T, R, P_idx, P_val, cnt, first_game: int) -> None:
     """Forget every transition of games < first_game (they come first: games are stored in order)."""
     k0 = 0

@@ -221,3 +221,41 @@ def step_rows(w, net: int, idx, val, start: int, nnz: int, lr: float, d) -> None
         j0 += 8 * LANES
     if j0 < hdim:
         _step_block(w, net, idx, val, start, nnz, lr, d, j0, (hdim - j0) % LANES, (hdim - j0) // LANES)
+
+
+@intrinsic
+def _nonzero_mask(typingctx, x, k0):
+    """Bit l set where x[k0 + l] != 0.0 (l < 8)."""
+    sig = types.int64(x, k0)
+
+    def codegen(context, builder, signature, args):
+        xa = context.make_array(signature.args[0])(context, builder, args[0])
+        v = builder.load(_vec_ptr(builder, xa.data, args[1]), align=8)
+        ne = builder.fcmp_unordered("!=", v, ir.Constant(_VEC, [0.0] * LANES))  # as x != 0.0: nan counts
+        return builder.zext(builder.bitcast(ne, ir.IntType(LANES)), _I64)
+
+    return sig, codegen
+
+
+@inline_kernel
+def nonzeros(x, idx, val) -> int:
+    """The non-zero entries of the dense x, in index order, into idx/val; returns how many. Blocks
+    of 8 zeros (most of an input vector) cost one compare."""
+    d = x.shape[0]
+    nnz = 0
+    k0 = 0
+    if x.strides[0] == x.itemsize:
+        while k0 + LANES <= d:
+            m = _nonzero_mask(x, k0)
+            if m != 0:
+                for lane in range(LANES):  # writes up to 8 slots ahead of nnz <= k0: within the arrays
+                    idx[nnz] = k0 + lane
+                    val[nnz] = x[k0 + lane]
+                    nnz += (m >> lane) & 1
+            k0 += LANES
+    for k in range(k0, d):
+        if x[k] != 0.0:
+            idx[nnz] = k
+            val[nnz] = x[k]
+            nnz += 1
+    return nnz
