@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 OPPONENTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random")
+PRECISIONS = ("float64", "float32")
 ALGOS = ("sarsa", "nfs")
 FORMATS = ("text", "json")
 
@@ -91,6 +92,9 @@ class LearnerConfig:
     output_init_scale: float = 0.0
     """output weights start uniform in +-output_init_scale/sqrt(hidden); 0 (ours) starts every Q at 0,
     so early games explore all actions evenly rather than the random network's whims"""
+    precision: str = "float64"
+    """the networks' arithmetic (ours): ``float64`` (exact: the published runs) or ``float32`` (weights,
+    activations and updates in single precision with fused multiply-adds: faster, other numbers)"""
 
 
 @dataclass

@@ -198,3 +198,108 @@ def test_evade_point_is_opposite_the_enemies_and_surrounded_units_stay():
     assert math.hypot(x - 300, y - 300) == pytest.approx(128.0, rel=0.02)  # mean of two range vectors
     u = place_units([(300.0, 300.0)], [(400.0, 300.0), (200.0, 300.0), (300.0, 400.0), (300.0, 200.0)], TABLE)
     assert evade_point(u, 0, TABLE, AP, 800.0, 600.0)[2]
+
+
+def _sense_reference(u, i, table, ap, n_ally0, n_enemy0):
+    """sense_shared as first written (cell by cell, each cell summing its units in row order), in
+    plain Python: the compiled version, which loops unit by unit, must give the same bits."""
+    from starcraft_rl.agent.layout import (
+        G_ALLY_HP,
+        G_ALLY_POS,
+        G_ALLY_TARGETS,
+        G_ENEMY_HP,
+        G_ENEMY_POS,
+        G_ENEMY_TARGETS,
+        S_ENEMIES_ON_ME,
+        S_HP,
+        S_WEAPON,
+    )
+    from starcraft_rl.sim.battle import ALIVE, COOLDOWN, TEAM, TYPE
+    from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
+    from starcraft_rl.sim.units import DAMAGE, HP_MAX, WEAPON_RANGE
+
+    g, m, cs, margin = int(ap[1]), int(ap[0]), ap[2], ap[5]
+    g2 = g * g
+    x = np.zeros(int(ap[14]))
+    n = u.shape[0]
+    team = u[i, TEAM]
+
+    def cell(px, py):
+        dx, dy = px - u[i, X], py - u[i, Y]
+        col = math.floor((dx * u[i, HX] + dy * u[i, HY]) / cs + g / 2.0)
+        row = math.floor((-dx * u[i, HY] + dy * u[i, HX]) / cs + g / 2.0)
+        return -1 if col < 0 or col >= g or row < 0 or row >= g else row * g + col
+
+    def attackers(j):
+        return sum(1 for k in range(n) if u[k, ALIVE] == 1.0 and u[k, ORDER] == ORDER_ATTACK and int(u[k, ORDER_TARGET]) == j)
+
+    for k in range(n):
+        if u[k, ALIVE] == 0.0:
+            continue
+        c = cell(u[k, X], u[k, Y])
+        if c < 0:
+            continue
+        hpf = u[k, HP] / table[int(u[k, TYPE]), HP_MAX]
+        if u[k, TEAM] != team:
+            x[G_ENEMY_POS * g2 + c] += 1.0 / n_enemy0
+            x[G_ENEMY_HP * g2 + c] += hpf
+            x[G_ALLY_TARGETS * g2 + c] += attackers(k) / n_ally0
+        else:
+            if k != i:
+                x[G_ALLY_POS * g2 + c] += 1.0 / n_ally0
+                x[G_ALLY_HP * g2 + c] += hpf
+            x[G_ENEMY_TARGETS * g2 + c] += attackers(k) / n_enemy0
+    hp_i = max(u[i, HP], 1e-9)
+    for row in range(g):
+        for col in range(g):
+            fwd, right = (col - g / 2.0 + 0.5) * cs, (row - g / 2.0 + 0.5) * cs
+            cx = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
+            cy = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
+            danger = support = 0.0
+            for k in range(n):
+                if u[k, ALIVE] == 0.0 or k == i:
+                    continue
+                r = table[int(u[k, TYPE]), WEAPON_RANGE] + margin
+                dx, dy = cx - u[k, X], cy - u[k, Y]
+                if dx * dx + dy * dy > r * r:
+                    continue
+                if u[k, TEAM] != team:
+                    danger += table[int(u[k, TYPE]), DAMAGE]
+                else:
+                    support += 1.0
+            if danger > 0.0:
+                x[G_DANGER * g2 + row * g + col] = min(1.0, danger / hp_i)
+            if support > 0.0:
+                x[G_SUPPORT * g2 + row * g + col] = support / n_ally0
+    base = N_GRIDS * g2
+    ti = int(u[i, TYPE])
+    x[base + S_HP] = u[i, HP] / table[ti, HP_MAX]
+    x[base + S_WEAPON] = u[i, COOLDOWN] / (table[ti, NOMINAL_COOLDOWN] + 2.0)
+    x[base + S_ENEMIES_ON_ME] = attackers(i) / n_enemy0
+    for side, slots, off in ((0, m - 1, base + N_SCALARS), (1, m, base + N_SCALARS + m - 1)):
+        ks = [k for k in range(n) if u[k, ALIVE] == 1.0 and k != i and (u[k, TEAM] == team) == (side == 0)]
+        ks.sort(key=lambda k: (u[k, X] - u[i, X]) ** 2 + (u[k, Y] - u[i, Y]) ** 2)  # stable, as the insertion sort
+        for s, k in enumerate(ks[:slots]):
+            x[off + s] = u[k, HP] / table[int(u[k, TYPE]), HP_MAX]
+    return x
+
+
+@pytest.mark.parametrize("scenario,blue", [("3v3", "focus_fire"), ("6v6", "kiter"), ("5v6", "random")])
+def test_compiled_sensing_gives_the_bits_of_the_cell_by_cell_reference(scenario, blue):
+    from starcraft_rl.sim.battle import ALIVE
+    from starcraft_rl.sim.scenarios import make_scenario
+    from starcraft_rl.viz.inspect import battle_at
+
+    scn = make_scenario(scenario)
+    checked = 0
+    for game, frame in ((0, 40), (1, 90), (2, 150), (3, 230)):
+        u, _, table, _ = battle_at(scenario, 0, game, frame, blue, "focus_fire")
+        for i in range(u.shape[0]):
+            n_ally0, n_enemy0 = (scn.n_blue, scn.n_red) if i < scn.n_blue else (scn.n_red, scn.n_blue)
+            if u[i, ALIVE] == 0.0 or max(n_ally0, n_enemy0) > int(AP[0]):
+                continue
+            got = sense_dense(u, i, -1, -1, table, AP, n_ally0, n_enemy0, 800.0)
+            want = _sense_reference(u, i, table, AP, n_ally0, n_enemy0)
+            assert got.tobytes() == want.tobytes(), (scenario, game, frame, i, np.flatnonzero(got != want))
+            checked += 1
+    assert checked >= 12

@@ -96,6 +96,7 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["train", "algo=dqn"], "nfs, sarsa"),
         (["train", "opponent=foo"], "opponent='foo'"),
         (["train", "algo.hidden=0"], "algo.hidden=0"),
+        (["train", "algo.precision=float16"], "float64, float32"),
         (["train", "algo.colour=1"], "algo.colour"),
         (["train", "agent.stmr_decay=2"], "agent.stmr_decay"),
         (["train", "-m", "seed=0,1", "scenario=1v0"], "1v0"),

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
+import math
 
 import numpy as np
 import pandas as pd
 import pytest
 import torch
+from numba import njit
 
 from starcraft_rl.run import checkpoint
 from starcraft_rl.config import AgentConfig, LearnerConfig, TrainConfig
@@ -15,7 +18,9 @@ from starcraft_rl.learn.exploration import boltzmann, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import init_weights, q_value, sgd_step, to_torch
 from starcraft_rl.learn.sarsa import sarsa_update
+from starcraft_rl.learn.tanh import tanh_into
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, drop_games_before, new_store
+from starcraft_rl.learn.vector import accumulate_rows, nonzeros, step_rows
 from starcraft_rl.sim.rng import new_state
 from starcraft_rl.run.train import Trainer, train
 
@@ -25,9 +30,16 @@ def _weights(d=40, h=6, seed=3):
     return [np.ascontiguousarray(a) for a in (w1, b1, w2, b2)]
 
 
+# tolerance of the kernels against torch's float64 autograd: float64 agrees to rounding; float32
+# (algo.precision=float32) to single precision, relative to the size of the weights and steps
+GRADIENT_TOLERANCE = {np.float64: 1e-12, np.float32: 2e-6}
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+@pytest.mark.parametrize("hidden", [6, 50])  # 50: the vector kernels; 6 (< one vector): the plain loops
 @pytest.mark.parametrize("net", [0, 1])
-def test_kernel_gradient_step_matches_torch_autograd(net):
-    w = _weights()
+def test_kernel_gradient_step_matches_torch_autograd(net, hidden, dtype):
+    w = _weights(h=hidden)
     idx = np.array([1, 4, 7, 20, 39])
     val = np.array([0.5, -1.0, 0.3, 2.0, 0.25])
     ref = to_torch(*w, net)
@@ -35,15 +47,22 @@ def test_kernel_gradient_step_matches_torch_autograd(net):
     x[idx] = torch.tensor(val)
     q_ref = ref(x)
     (0.5 * (q_ref - 1.5) ** 2).backward()
-    pre, h = np.zeros(6), np.zeros(6)
-    q = sgd_step(*w, net, idx, val, 0, len(idx), 1.5, 0.1, pre, h)
-    assert q == pytest.approx(q_ref.item(), abs=1e-12)
+    wk = [a.astype(dtype) for a in w]
+    ref32 = to_torch(*wk, net)  # the same start, rounded to dtype
+    x32 = ref32(x)
+    (0.5 * (x32 - 1.5) ** 2).backward()
+    pre, h = np.zeros(hidden, dtype), np.zeros(hidden, dtype)
+    q = sgd_step(*wk, net, idx, val, 0, len(idx), 1.5, 0.1, pre, h)
+    tol = GRADIENT_TOLERANCE[dtype]
+    assert q == pytest.approx(x32.item(), abs=tol)
     with torch.no_grad():
-        for p in ref.parameters():
+        for p in ref32.parameters():
             p -= 0.1 * p.grad
-    stepped = to_torch(*w, net)
-    for a, b in zip(ref.parameters(), stepped.parameters()):
-        np.testing.assert_allclose(a.detach().numpy(), b.detach().numpy(), atol=1e-12)
+    stepped = to_torch(*wk, net)
+    for a, b in zip(ref32.parameters(), stepped.parameters()):
+        np.testing.assert_allclose(a.detach().numpy(), b.detach().numpy(), atol=tol)
+    if dtype == np.float64:
+        assert q == pytest.approx(q_ref.item(), abs=1e-12)
 
 
 def test_sparse_forward_matches_torch_dense():
@@ -171,3 +190,141 @@ def test_damaged_or_mismatched_checkpoint_gives_a_clear_error(tmp_path):
         Trainer(cfg, tmp_path / "x")
     with pytest.raises(checkpoint.CheckpointError, match="no checkpoint"):
         Trainer(dataclasses.replace(_cfg(games=10), init=str(tmp_path / "nothing")), tmp_path / "y")
+
+
+# --- the vector kernels (learn/vector.py, learn/tanh.py): exact in float64 ---------------------
+
+
+@njit
+def _plain_accumulate(out, init, w, net, idx, val, start, nnz):
+    for j in range(out.shape[0]):
+        out[j] = init[j]
+    for k in range(start, start + nnz):
+        for j in range(out.shape[0]):
+            out[j] += w[net, idx[k], j] * val[k]
+
+
+@njit
+def _plain_step(w, net, idx, val, start, nnz, lr, d):
+    for k in range(start, start + nnz):
+        v = lr * val[k]
+        for j in range(d.shape[0]):
+            w[net, idx[k], j] -= v * d[j]
+
+
+@njit
+def _vector_accumulate(out, init, w, net, idx, val, start, nnz):
+    accumulate_rows(out, init, w, net, idx, val, start, nnz)
+
+
+@njit
+def _vector_step(w, net, idx, val, start, nnz, lr, d):
+    step_rows(w, net, idx, val, start, nnz, lr, d)
+
+
+@pytest.mark.parametrize("hidden", [3, 8, 13, 50, 64, 65, 130])
+def test_vector_row_kernels_give_the_bits_of_the_plain_loops(hidden):
+    rng = np.random.default_rng(hidden)
+    w = rng.normal(size=(2, 60, hidden))
+    init = rng.normal(size=hidden)
+    idx = np.concatenate([rng.choice(60, 25, replace=False), [7, 7]]).astype(np.int64)  # a repeated row too
+    val = rng.normal(size=len(idx))
+    a, b = np.zeros(hidden), np.zeros(hidden)
+    _vector_accumulate(a, init, w, 1, idx, val, 2, 24)
+    _plain_accumulate(b, init, w, 1, idx, val, 2, 24)
+    assert a.tobytes() == b.tobytes()
+    wa, wb, d = w.copy(), w.copy(), rng.normal(size=hidden)
+    _vector_step(wa, 1, idx, val, 0, len(idx), 0.01, d)
+    _plain_step(wb, 1, idx, val, 0, len(idx), 0.01, d)
+    assert wa.tobytes() == wb.tobytes() and (wa[0] == w[0]).all() and not (wa[1] == w[1]).all()
+
+
+@njit
+def _nonzeros(x, idx, val):
+    return nonzeros(x, idx, val)
+
+
+def test_nonzeros_lists_every_nonzero_entry_in_order():
+    rng = np.random.default_rng(0)
+    x = np.where(rng.random(747) < 0.15, rng.normal(size=747), 0.0)
+    x[[0, 8, 745, 746]] = (1.0, np.nan, -0.0, 2.0)  # nan counts as != 0, -0.0 does not
+    idx, val = np.zeros(747, dtype=np.int64), np.zeros(747)
+    n = _nonzeros(x, idx, val)
+    want = np.flatnonzero(x != 0.0)
+    assert n == len(want) and (idx[:n] == want).all() and val[:n].tobytes() == x[want].tobytes()
+
+
+def _tanh_sample():
+    """2^20 doubles of every exponent from 2^-63 to 32, either sign, random mantissas."""
+    rng = np.random.default_rng(12)
+    n = 1 << 20
+    mant = rng.integers(0, 1 << 52, n, dtype=np.int64)
+    expo = rng.integers(0x3C0, 0x404, n, dtype=np.int64)
+    sign = rng.integers(0, 2, n, dtype=np.int64) << 63
+    return (mant | (expo << 52) | sign).view(np.float64)
+
+
+# sha256 of glibc 2.36's tanh (x86-64, with its FMA build of expm1) on _tanh_sample(): the C
+# library the published runs were made with
+GLIBC_TANH_SHA256 = "dd3b245bc732633add22bb2f69844b2fe4ee82d89cbfcc4607dff6b41d50f970"
+
+
+@njit
+def _tanh_kernel(x, y):
+    tanh_into(x, y)
+
+
+@njit
+def _tanh_library(x, y):
+    for j in range(x.shape[0]):
+        y[j] = math.tanh(x[j])
+
+
+def test_tanh_kernel_gives_the_bits_of_glibc_on_any_machine():
+    x = _tanh_sample()
+    y = np.empty_like(x)
+    _tanh_kernel(x, y)
+    assert hashlib.sha256(y.tobytes()).hexdigest() == GLIBC_TANH_SHA256
+    specials = np.tile([0.0, -0.0, np.inf, -np.inf, 22.0, -1e300, 5e-324, -5e-324], 2)  # 16: two vectors
+    out = np.empty_like(specials)
+    _tanh_kernel(specials, out)
+    assert out.tobytes() == np.tile([0.0, -0.0, 1.0, -1.0, 1.0, -1.0, 5e-324, -5e-324], 2).tobytes()
+    y9 = np.empty(9)
+    _tanh_kernel(np.full(9, np.nan), y9)
+    assert np.isnan(y9).all()
+
+
+def test_tanh_kernel_equals_this_c_library_where_it_is_glibcs():
+    x = _tanh_sample()
+    lib = np.empty_like(x)
+    _tanh_library(x, lib)
+    if hashlib.sha256(lib.tobytes()).hexdigest() != GLIBC_TANH_SHA256:
+        pytest.skip("this C library's tanh is not glibc 2.36's (x86-64, FMA) that the published runs used")
+    rng = np.random.default_rng(1)
+    x = np.concatenate([rng.normal(size=1 << 18) * s for s in (0.1, 1.0, 3.0, 10.0)])
+    y, lib = np.empty_like(x), np.empty_like(x)
+    _tanh_kernel(x, y)
+    _tanh_library(x, lib)
+    assert y.tobytes() == lib.tobytes()
+
+
+def test_float32_tanh_is_within_6_ulp():
+    x = np.concatenate([np.linspace(-12, 12, 1 << 20), [0.0, 3e-4, -5e-4, 100.0]]).astype(np.float32)
+    y = np.empty_like(x)
+    _tanh_kernel(x, y)
+    exact = np.tanh(x.astype(np.float64))
+    ulp = np.abs(y - exact) / np.spacing(np.abs(exact).astype(np.float32)).astype(np.float64)
+    assert ulp.max() <= 6
+
+
+def test_float32_runs_are_deterministic_and_resume_from_their_checkpoints(tmp_path):
+    cfg = dataclasses.replace(_cfg(games=60), algo=LearnerConfig(name="sarsa", precision="float32"))
+    train(cfg, tmp_path / "a")
+    train(cfg, tmp_path / "b")
+    a = (tmp_path / "a" / "games.csv").read_bytes()
+    assert a == (tmp_path / "b" / "games.csv").read_bytes()
+    t = Trainer(cfg, tmp_path / "a")  # resumes with float32 weights equal to the checkpoint's
+    assert all(w.dtype == np.float32 for w in t.weights)
+    blob = checkpoint.load(tmp_path / "a" / "checkpoints" / "last.pt")
+    for mine, saved in zip(t.weights, blob["weights"]):
+        np.testing.assert_array_equal(mine, saved)

@@ -20,6 +20,7 @@ from starcraft_rl.config import (
     ALGOS,
     FORMATS,
     OPPONENTS,
+    PRECISIONS,
     AgentConfig,
     DuelConfig,
     EvaluateConfig,
@@ -130,6 +131,7 @@ def validate_learner(cfg: LearnerConfig, prefix: str = "algo.") -> None:
     at_least(prefix + "nfs_window", cfg.nfs_window, 1, "games")
     at_least(prefix + "nfs_epochs", cfg.nfs_epochs, 1)
     above(prefix + "init_scale", cfg.init_scale, 0)
+    one_of(prefix + "precision", cfg.precision, PRECISIONS)
 
 
 def validate_duel(cfg: DuelConfig) -> None:

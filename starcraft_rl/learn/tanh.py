@@ -121,17 +121,52 @@ def _emit_tanh(b: ir.IRBuilder, x):
     return b.select(is_inf, b.select(lt(xb, ci(0)), cf(-1.0), cf(1.0)), z)
 
 
+# float32 (algo.precision=float32): the rational approximation Eigen uses for float tanh
+# (odd degree-13 numerator over even degree-6 denominator on x clamped to +-7.9053, x itself below
+# 4e-4), within 6 float32 ulp of tanh everywhere (tests/test_learn.py); not glibc's tanhf.
+_F32 = ir.FloatType()
+_VF32 = ir.VectorType(_F32, 2 * LANES)
+_ALPHA = (4.89352455891786e-03, 6.37261928875436e-04, 1.48572235717979e-05, 5.12229709037114e-08,
+          -8.60467152213735e-11, 2.00018790482477e-13, -2.76076847742355e-16)
+_BETA = (4.89352518554385e-03, 2.26843463243900e-03, 1.18534705686654e-04, 1.19825839466702e-06)
+
+
+def _emit_tanh_f32(b: ir.IRBuilder, x):
+    fma_fn = cgutils.get_or_insert_function(b.module, ir.FunctionType(_VF32, [_VF32] * 3), f"llvm.fma.v{2 * LANES}f32")
+
+    def cf(v):
+        return ir.Constant(_VF32, [v] * (2 * LANES))
+
+    clamp = 7.90531110763549805
+    xc = b.select(b.fcmp_ordered(">", x, cf(clamp)), cf(clamp), x)
+    xc = b.select(b.fcmp_ordered("<", xc, cf(-clamp)), cf(-clamp), xc)
+    x2 = b.fmul(xc, xc)
+    p = b.call(fma_fn, [x2, cf(_ALPHA[6]), cf(_ALPHA[5])])
+    for c in reversed(_ALPHA[:5]):
+        p = b.call(fma_fn, [x2, p, cf(c)])
+    p = b.fmul(xc, p)
+    q = b.call(fma_fn, [x2, cf(_BETA[3]), cf(_BETA[2])])
+    for c in reversed(_BETA[:2]):
+        q = b.call(fma_fn, [x2, q, cf(c)])
+    ax = b.bitcast(b.and_(b.bitcast(x, ir.VectorType(ir.IntType(32), 2 * LANES)),
+                          ir.Constant(ir.VectorType(ir.IntType(32), 2 * LANES), [0x7FFFFFFF] * (2 * LANES))), _VF32)
+    return b.select(b.fcmp_ordered("<", ax, cf(0.0004)), x, b.fdiv(p, q))
+
+
 @intrinsic
-def _tanh8(typingctx, src, dst, j):
-    """dst[j:j+8] = tanh(src[j:j+8]) (contiguous float64 arrays)."""
+def _tanh_block(typingctx, src, dst, j):
+    """dst[j:j+L] = tanh(src[j:j+L]) (contiguous arrays; L = 8 float64 or 16 float32 lanes)."""
     sig = types.void(src, dst, j)
 
     def codegen(context, builder, signature, args):
+        single = signature.args[0].dtype == types.float32
+        vec = _VF32 if single else _VF
         sa = context.make_array(signature.args[0])(context, builder, args[0])
         da = context.make_array(signature.args[1])(context, builder, args[1])
-        p = builder.bitcast(builder.gep(sa.data, [args[2]]), _VF.as_pointer())
-        z = _emit_tanh(builder, builder.load(p, align=8))
-        builder.store(z, builder.bitcast(builder.gep(da.data, [args[2]]), _VF.as_pointer()), align=8)
+        p = builder.bitcast(builder.gep(sa.data, [args[2]]), vec.as_pointer())
+        x = builder.load(p, align=4)
+        z = _emit_tanh_f32(builder, x) if single else _emit_tanh(builder, x)
+        builder.store(z, builder.bitcast(builder.gep(da.data, [args[2]]), vec.as_pointer()), align=4)
         return context.get_dummy_value()
 
     return sig, codegen
@@ -139,16 +174,19 @@ def _tanh8(typingctx, src, dst, j):
 
 @inline_kernel
 def tanh_into(src, dst) -> None:
-    """dst[j] = tanh(src[j]) for j < len(src); src and dst must be different arrays (a last block
-    that overlaps the one before it is computed from src again)."""
+    """dst[j] = tanh(src[j]) for j < len(src) (float64: glibc's; float32: the approximation above);
+    src and dst must be different arrays of one type (a last block that overlaps the one before it
+    is computed from src again)."""
     n = src.shape[0]
-    if n < LANES or src.strides[0] != src.itemsize or dst.strides[0] != dst.itemsize:
+    lanes = 64 // src.itemsize
+    if (n < lanes or src.strides[0] != src.itemsize or dst.strides[0] != dst.itemsize
+            or src.itemsize != dst.itemsize):
         for j in range(n):
             dst[j] = math.tanh(src[j])
         return
     j = 0
-    while j + LANES <= n:
-        _tanh8(src, dst, j)
-        j += LANES
+    while j + lanes <= n:
+        _tanh_block(src, dst, j)
+        j += lanes
     if j < n:
-        _tanh8(src, dst, n - LANES)
+        _tanh_block(src, dst, n - lanes)

@@ -18,7 +18,7 @@ import numpy as np
 from starcraft_rl import __version__
 from starcraft_rl.run import checkpoint, folder as runlog
 from starcraft_rl.agent.params import AP_INPUT_SIZE, agent_params
-from starcraft_rl.config import ALGOS, OPPONENTS, TrainConfig
+from starcraft_rl.config import ALGOS, OPPONENTS, PRECISIONS, TrainConfig
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import init_weights
@@ -56,6 +56,8 @@ def check_train_config(cfg: TrainConfig) -> None:
         )
     if cfg.algo.temperature_start <= 0:
         raise ValueError(f"algo.temperature_start={cfg.algo.temperature_start} must be positive")
+    if cfg.algo.precision not in PRECISIONS:
+        raise ValueError(f"algo.precision='{cfg.algo.precision}' is not one of {', '.join(PRECISIONS)}")
 
 
 def machine() -> str:
@@ -89,10 +91,13 @@ class Trainer:
             self.weights, _ = checkpoint.weights_from_run(Path(cfg.init), d, h)
         else:
             self.weights = init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale)
+        # algo.precision=float32: the kernels compile for float32 weights (checkpoints keep float64)
+        dtype = np.float32 if cfg.algo.precision == "float32" else np.float64
+        self.weights = tuple(np.ascontiguousarray(a, dtype=dtype) for a in self.weights)
         # eq. 4's temperature applies to Q in the units named by agent.temperature_units
         self.tau_units = cfg.agent.reward_scale if cfg.agent.temperature_units == "raw" else 1.0
-        self.pre = np.zeros(h)
-        self.hbuf = np.zeros(h)
+        self.pre = np.zeros(h, dtype)
+        self.hbuf = np.zeros(h, dtype)
         self.result = np.zeros(N_RESULTS)
 
     def _load_store(self, T, R, P_idx, P_val) -> None:
