@@ -23,6 +23,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
+PRECISIONS = ("float64", "float32")
+"""``algo.precision``: see LearnerConfig"""
 FORMATS = ("text", "json")
 """``format=``: readable lines or one JSON object"""
 TEMPERATURE_UNITS = ("raw", "scaled")
@@ -321,6 +323,9 @@ class LearnerConfig:
     output_init_scale: float = 0.0
     """output weights start uniform in +-output_init_scale/sqrt(hidden); 0 (ours) starts every Q at 0,
     so early games explore all actions evenly rather than the random network's whims"""
+    precision: str = "float64"
+    """the networks' arithmetic (ours): ``float64`` (exact: the published runs) or ``float32`` (weights,
+    activations and updates in single precision with fused multiply-adds: faster, other numbers)"""
 
     def check(self, prefix: str = "algo.") -> None:
         from starcraft_rl.learn import LEARNERS
@@ -339,6 +344,7 @@ class LearnerConfig:
         count(prefix + "nfs_epochs", self.nfs_epochs, 1, MAX_PASSES)
         above(prefix + "init_scale", self.init_scale, 0)
         at_least(prefix + "output_init_scale", self.output_init_scale, 0)
+        one_of(prefix + "precision", self.precision, PRECISIONS)
 
 
 @dataclass

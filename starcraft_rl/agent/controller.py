@@ -56,6 +56,7 @@ from starcraft_rl.agent.reward import dead_unit_reward, end_reward_due, frame_re
 from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.learn.exploration import choose
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, output_from_pre
+from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
 from starcraft_rl.sim.battle import ALIVE, DIED, R_OUTCOME, RED
 from starcraft_rl.sim.game import game_over, new_battle, record_frame, start_game
@@ -173,10 +174,12 @@ def start_agents(ag) -> None:
 
 
 @njit(cache=True)
-def new_scratch(input_size: int, hidden: int, n_units: int) -> Scratch:
+def new_scratch(input_size: int, hidden: int, n_units: int, w1) -> Scratch:
+    """Buffers for scoring a decision; the hidden layer's in the networks' precision (``w1.dtype``,
+    algo.precision)."""
     return Scratch(np.zeros(input_size), np.zeros(input_size, dtype=np.int64), np.zeros(input_size),
                    np.zeros(n_units + 1), np.zeros(n_units + 1), np.zeros(n_units + 1, dtype=np.int64),
-                   np.zeros(hidden), np.zeros(hidden), np.zeros(hidden),
+                   np.zeros(hidden, w1.dtype), np.zeros(hidden, w1.dtype), np.zeros(hidden, w1.dtype),
                    np.zeros(CANDIDATE_ENTRIES, dtype=np.int64), np.zeros(CANDIDATE_ENTRIES),
                    np.zeros(n_units, dtype=np.int64), np.zeros(n_units))
 
@@ -194,15 +197,8 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
     x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval = (s.x, s.nz_idx, s.nz_val, s.q, s.cand, s.h0, s.pre,
                                                            s.hb, s.cidx, s.cval)
     w1 = w.w1
-    d_in = x.shape[0]
-    hdim = h0.shape[0]
     sense_shared(u, i, table, ap, n_b, n - n_b, x, s.order_buf, s.dist_buf)
-    nnz = 0
-    for k in range(d_in):
-        if x[k] != 0.0:
-            nz_idx[nnz] = k
-            nz_val[nnz] = x[k]
-            nnz += 1
+    nnz = nonzeros(x, nz_idx, nz_val)
     hidden_pre(w1, w.b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre)
     q[0] = output_from_pre(w.w2, w.b2, EVADE_NET, pre, hb)
     cand[0] = -1
@@ -212,11 +208,7 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
         if u[j, ALIVE] == 0.0:
             continue
         m = candidate_features(u, i, j, prev_target, table, ap, n_b, diag, cidx, cval)
-        for c in range(hdim):
-            pre[c] = h0[c]
-        for e in range(m):
-            for c in range(hdim):
-                pre[c] += w1[ATTACK_NET, cidx[e], c] * cval[e]
+        accumulate_rows(pre, h0, w1, ATTACK_NET, cidx, cval, 0, m)
         q[nc] = output_from_pre(w.w2, w.b2, ATTACK_NET, pre, hb)
         cand[nc] = j
         nc += 1
@@ -485,7 +477,7 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
     start_game(seed, game, sc, setup.table, b)
     record_frame(rec, 0, b)
     ag = new_agents(n_b)
-    dec = Decider(True, policy, tau, learn, game, weights, new_scratch(setup.ap.input_size, weights.w1.shape[2], n))
+    dec = Decider(True, policy, tau, learn, game, weights, new_scratch(setup.ap.input_size, weights.w1.shape[2], n, weights.w1))
     frame, why = advance(setup, b, ag, store, dec, rec, 0, 0, result)
     while why == NEED_ROOM:
         T, R, P_idx, P_val = reserve(store.T, store.R, store.P_idx, store.P_val, store.cnt, 1,

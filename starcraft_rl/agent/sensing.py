@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
-
 from starcraft_rl.agent.layout import (
     G_ALLY_HP,
     G_ALLY_POS,
@@ -48,11 +46,12 @@ from starcraft_rl.sim.battle import (
     X,
     Y,
 )
+from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 from starcraft_rl.sim.units import DAMAGE, HP_MAX, WEAPON_RANGE
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def grid_cell(u, i: int, px: float, py: float, ap) -> int:
     """Index (row * G + col) of the cell of unit i's grid that holds point (px, py); -1 if outside.
     Column counts forward along the unit's facing, row to its right."""
@@ -68,7 +67,7 @@ def grid_cell(u, i: int, px: float, py: float, ap) -> int:
     return row * g + col
 
 
-@njit(cache=True, inline="always")
+@inline_kernel
 def attackers_of(u, j: int) -> int:
     """Living units whose order is to attack unit j."""
     n = 0
@@ -78,7 +77,7 @@ def attackers_of(u, j: int) -> int:
     return n
 
 
-@njit(cache=True)
+@kernel
 def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf, dist_buf) -> None:
     """Write into ``x`` (length input_size, overwritten) every entry that does not depend on the
     candidate. ``order_buf``/``dist_buf`` are scratch arrays of length n_units."""
@@ -93,6 +92,42 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
     ti = int(u[i, TYPE])
     hp_i = max(u[i, HP], 1e-9)
     n = u.shape[0]
+    # reach grids: dangerousness (Fig. 2) and support, at each cell centre. The centres first, then
+    # unit by unit over all cells, a loop without branches that vectorises; each cell still sums
+    # its units in row order, as a loop over cells would (so the same bits). The centres are kept
+    # in the two position grids, still zero at this point, and cleared after.
+    cx = x[G_ENEMY_POS * g2 : G_ENEMY_POS * g2 + g2]
+    cy = x[G_ALLY_POS * g2 : G_ALLY_POS * g2 + g2]
+    for row in range(g):
+        right = (row - g / 2.0 + 0.5) * cs
+        for col in range(g):
+            fwd = (col - g / 2.0 + 0.5) * cs
+            cx[row * g + col] = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
+            cy[row * g + col] = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
+    for k in range(n):
+        if u[k, ALIVE] == 0.0 or k == i:
+            continue
+        tk = int(u[k, TYPE])
+        r = table[tk, WEAPON_RANGE] + margin
+        rr = r * r
+        xk, yk = u[k, X], u[k, Y]
+        if u[k, TEAM] != team:
+            off, add = G_DANGER * g2, table[tk, DAMAGE]
+        else:
+            off, add = G_SUPPORT * g2, 1.0
+        for c in range(g2):
+            dx = cx[c] - xk
+            dy = cy[c] - yk
+            # x + 0.0 == x (x >= 0): a cell out of reach is left as it was
+            x[off + c] += 0.0 if dx * dx + dy * dy > rr else add
+    for c in range(g2):
+        if x[G_DANGER * g2 + c] > 0.0:
+            x[G_DANGER * g2 + c] = min(1.0, x[G_DANGER * g2 + c] / hp_i)
+        if x[G_SUPPORT * g2 + c] > 0.0:
+            x[G_SUPPORT * g2 + c] = x[G_SUPPORT * g2 + c] / n_ally0
+    for c in range(g2):
+        cx[c] = 0.0
+        cy[c] = 0.0
     # unit grids
     for k in range(n):
         if u[k, ALIVE] == 0.0:
@@ -111,32 +146,6 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
                     x[G_ALLY_POS * g2 + c] += 1.0 / n_ally0
                     x[G_ALLY_HP * g2 + c] += hpf
                 x[G_ENEMY_TARGETS * g2 + c] += attackers_of(u, k) / n_enemy0
-    # reach grids: dangerousness (Fig. 2) and support, at each cell centre
-    for row in range(g):
-        for col in range(g):
-            fwd = (col - g / 2.0 + 0.5) * cs
-            right = (row - g / 2.0 + 0.5) * cs
-            cx = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
-            cy = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
-            danger = 0.0
-            support = 0.0
-            for k in range(n):
-                if u[k, ALIVE] == 0.0 or k == i:
-                    continue
-                tk = int(u[k, TYPE])
-                r = table[tk, WEAPON_RANGE] + margin
-                dx, dy = cx - u[k, X], cy - u[k, Y]
-                if dx * dx + dy * dy > r * r:
-                    continue
-                if u[k, TEAM] != team:
-                    danger += table[tk, DAMAGE]
-                else:
-                    support += 1.0
-            c = row * g + col
-            if danger > 0.0:
-                x[G_DANGER * g2 + c] = min(1.0, danger / hp_i)
-            if support > 0.0:
-                x[G_SUPPORT * g2 + c] = support / n_ally0
     base = N_GRIDS * g2
     x[base + S_HP] = u[i, HP] / table[ti, HP_MAX]
     x[base + S_WEAPON] = u[i, COOLDOWN] / (table[ti, NOMINAL_COOLDOWN] + 2.0)
@@ -166,7 +175,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
             x[off + s] = u[k, HP] / table[int(u[k, TYPE]), HP_MAX]
 
 
-@njit(cache=True)
+@kernel
 def candidate_features(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, diag: float, cidx, cval) -> int:
     """The attack-only entries for candidate enemy j, as (index, value) pairs in cidx/cval; returns
     how many (at most 5). They are zero in the shared part, so adding them completes the vector."""

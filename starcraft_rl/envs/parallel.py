@@ -150,7 +150,7 @@ class MarineParallelEnv(ParallelEnv):
         d = self._d
         self._decider = Decider(False, POLICY_GREEDY, 1.0, False, 0,
                                 Weights(np.zeros((2, d, 1)), np.zeros((2, 1)), np.zeros((2, 1)), np.zeros(2)),
-                                new_scratch(d, 1, n))
+                                new_scratch(d, 1, n, np.zeros((2, d, 1))))
         self._store = new_store(1, 1)
         self._no_record = new_record(0, n)
         self._result = np.zeros(N_RESULTS)

@@ -108,10 +108,13 @@ class Trainer:
             self.weights = checkpoint.weights_from_run(Path(cfg.init), d, h).weights
         else:
             self.weights = Weights(*init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale))
+        # algo.precision=float32: the kernels compile for float32 weights (checkpoints keep float64)
+        dtype = np.float32 if cfg.algo.precision == "float32" else np.float64
+        self.weights = Weights(*(np.ascontiguousarray(a, dtype=dtype) for a in self.weights))
         # eq. 4's temperature applies to Q in the units named by agent.temperature_units
         self.tau_units = cfg.agent.reward_scale if cfg.agent.temperature_units == "raw" else 1.0
-        self.pre = np.zeros(h)
-        self.hbuf = np.zeros(h)
+        self.pre = np.zeros(h, dtype)
+        self.hbuf = np.zeros(h, dtype)
         self.result = np.zeros(N_RESULTS)
 
     def _load_store(self, T, R, P_idx, P_val) -> None:
