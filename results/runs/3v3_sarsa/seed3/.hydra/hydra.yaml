@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: /work/main/results/runs/3v3_sarsa/seed3
+    dir: results/runs/3v3_sarsa/seed3
   sweep:
     dir: runs
     subdir: ${scenario}/${algo.name}/seed${seed}
@@ -99,7 +99,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=/work/main/results/runs/3v3_sarsa/seed3
+    - hydra.run.dir=results/runs/3v3_sarsa/seed3
     - hydra.mode=RUN
     task:
     - scenario=3v3
@@ -124,18 +124,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/sweep
+    cwd: .
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/sweep/conf
+    - path: conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/results/runs/3v3_sarsa/seed3
+    output_dir: results/runs/3v3_sarsa/seed3
     choices:
       algo: sarsa
       hydra/env: default

@@ -3,4 +3,4 @@
 - seed=1
 - games=50000
 - opponent=focus_fire
-- init=/work/main/results/runs/3v3_nfs/seed1
+- init=results/runs/3v3_nfs/seed1

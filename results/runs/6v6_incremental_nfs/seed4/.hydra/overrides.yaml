@@ -3,4 +3,4 @@
 - seed=4
 - games=50000
 - opponent=focus_fire
-- init=/work/main/results/runs/3v3_nfs/seed4
+- init=results/runs/3v3_nfs/seed4

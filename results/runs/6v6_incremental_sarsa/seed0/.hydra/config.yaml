@@ -32,7 +32,7 @@ agent:
 seed: 0
 games: 50000
 opponent: focus_fire
-init: /work/main/results/runs/3v3_sarsa/seed0
+init: runs/3v3_sarsa/seed0
 time_limit: 2400
 checkpoint_every: 1000
 progress: true

@@ -3,4 +3,4 @@
 - seed=0
 - games=50000
 - opponent=focus_fire
-- init=/work/main/results/runs/3v3_sarsa/seed0
+- init=results/runs/3v3_sarsa/seed0

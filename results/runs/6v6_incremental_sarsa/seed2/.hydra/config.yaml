@@ -32,7 +32,7 @@ agent:
 seed: 2
 games: 50000
 opponent: focus_fire
-init: /work/main/results/runs/3v3_sarsa/seed2
+init: runs/3v3_sarsa/seed2
 time_limit: 2400
 checkpoint_every: 1000
 progress: true

@@ -3,4 +3,4 @@
 - seed=0
 - games=50000
 - opponent=builtin
-- init=/work/main/results/builtin/runs/3v3_nfs/seed0
+- init=results/builtin/runs/3v3_nfs/seed0

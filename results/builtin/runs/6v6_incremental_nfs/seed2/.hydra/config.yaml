@@ -32,7 +32,7 @@ agent:
 seed: 2
 games: 50000
 opponent: builtin
-init: /work/main/results/builtin/runs/3v3_nfs/seed2
+init: runs/3v3_nfs/seed2
 time_limit: 2400
 checkpoint_every: 1000
 progress: true

@@ -3,4 +3,4 @@
 - seed=1
 - games=50000
 - opponent=builtin
-- init=/work/main/results/builtin/runs/3v3_sarsa/seed1
+- init=results/builtin/runs/3v3_sarsa/seed1

@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: /work/main/results/builtin/runs/6v6_incremental_sarsa/seed3
+    dir: results/builtin/runs/6v6_incremental_sarsa/seed3
   sweep:
     dir: runs
     subdir: ${scenario}/${algo.name}/seed${seed}
@@ -99,7 +99,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=/work/main/results/builtin/runs/6v6_incremental_sarsa/seed3
+    - hydra.run.dir=results/builtin/runs/6v6_incremental_sarsa/seed3
     - hydra.mode=RUN
     task:
     - scenario=6v6
@@ -107,11 +107,11 @@ hydra:
     - seed=3
     - games=50000
     - opponent=builtin
-    - init=/work/main/results/builtin/runs/3v3_sarsa/seed3
+    - init=results/builtin/runs/3v3_sarsa/seed3
   job:
     name: train
     chdir: null
-    override_dirname: algo=sarsa,games=50000,init=/work/main/results/builtin/runs/3v3_sarsa/seed3,opponent=builtin,scenario=6v6,seed=3
+    override_dirname: algo=sarsa,games=50000,init=results/builtin/runs/3v3_sarsa/seed3,opponent=builtin,scenario=6v6,seed=3
     id: ???
     num: ???
     config_name: train
@@ -125,18 +125,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/sweep_wt
+    cwd: .
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/results/builtin/runs/6v6_incremental_sarsa/seed3
+    output_dir: results/builtin/runs/6v6_incremental_sarsa/seed3
     choices:
       algo: sarsa
       hydra/env: default

@@ -3,4 +3,4 @@
 - seed=3
 - games=50000
 - opponent=builtin
-- init=/work/main/results/builtin/runs/3v3_sarsa/seed3
+- init=results/builtin/runs/3v3_sarsa/seed3

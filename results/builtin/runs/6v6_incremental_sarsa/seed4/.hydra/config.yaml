@@ -32,7 +32,7 @@ agent:
 seed: 4
 games: 50000
 opponent: builtin
-init: /work/main/results/builtin/runs/3v3_sarsa/seed4
+init: runs/3v3_sarsa/seed4
 time_limit: 2400
 checkpoint_every: 1000
 progress: true

@@ -1,6 +1,6 @@
 hydra:
   run:
-    dir: /work/main/results/builtin/runs/6v6_sarsa/seed4
+    dir: results/builtin/runs/6v6_sarsa/seed4
   sweep:
     dir: runs
     subdir: ${scenario}/${algo.name}/seed${seed}
@@ -99,7 +99,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=/work/main/results/builtin/runs/6v6_sarsa/seed4
+    - hydra.run.dir=results/builtin/runs/6v6_sarsa/seed4
     - hydra.mode=RUN
     task:
     - scenario=6v6
@@ -124,18 +124,18 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/sweep_wt
+    cwd: .
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/results/builtin/runs/6v6_sarsa/seed4
+    output_dir: results/builtin/runs/6v6_sarsa/seed4
     choices:
       algo: sarsa
       hydra/env: default
