@@ -61,7 +61,7 @@ def test_a_full_store_grows_mid_game_without_changing_anything():
     for store in (new_store(2, ap.input_size), new_store(4096, 1 << 20)):
         for game in range(5):
             store, decisions, paid = play_agent_game(2, game, setup, w, store, POLICY_BOLTZMANN, 0.5, True,
-                                                     np.zeros(N_RESULTS), new_record(0, scn.n_units))
+                                                     np.zeros(N_RESULTS), None)
         runs.append((store, decisions, paid))
     (small, d1, p1), (big, d2, p2) = runs
     n, m = big.cnt

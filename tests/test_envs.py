@@ -24,7 +24,6 @@ from starcraft_rl.learn.exploration import POLICY_GREEDY
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, init_weights
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.sim.battle import ALIVE, DIED, N_RESULTS, R_OUTCOME
-from starcraft_rl.sim.game import new_record
 
 
 def random_actions(env, obs, rng) -> dict[str, int]:
@@ -177,7 +176,7 @@ def test_the_same_decisions_play_trainings_game_and_pay_its_rewards(scenario, en
 
         result = np.zeros(N_RESULTS)
         store, n_dec, total = play_agent_game(11, game, env._setup, w, new_store(64, 4096), POLICY_GREEDY, 1.0,
-                                              True, result, new_record(0, env._b.u.shape[0]))
+                                              True, result, None)
         np.testing.assert_array_equal(result, env._result)
         assert n_dec == decisions == store.cnt[0] == len(paid)
         assert paid == store.R[: store.cnt[0]].tolist()  # one transition closes in each step

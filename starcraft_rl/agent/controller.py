@@ -86,7 +86,7 @@ class Setup(NamedTuple):
 
 
 class AgentState(NamedTuple):
-    """The blue units' agent state, one entry per blue unit (``new_agents``; ``reset_agents``)."""
+    """The blue units' agent state, one entry per blue unit (``new_agents``, ``start_agents``)."""
 
     act: np.ndarray  # int64: ACT_* of the action under way (actions.py); ACT_NONE before the first
     target: np.ndarray  # int64: enemy row of an attack under way; -1
@@ -390,7 +390,7 @@ def end_game(u, ev, ag, R, ap, n_b: int, won: bool) -> None:
 
 
 @inline_kernel
-def play_frame(setup, b, ag, R, rec, frame: int, result) -> bool:
+def play_frame(setup, b, ag, R, frame: int, result) -> bool:
     """Steps (2) to (6) of the frame after ``frame``: returns whether the game is over (its result
     row is then in ``result``)."""
     u, ev = b.u, b.ev
@@ -399,7 +399,6 @@ def play_frame(setup, b, ag, R, rec, frame: int, result) -> bool:
     run_script(setup.opponent, u, ev, RED, table, b.reach, b.dist, b.mem_r, b.rng_r, frame)
     tick(u, ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
     frame += 1
-    record_frame(rec, frame, b)
     stmr_frame(ev, ag, ap, n_b)
     dead_units(u, ev, ag, R, ap, n_b)
     if game_over(u, frame, setup.time_limit, result):
@@ -417,15 +416,17 @@ def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
     interval 0 (action-completion steps, Sec. III-C): stop after the first frame at which a unit
     must decide (never, inline). interval > 0: stop after ``interval`` frames; every living unit's
     action is then over and all but those in phase one must decide; in between, units in phase one
-    follow the rule every frame. Every frame goes to Record ``rec`` (if it has room).
+    follow the rule every frame. Every frame goes to Record ``rec`` (if it has room; or None).
     """
     n_b = int(setup.sc[SC_N_BLUE])
     played = 0
     while True:
         if ag.due[0] < 0:  # step (1) is done: play the next frame
-            over = play_frame(setup, b, ag, store.R, rec, frame, result)
+            over = play_frame(setup, b, ag, store.R, frame, result)
             frame += 1
             played += 1
+            if rec is not None:  # the battle is the tick's: the agent's steps do not change it
+                record_frame(rec, frame, b)
             if over:
                 return frame, GAME_OVER
             if interval > 0:
@@ -476,14 +477,15 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
                     rec):
     """Play game ``game`` of run ``seed`` with the networks ``weights`` deciding for blue (policy
     POLICY_*, temperature ``tau``); write its result row to ``result`` and its frames to Record
-    ``rec``. If ``learn``, phase-two decisions are appended to ``store``, whose arrays may be
+    ``rec`` (or None). If ``learn``, phase-two decisions are appended to ``store``, whose arrays may be
     reallocated. Returns (store, decisions, the total reward paid)."""
     sc = setup.sc
     n_b = int(sc[SC_N_BLUE])
     n = n_b + int(sc[SC_N_RED])
     b = new_battle(n)
     start_game(seed, game, sc, setup.table, b)
-    record_frame(rec, 0, b)
+    if rec is not None:
+        record_frame(rec, 0, b)
     ag = new_agents(n_b)
     dec = Decider(True, policy, tau, learn, game, weights, new_scratch(setup.ap.input_size, weights.w1.shape[2], n))
     frame, why = advance(setup, b, ag, store, dec, rec, 0, 0, result)

@@ -93,12 +93,26 @@ from starcraft_rl.learn.exploration import POLICY_GREEDY
 from starcraft_rl.learn.qnet import Weights
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.sim.battle import ALIVE, HP, N_FIELDS, N_RESULTS, R_OUTCOME, R_TIMEOUT, X, Y
-from starcraft_rl.sim.game import new_battle, new_record, start_game
+from starcraft_rl.sim.game import new_battle, start_game
 from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
 
 PHASE_ONE = ("rule", "agent")
+
+
+def _bound(dispatcher, *args):
+    """The compiled version of ``dispatcher`` for the types of ``args``, as a plain callable that
+    skips numba's type dispatch (which, for named tuples, costs tens of microseconds a call); the
+    dispatcher itself if numba's compile results are not where this expects them."""
+    import numba
+
+    sig = tuple(numba.typeof(a) for a in args)
+    dispatcher.compile(sig)
+    try:
+        return dispatcher.overloads[sig].entry_point
+    except (AttributeError, KeyError):  # pragma: no cover - another numba version
+        return dispatcher
 
 
 class MarineParallelEnv(ParallelEnv):
@@ -151,9 +165,19 @@ class MarineParallelEnv(ParallelEnv):
                                 Weights(np.zeros((2, d, 1)), np.zeros((2, 1)), np.zeros((2, 1)), np.zeros(2)),
                                 new_scratch(d, 1, n))
         self._store = new_store(1, 1)
-        self._no_record = new_record(0, n)
         self._result = np.zeros(N_RESULTS)
         self._actions = np.full(n_b, -1, dtype=np.int64)
+        # the compiled steps, bound to this env's argument types once: numba's per-call dispatch on
+        # the bundles (named tuples) would cost more than the frames of a step
+        self._start_game = _bound(start_game, 0, 0, self._setup.sc, self._setup.table, self._b)
+        self._start_agents = _bound(start_agents, self._ag)
+        self._issue = _bound(issue_actions, self._setup, self._b, self._ag, self._actions, 0)
+        self._advance_bound = _bound(advance, self._setup, self._b, self._ag, self._store, self._decider, None, 0, 0,
+                                     self._result)
+        self._observe_bound = _bound(observe, self._b.u, self._setup.table, self._ap, self._setup.sc,
+                                     self._setup.diag, self._ag.prev_target, np.zeros(n_b, dtype=np.bool_),
+                                     np.zeros((n_b, self._n_actions, self._d), dtype=np.float32),
+                                     np.zeros((n_b, self._n_actions), dtype=np.int8), self._decider.scratch)
 
         self.possible_agents = [f"marine_{i}" for i in range(n_b)]
         self.agents: list[str] = []
@@ -198,10 +222,10 @@ class MarineParallelEnv(ParallelEnv):
             self._game = -1
         options = options or {}
         self._game = int(options["game"]) if "game" in options else self._game + 1
-        start_game(self._seed, self._game, self._setup.sc, self._setup.table, self._b)
+        self._start_game(self._seed, self._game, self._setup.sc, self._setup.table, self._b)
         self._frame = 0
         self._over = False
-        start_agents(self._ag)
+        self._start_agents(self._ag)
         # frame 0's decisions; if no agent must decide, the opening walk (the rule moves everyone)
         # until the first must
         self._frame, why = self._advance(interval=0)
@@ -231,7 +255,7 @@ class MarineParallelEnv(ParallelEnv):
         if self._over:
             why = GAME_OVER
         else:
-            issue_actions(self._setup, self._b, self._ag, self._actions, self._frame)
+            self._issue(self._setup, self._b, self._ag, self._actions, self._frame)
             self._frame, why = self._advance(interval=self.decision_interval or 0)
         over = why == GAME_OVER
         timeout = over and self._result[R_TIMEOUT] > 0.5
@@ -253,8 +277,8 @@ class MarineParallelEnv(ParallelEnv):
         return obs, rewards, terminations, truncations, infos
 
     def _advance(self, interval: int):
-        frame, why = advance(self._setup, self._b, self._ag, self._store, self._decider, self._no_record,
-                                self._frame, interval, self._result)
+        frame, why = self._advance_bound(self._setup, self._b, self._ag, self._store, self._decider, None,
+                                         self._frame, interval, self._result)
         return int(frame), int(why)
 
     def _observe(self, agents: list[str]) -> dict[str, dict[str, np.ndarray]]:
@@ -265,7 +289,8 @@ class MarineParallelEnv(ParallelEnv):
         out = np.zeros((self._n_b, self._n_actions, self._d), dtype=np.float32)
         mask = np.zeros((self._n_b, self._n_actions), dtype=np.int8)
         setup = self._setup
-        observe(self._b.u, setup.table, setup.ap, setup.sc, setup.diag, self._ag.prev_target, which, out, mask,
+        self._observe_bound(self._b.u, setup.table, setup.ap, setup.sc, setup.diag, self._ag.prev_target, which, out,
+                            mask,
                 self._decider.scratch)
         self._mask = mask
         return {a: {"observation": out[self._index[a]], "action_mask": mask[self._index[a]]} for a in agents}

@@ -20,8 +20,7 @@ from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.run import checkpoint
 from starcraft_rl.run.workers import map_ordered
 from starcraft_rl.sim.battle import N_RESULTS
-from starcraft_rl.sim.game import new_record
-from starcraft_rl.sim.scenarios import SC_N_BLUE, SC_N_RED, make_scenario, scenario_array
+from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
 
@@ -36,9 +35,8 @@ def _play_chunk(task) -> np.ndarray:
     seed, games, setup, policy, weights = task
     out = np.zeros((len(games), N_RESULTS))
     store = new_store(16, 16)  # nothing is stored: no learning
-    no_record = new_record(0, int(setup.sc[SC_N_BLUE] + setup.sc[SC_N_RED]))
     for k, g in enumerate(games):
-        play_agent_game(seed, int(g), setup, weights, store, policy, 1.0, False, out[k], no_record)
+        play_agent_game(seed, int(g), setup, weights, store, policy, 1.0, False, out[k], None)
     return out
 
 

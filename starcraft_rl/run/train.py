@@ -28,7 +28,6 @@ from starcraft_rl.run import checkpoint
 from starcraft_rl.run import folder as runlog
 from starcraft_rl.run.folder import GameRow
 from starcraft_rl.sim.battle import N_RESULTS, R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
-from starcraft_rl.sim.game import new_record
 from starcraft_rl.sim.rng import new_state
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
@@ -75,7 +74,6 @@ class Trainer:
         self.ap = agent_params(cfg.agent)
         self.setup = make_setup(scenario_array(self.scenario), unit_table(), self.ap, script_index(cfg.opponent),
                                 cfg.time_limit)
-        self.no_record = new_record(0, self.scenario.n_units)
         self.store = new_store()
         self.next_game = 0
         d = self.ap.input_size
@@ -118,8 +116,7 @@ class Trainer:
         first = int(self.store.cnt[0])
         # the networks learn scaled rewards; eq. 4's temperature is in the paper's raw reward units
         self.store, decisions, reward = play_agent_game(self.cfg.seed, game, self.setup, self.weights, self.store,
-                                                        POLICY_BOLTZMANN, tau * self.tau_units, True, self.result,
-                                                        self.no_record)
+                                                        POLICY_BOLTZMANN, tau * self.tau_units, True, self.result, None)
         T, R, P_idx, P_val, cnt = self.store
         if a.name == "sarsa":
             sarsa_update(w1, b1, w2, b2, T, R, P_idx, P_val, first, int(cnt[0]), a.discount, a.learning_rate, self.pre, self.hbuf)

@@ -80,7 +80,8 @@ class Battle(NamedTuple):
 
 class Record(NamedTuple):
     """Every frame of a game: row f is the state after f ticks (row 0 the start, before anyone
-    acts); frames past the buffer's length are not kept. ``new_record(0, n)`` records nothing."""
+    acts); frames past the buffer's length are not kept. The loops take ``None`` for no record (a
+    version of them compiled without the recording)."""
 
     battle: np.ndarray  # (frames, n_units, N_FIELDS)
     events: np.ndarray  # (frames, n_units, N_EVENTS)
@@ -96,7 +97,7 @@ def new_battle(n_units: int) -> Battle:
 
 @njit(cache=True)
 def new_record(frames: int, n_units: int) -> Record:
-    """A record of the first ``frames`` frames (the start included); 0 records nothing."""
+    """A record of the first ``frames`` frames (the start included)."""
     return Record(np.zeros((frames, n_units, N_FIELDS)), np.zeros((frames, n_units, N_EVENTS)))
 
 
@@ -150,7 +151,7 @@ def game_result(u, frame: int, timeout: bool, out) -> None:
     out[R_TIMEOUT] = 1.0 if timeout else 0.0
 
 
-@kernel
+@inline_kernel
 def game_over(u, frame: int, time_limit: int, out) -> bool:
     """Whether the game ends after ``frame`` frames: a side has no units (both: a draw), or the time
     limit (a draw); if so, its result row goes to ``out``."""
@@ -172,8 +173,8 @@ def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_scrip
     frame in full, for tests and for measuring what they save."""
     n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
     out = np.zeros((games.shape[0], N_RESULTS))
-    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, new_battle(n_units),
-                new_record(0, n_units), out)
+    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, new_battle(n_units), None,
+                out)
     return out
 
 
@@ -191,14 +192,15 @@ def record_scripted_game(seed: int, game: int, sc, table, blue_script: int, red_
 @kernel
 def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, b, rec, out) -> None:
     """The loop of play_scripted_games over Battle ``b`` (a kernel cannot allocate), recording into
-    ``rec``."""
+    ``rec`` (or None)."""
     u, ev, reach, dist, mem_b, mem_r, rng, rng_b, rng_r = b
     skip_b = shortcuts and is_pure(blue_script)
     skip_r = shortcuts and is_pure(red_script)
-    jump = skip_b and skip_r and rec.battle.shape[0] == 0
+    jump = skip_b and skip_r and rec is None
     for g in range(games.shape[0]):
         start_game(seed, games[g], sc, table, b)
-        record_frame(rec, 0, b)
+        if rec is not None:
+            record_frame(rec, 0, b)
         frame = 0
         changed = CH_ALL
         jumped = False
@@ -222,6 +224,7 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
             jumped = False
             changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng)
             frame += 1
-            record_frame(rec, frame, b)
+            if rec is not None:
+                record_frame(rec, frame, b)
             if (changed & CH_ALIVE or frame >= time_limit) and game_over(u, frame, time_limit, out[g]):
                 break
