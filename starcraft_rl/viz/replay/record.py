@@ -156,13 +156,14 @@ def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int
         raise ValueError(f"scenario '{scenario}' needs more unit slots than the run's networks have "
                          f"({agent.max_units} a side)")
     ap = agent_params(agent)
-    if ap.input_size != weights[0].shape[1]:
-        raise ValueError(f"the networks have {weights[0].shape[1]} inputs; the run's agent settings need "
+    weights = Weights(*weights)
+    if ap.input_size != weights.w1.shape[1]:
+        raise ValueError(f"the networks have {weights.w1.shape[1]} inputs; the run's agent settings need "
                          f"{ap.input_size}")
     setup = make_setup(scenario_array(scn), unit_table(), ap, script_index(red), time_limit)
     rec = new_record(time_limit + 1, scn.n_units)
     result = np.zeros(B.N_RESULTS)
-    play_agent_game(seed, game, setup, Weights(*weights), new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)
+    play_agent_game(seed, game, setup, weights, new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)
     blue = {"kind": "run", "run": run_label, "policy": "greedy"}
     return _recording(scn, seed, game, blue, {"kind": "script", "name": red}, time_limit, agent, rec, result)
 
