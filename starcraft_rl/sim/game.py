@@ -87,7 +87,8 @@ class Battle(NamedTuple):
 
 class Record(NamedTuple):
     """Every frame of a game: row f is the state after f ticks (row 0 the start, before anyone
-    acts); frames past the buffer's length are not kept. ``new_record(0, n)`` records nothing."""
+    acts); frames past the buffer's length are not kept. The loops take ``None`` for no record (a
+    version of them compiled without the recording)."""
 
     battle: np.ndarray  # (frames, n_units, N_FIELDS)
     events: np.ndarray  # (frames, n_units, N_EVENTS)
@@ -103,7 +104,7 @@ def new_battle(n_units: int) -> Battle:
 
 @njit(cache=True)
 def new_record(frames: int, n_units: int) -> Record:
-    """A record of the first ``frames`` frames (the start included); 0 records nothing."""
+    """A record of the first ``frames`` frames (the start included)."""
     return Record(np.zeros((frames, n_units, N_FIELDS)), np.zeros((frames, n_units, N_EVENTS)))
 
 
@@ -157,7 +158,7 @@ def game_result(u, frame: int, timeout: bool, out) -> None:
     out[R_TIMEOUT] = 1.0 if timeout else 0.0
 
 
-@kernel
+@inline_kernel
 def game_over(u, frame: int, time_limit: int, out) -> bool:
     """Whether the game ends after ``frame`` frames: a side has no units (both: a draw), or the time
     limit (a draw); if so, its result row goes to ``out``."""
@@ -179,8 +180,8 @@ def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_scrip
     frame in full, for tests and for measuring what they save."""
     n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
     out = np.zeros((games.shape[0], N_RESULTS))
-    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, new_battle(n_units),
-                new_record(0, n_units), out)
+    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, new_battle(n_units), None,
+                out)
     return out
 
 
@@ -198,17 +199,18 @@ def record_scripted_game(seed: int, game: int, sc, table, blue_script: int, red_
 @kernel
 def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, b, rec, out) -> None:
     """The loop of play_scripted_games over Battle ``b`` (a kernel cannot allocate), recording into
-    ``rec``."""
+    ``rec`` (or None)."""
     u, ev, reach, dist, mem_b, mem_r, rng, rng_b, rng_r = b
     skip_b = shortcuts and (is_pure(blue_script) or blue_script == RANDOM)
     skip_r = shortcuts and (is_pure(red_script) or red_script == RANDOM)
-    jump = skip_b and skip_r and rec.battle.shape[0] == 0
+    jump = skip_b and skip_r and rec is None
     inputs_b = RANDOM_INPUTS if blue_script == RANDOM else BLUE_INPUTS
     inputs_r = RANDOM_INPUTS if red_script == RANDOM else RED_INPUTS
     due_b = due_r = NEVER  # the frame by which a random side must be called again (pure: never)
     for g in range(games.shape[0]):
         start_game(seed, games[g], sc, table, b)
-        record_frame(rec, 0, b)
+        if rec is not None:
+            record_frame(rec, 0, b)
         frame = 0
         changed = CH_ALL
         jumped = False
@@ -237,6 +239,7 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
             jumped = False
             changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng)
             frame += 1
-            record_frame(rec, frame, b)
+            if rec is not None:
+                record_frame(rec, frame, b)
             if (changed & CH_ALIVE or frame >= time_limit) and game_over(u, frame, time_limit, out[g]):
                 break
