@@ -150,7 +150,7 @@ def run_profile(scenario: str, algo: str, games: int, precision: str = "float64"
     from starcraft_rl.run import train as train_module
 
     cfg = TrainConfig(scenario=scenario, algo=LearnerConfig(name=algo, precision=precision), games=games,
-                      progress=False, checkpoint_every=10**9)
+                      progress=False, checkpoint_every=games)
     hidden, passes = cfg.algo.hidden, cfg.algo.nfs_passes
     acc = {"decisions": 0, "nnz": 0, "update_s": 0.0, "update_items": 0}
     play, update = train_module.play_agent_game, (train_module.sarsa_update if algo == "sarsa" else train_module.nfs_fit)

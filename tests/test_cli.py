@@ -14,9 +14,8 @@ import pytest
 from omegaconf import OmegaConf
 
 from starcraft_rl import cli
-from starcraft_rl.config import DuelConfig, TrainConfig
+from starcraft_rl.config import DuelConfig, TrainConfig, UsageError
 from starcraft_rl.run.duel import SUMMARY_FIELDS, run_duel
-from starcraft_rl.config import UsageError
 
 
 def scrl(*args: str, cwd) -> subprocess.CompletedProcess:

@@ -12,7 +12,6 @@ import pytest
 import torch
 from numba import njit
 
-from starcraft_rl.run import checkpoint
 from starcraft_rl.config import AgentConfig, LearnerConfig, TrainConfig
 from starcraft_rl.learn.exploration import boltzmann, temperature
 from starcraft_rl.learn.nfs import nfs_fit
@@ -21,8 +20,9 @@ from starcraft_rl.learn.sarsa import sarsa_update
 from starcraft_rl.learn.tanh import tanh_into
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, drop_games_before, new_store
 from starcraft_rl.learn.vector import accumulate_rows, nonzeros, step_rows
-from starcraft_rl.sim.rng import new_state
+from starcraft_rl.run import checkpoint
 from starcraft_rl.run.train import Trainer, train
+from starcraft_rl.sim.rng import new_state
 
 
 def _weights(d=40, h=6, seed=3):
@@ -106,7 +106,7 @@ def _q(w, inp):
 
 def test_online_sarsa_converges_to_known_q_values():
     w = _weights(d=2)
-    T, R, P_idx, P_val, cnt = _chain_store()
+    T, R, P_idx, P_val, _cnt = _chain_store()
     pre, h = np.zeros(6), np.zeros(6)
     for _ in range(3000):
         sarsa_update(*w, T, R, P_idx, P_val, 0, 2, 0.5, 0.05, pre, h)
@@ -116,7 +116,7 @@ def test_online_sarsa_converges_to_known_q_values():
 
 def test_nfs_reaches_its_fitted_targets():
     w = _weights(d=2)
-    T, R, P_idx, P_val, cnt = _chain_store()
+    T, R, P_idx, P_val, _cnt = _chain_store()
     mse = nfs_fit(*w, T, R, P_idx, P_val, 2, 0.5, 0.05, 30, 100, new_state(0, 0, 3), np.zeros(6), np.zeros(6))
     assert mse < 1e-6
     assert _q(w, 1) == pytest.approx(3.0, abs=1e-3)

@@ -17,18 +17,18 @@ import pytest
 from PIL import Image
 
 from starcraft_rl import cli
-from starcraft_rl.run import checkpoint
-from starcraft_rl.viz.inspect import battle_at
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import AgentConfig, ReplayConfig
-from starcraft_rl.run.evaluate import play_policy
 from starcraft_rl.learn.qnet import init_weights
-from starcraft_rl.viz.replay import RecordingError, record, render, replay
+from starcraft_rl.run import checkpoint
+from starcraft_rl.run.evaluate import play_policy
 from starcraft_rl.sim import battle as B
 from starcraft_rl.sim.game import play_scripted_games
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
+from starcraft_rl.viz.inspect import battle_at
+from starcraft_rl.viz.replay import RecordingError, record, render, replay
 
 
 def _final_summary(u: np.ndarray) -> tuple:

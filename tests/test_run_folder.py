@@ -77,8 +77,8 @@ def refused(run: Path, config: TrainConfig, match: str) -> None:
 def test_a_second_writer_is_refused_and_told_who_writes(unfinished, tmp_path, capsys):
     run = copy(unfinished, tmp_path)
     holder = subprocess.Popen(
-        [sys.executable, "-c", "import sys\nfrom starcraft_rl.run.folder import lock\n"
-         f"with lock({str(run)!r}):\n    print('held', flush=True)\n    sys.stdin.read()"],
+        [sys.executable, "-c", ("import sys\nfrom starcraft_rl.run.folder import lock\n"
+                                f"with lock({str(run)!r}):\n    print('held', flush=True)\n    sys.stdin.read()")],
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env={**os.environ, "PYTHONPATH": str(REPO)},
     )
     try:

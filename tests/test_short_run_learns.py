@@ -6,11 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from starcraft_rl.run import checkpoint
 from starcraft_rl.config import LearnerConfig, TrainConfig
+from starcraft_rl.run import checkpoint
 from starcraft_rl.run.evaluate import play_policy
-from starcraft_rl.sim.battle import R_OUTCOME, R_RED_ALIVE
 from starcraft_rl.run.train import train
+from starcraft_rl.sim.battle import R_OUTCOME, R_RED_ALIVE
 
 
 @pytest.mark.parametrize("algo", ["sarsa", "nfs"])

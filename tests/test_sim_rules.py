@@ -30,8 +30,8 @@ from starcraft_rl.sim.battle import (
     empty_events,
     place_units,
 )
-from starcraft_rl.sim.geometry import in_weapon_range, update_geometry
 from starcraft_rl.sim.game import play_scripted_games
+from starcraft_rl.sim.geometry import in_weapon_range, update_geometry
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
 from starcraft_rl.sim.rules import tick
 from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array

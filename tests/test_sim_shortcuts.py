@@ -26,8 +26,8 @@ from starcraft_rl.sim.battle import (
     empty_events,
     place_units,
 )
-from starcraft_rl.sim.geometry import drop_dead_from_geometry, refresh_geometry, update_geometry
 from starcraft_rl.sim.game import play_scripted_games
+from starcraft_rl.sim.geometry import drop_dead_from_geometry, refresh_geometry, update_geometry
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
 from starcraft_rl.sim.rules import (
     CH_ALIVE,

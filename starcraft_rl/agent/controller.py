@@ -56,8 +56,8 @@ from starcraft_rl.agent.reward import dead_unit_reward, end_reward_due, frame_re
 from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.learn.exploration import choose
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, output_from_pre
-from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
+from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.sim.battle import ALIVE, DIED, R_OUTCOME, RED
 from starcraft_rl.sim.game import game_over, new_battle, record_frame, start_game
 from starcraft_rl.sim.jit import inline_kernel, kernel

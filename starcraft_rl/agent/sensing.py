@@ -60,8 +60,8 @@ def grid_cell(u, i: int, px: float, py: float, ap) -> int:
     dx, dy = px - u[i, X], py - u[i, Y]
     fwd = dx * u[i, HX] + dy * u[i, HY]
     right = -dx * u[i, HY] + dy * u[i, HX]
-    col = int(math.floor(fwd / cs + g / 2.0))
-    row = int(math.floor(right / cs + g / 2.0))
+    col = int(math.floor(fwd / cs + g / 2.0))  # noqa: RUF046 -- explicit: a grid index
+    row = int(math.floor(right / cs + g / 2.0))  # noqa: RUF046 -- explicit: a grid index
     if col < 0 or col >= g or row < 0 or row >= g:
         return -1
     return row * g + col

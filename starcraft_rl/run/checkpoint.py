@@ -75,7 +75,7 @@ def load(path: Path) -> dict:
         blob = torch.load(path, map_location="cpu", weights_only=True)
     except FileNotFoundError:
         raise CheckpointError(f"checkpoint '{path}' does not exist") from None
-    except Exception as e:  # torch raises many kinds for a damaged file
+    except Exception as e:  # noqa: BLE001 -- torch raises many kinds for a damaged file
         raise CheckpointError(f"checkpoint '{path}' is damaged or not a starcraft_rl checkpoint ({type(e).__name__})") from None
     if not isinstance(blob, dict) or blob.get("format") != FORMAT or not all(n in blob for n in NET_NAMES):
         raise CheckpointError(f"checkpoint '{path}' is not a starcraft_rl checkpoint of format {FORMAT}")
@@ -86,7 +86,7 @@ def load(path: Path) -> dict:
         m = QNet(blob["input_size"], blob["hidden"]).double()
         try:
             m.load_state_dict(blob[name])
-        except Exception as e:
+        except Exception as e:  # noqa: BLE001 -- any failure to load is a damaged checkpoint
             raise CheckpointError(f"checkpoint '{path}': network '{name}' does not load ({e})") from None
         nets.append(m)
     blob["weights"] = from_torch(nets)

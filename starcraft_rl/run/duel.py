@@ -15,8 +15,8 @@ import time
 import numpy as np
 
 from starcraft_rl.config import DuelConfig
-from starcraft_rl.run.workers import map_ordered
 from starcraft_rl.report.stats import wilson_interval
+from starcraft_rl.run.workers import map_ordered
 
 FRAMES_PER_SECOND = 23.81  # Brood War at Fastest: 42 ms a frame (../shared/reference)
 CHUNK_GAMES = 2048

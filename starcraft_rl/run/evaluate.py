@@ -14,7 +14,6 @@ import numpy as np
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import AgentConfig, EvaluateConfig, UsageError
-from starcraft_rl.run import checkpoint
 from starcraft_rl.learn.exploration import POLICY_GREEDY, POLICY_UNIFORM
 from starcraft_rl.learn.qnet import Weights
 from starcraft_rl.learn.transitions import new_store

@@ -24,13 +24,13 @@ from starcraft_rl import __version__
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import TrainConfig, writable_folder
-from starcraft_rl.run import checkpoint
-from starcraft_rl.run import folder as runlog
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import Weights, init_weights
 from starcraft_rl.learn.sarsa import sarsa_update
 from starcraft_rl.learn.transitions import Store, drop_games_before, new_store
+from starcraft_rl.run import checkpoint
+from starcraft_rl.run import folder as runlog
 from starcraft_rl.run.folder import GameRow
 from starcraft_rl.sim.battle import N_RESULTS, R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
 from starcraft_rl.sim.rng import new_state

@@ -296,7 +296,7 @@ def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
         ti = int(u[i, TYPE])
         acq = table[ti, ACQUISITION_RANGE]
         t = int(mem[i, MEM_TARGET])
-        if t >= 0:
+        if t >= 0:  # noqa: SIM102 -- one test per line: is there a target, is it lost
             if u[t, ALIVE] == 0.0 or (
                 reach[i, t] == 0.0
                 # a retaliation target out of range is chased while it is within acquisition range

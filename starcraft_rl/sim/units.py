@@ -91,4 +91,4 @@ def shots_to_kill(attacker: str, defender: str) -> int:
     """Hits the attacker needs to kill a full-health defender (OpenBW weapon_deal_damage)."""
     a, d = UNIT_TYPES[attacker], UNIT_TYPES[defender]
     per_hit = max(a["damage"] - d["armor"], 0.5)
-    return int(math.ceil(d["hp_max"] / per_hit))
+    return int(math.ceil(d["hp_max"] / per_hit))  # noqa: RUF046 -- the count of hits, an int whatever the input types

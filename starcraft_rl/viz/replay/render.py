@@ -26,9 +26,9 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl.viz.replay.record import Recording, player_label
 from starcraft_rl.sim import battle as B
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, WEAPON_RANGE, unit_table
+from starcraft_rl.viz.replay.record import Recording, player_label
 
 GAME_FPS = 23.81  # game frames a second at Fastest
 MAX_GIF_FPS = 50.0  # GIF delays are in 1/100 s and browsers slow down delays under 2/100 s
