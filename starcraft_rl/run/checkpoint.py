@@ -168,14 +168,6 @@ def latest(run_dir: Path) -> Path | None:
     return p if p.exists() else None
 
 
-def final_weights_path(run_dir: Path) -> Path:
-    """A run's last checkpoint (``final_networks`` also reads its weights.npz)."""
-    p = Path(run_dir) / "checkpoints" / "last.pt"
-    if not p.exists():
-        raise CheckpointError(f"'{run_dir}' holds no checkpoint (checkpoints/last.pt): is it a finished run folder?")
-    return p
-
-
 def weights_from_run(run_dir: Path, input_size: int, hidden: int, key: str = "init") -> Networks:
     """The final networks of a run folder, checked to fit a network of this input and hidden size."""
     nets = final_networks(run_dir, key)

@@ -124,18 +124,6 @@ def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, ti
                       time_limit, agent or AgentConfig(), rec, result)
 
 
-def load_run(run: str | Path):
-    """(weights, AgentConfig, checkpoint blob) of a run folder's final networks; CheckpointError
-    (one line) for a folder without a checkpoint or a damaged one."""
-    from starcraft_rl.learn.qnet import Weights
-    from starcraft_rl.run import checkpoint
-
-    blob = checkpoint.load(checkpoint.final_weights_path(Path(run)))
-    agent = AgentConfig(**blob["config"]["agent"])
-    weights = Weights(*(np.ascontiguousarray(a) for a in blob["weights"]))
-    return weights, agent, blob
-
-
 def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int, game: int,
                  time_limit: int = 2400, run_label: str = "") -> Recording:
     """Play game ``game`` of ``seed`` with the networks ``weights`` as blue (greedy policy, no
