@@ -217,6 +217,12 @@ def at_least(key: str, value: Any, low: float, what: str = "") -> None:
         raise UsageError(f"{key}={value!r}: must be a finite number of at least {low:g}{hint}")
 
 
+def max_latency() -> int:
+    from starcraft_rl.sim.latency import MAX_LATENCY
+
+    return MAX_LATENCY
+
+
 def max_side() -> int:
     from starcraft_rl.sim.scenarios import MAX_SIDE
 
@@ -255,7 +261,10 @@ class AgentConfig:
     win_reward: float = 60.0
     """added to every unit's last reward of a won game (Sec. III-D2; value ours: one kill)"""
     loss_reward: float = -60.0
-    """added on a lost game, a draw or a timeout (ours)"""
+    """added on a lost game or a draw by mutual destruction (ours: minus one kill)"""
+    timeout_reward: float = -60.0
+    """added on a game stopped by the time limit (ours; the paper plays until a team is gone, so it
+    has none: the default punishes a stalemate like a loss, as before this setting existed)"""
     reward_scale: float = 0.016666666666666666
     """rewards are multiplied by this before learning (ours: 1/60, a kill is worth 1) to keep the
     targets in the tanh network's comfortable range; the Boltzmann temperature stays in the paper's
@@ -267,10 +276,11 @@ class AgentConfig:
     """reward of a unit that dies mid-action (DEAD_REWARDS): ``mean_living`` (the mean reward of its
     living allies' actions under way, Sec. III-D2) or ``own`` (its own STMR)"""
 
-    end_reward: str = "all"
-    """who gets win_reward / loss_reward at the game's end (END_REWARDS), on its last decision's reward:
-    ``all`` every unit that decided in the game, dead or alive (the published runs), or ``living``
-    only those alive when the game's last frame began (survivors, and units killed in that frame).
+    end_reward: str = "living"
+    """who gets win_reward / loss_reward / timeout_reward at the game's end (END_REWARDS), on its last
+    decision's reward: ``living`` only the units alive at the end (the paper, Sec. III-D2: a dead unit's
+    reward is the living units' mean, "we did not achieve good results by punishing dead units"), or
+    ``all`` every unit that decided in the game, dead or alive (the runs published before format 2).
     Training and the environments pay by this one rule (agent/controller.py)"""
 
     def check(self, prefix: str = "agent.") -> None:
@@ -283,7 +293,7 @@ class AgentConfig:
         at_least(prefix + "surrounded_threshold", self.surrounded_threshold, 0)
         count(prefix + "evade_hold_frames", self.evade_hold_frames, 0, MAX_TIME_LIMIT, "frames")
         within(prefix + "stmr_decay", self.stmr_decay, 0.0, 1.0)
-        for key in ("kill_reward", "win_reward", "loss_reward"):
+        for key in ("kill_reward", "win_reward", "loss_reward", "timeout_reward"):
             finite(prefix + key, getattr(self, key))
         above(prefix + "reward_scale", self.reward_scale, 0)
         one_of(prefix + "temperature_units", self.temperature_units, TEMPERATURE_UNITS)
@@ -362,6 +372,9 @@ class TrainConfig:
     """a run folder whose final networks start this run (incremental learning, Sec. III-F)"""
     time_limit: int = 2400
     """frames before a game is stopped (100 game seconds); a stopped game is not a win"""
+    latency: int = 2
+    """frames before a commanded order takes effect, for the agent and every script alike (not the
+    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
     checkpoint_every: int = 1000
     """games between checkpoints (a resumed run restarts from the last one)"""
     progress: bool = True
@@ -382,6 +395,7 @@ class TrainConfig:
             # their networks; train() itself rejects a folder without them (one line, via the CLI)
             existing_folder("init", self.init, "a run folder whose networks start this run")
         count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        count("latency", self.latency, 0, max_latency(), "frames")
         count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
 
 
@@ -396,6 +410,9 @@ class DuelConfig:
     seed: int = 0
     workers: int = 1
     time_limit: int = 2400
+    latency: int = 2
+    """frames before a commanded order takes effect, for the agent and every script alike (not the
+    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
     mirror: bool = False
     """red starts as blue's mirror image (same jitter), for unbiased mirror matches"""
     format: str = "text"
@@ -409,6 +426,7 @@ class DuelConfig:
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)
         count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        count("latency", self.latency, 0, max_latency(), "frames")
         one_of("format", self.format, FORMATS)
 
 
@@ -426,6 +444,9 @@ class EvaluateConfig:
     """evaluation games use their own seed so they never repeat training games"""
     workers: int = 1
     time_limit: int = 2400
+    latency: int = 2
+    """frames before a commanded order takes effect, for the agent and every script alike (not the
+    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
     format: str = "text"
 
     def check(self) -> None:
@@ -440,6 +461,7 @@ class EvaluateConfig:
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)
         count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        count("latency", self.latency, 0, max_latency(), "frames")
         one_of("format", self.format, FORMATS)
 
 
@@ -457,6 +479,9 @@ class InspectConfig:
     """a unit row (blue first, then red), alive at ``frame``"""
     blue: str = "focus_fire"
     red: str = "focus_fire"
+    latency: int = 2
+    """frames before a commanded order takes effect, for the agent and every script alike (not the
+    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
     out: str = "grids.png"
     """an image file; its suffix picks the format (.png, .pdf, .svg, ...)"""
     agent: AgentConfig = field(default_factory=AgentConfig)
@@ -469,6 +494,7 @@ class InspectConfig:
         units_of("unit", self.unit, n_blue + n_red, self.scenario)
         script("blue", self.blue)
         script("red", self.red)
+        count("latency", self.latency, 0, max_latency(), "frames")
         self.agent.check()
         output_file("out", self.out, image_suffixes())
 
@@ -500,6 +526,9 @@ class ReplayConfig:
     game: int = 0
     """game index: with the seed, fixes the game's random streams"""
     time_limit: int = 2400
+    latency: int = 2
+    """frames before a commanded order takes effect, for the agent and every script alike (not the
+    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
     out: str = "replay.gif"
     """.gif, .mp4 (needs ffmpeg on PATH) or .html (a self-contained player); the recording goes beside
     it as .npz (out=*.npz writes the recording only)"""
@@ -532,6 +561,7 @@ class ReplayConfig:
         seed("seed", self.seed)
         count("game", self.game, 0, MAX_GAMES, "a game index")
         count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
+        count("latency", self.latency, 0, max_latency(), "frames")
         size = (self.time_limit + 1) * (n_blue + n_red) * (N_FIELDS + N_EVENTS) * 8
         if self.file is None and size > MAX_RECORDING_BYTES:
             raise UsageError(

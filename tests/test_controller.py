@@ -10,17 +10,18 @@ from starcraft_rl.config import AgentConfig
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN
 from starcraft_rl.learn.qnet import Weights, init_weights
 from starcraft_rl.learn.transitions import new_store
-from starcraft_rl.sim.battle import ALIVE, DIED, N_RESULTS, R_FRAMES, R_OUTCOME
+from starcraft_rl.sim.battle import ALIVE, N_RESULTS, R_FRAMES, R_OUTCOME, R_TIMEOUT
 from starcraft_rl.sim.game import new_record
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
 
 
-def test_end_reward_living_leaves_out_the_units_dead_before_the_last_frame():
+def test_end_reward_living_leaves_out_every_dead_unit():
     """The same training games under end_reward=all and =living: the same play and transitions;
-    the rewards differ by the end-of-game reward exactly on the last transitions of the units
-    that died before the game's last frame."""
+    the rewards differ by the end-of-game reward exactly on the last transitions of the units dead
+    at the end (the paper's rule, Sec. III-D2: a dead unit keeps the dead-unit reward), those killed
+    in the last frame included."""
     scn = make_scenario("3v3")
     w = Weights(*init_weights(agent_params(AgentConfig()).input_size, 50, seed=4, output_scale=1.0))
     left_out = 0
@@ -28,7 +29,7 @@ def test_end_reward_living_leaves_out_the_units_dead_before_the_last_frame():
         runs = {}
         for rule in ("all", "living"):
             ap = agent_params(AgentConfig(end_reward=rule))
-            setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("builtin"), 2400)
+            setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("builtin"), 2400, latency=2)
             result, rec = np.zeros(N_RESULTS), new_record(2401, scn.n_units)
             store, _, paid = play_agent_game(1, game, setup, w, new_store(64, 4096), POLICY_BOLTZMANN, 0.5,
                                                      True, result, rec)
@@ -41,12 +42,11 @@ def test_end_reward_living_leaves_out_the_units_dead_before_the_last_frame():
         bonus = (ap.win_reward if r_all[R_OUTCOME] > 0.5 else ap.loss_reward) * ap.reward_scale
         diff = s_all.R[:n] - s_liv.R[:n]
         end = int(r_all[R_FRAMES])
-        dead_before = [i for i in range(scn.n_blue)
-                       if rec.battle[end, i, ALIVE] == 0.0 and rec.events[end, i, DIED] == 0.0]
-        assert np.count_nonzero(diff) == len(dead_before)  # every blue unit decides in these games
+        dead = [i for i in range(scn.n_blue) if rec.battle[end, i, ALIVE] == 0.0]
+        assert np.count_nonzero(diff) == len(dead)  # every blue unit decides in these games
         assert np.allclose(diff[diff != 0], bonus, atol=1e-12)
-        assert np.isclose(paid_all - paid_liv, bonus * len(dead_before))
-        left_out += len(dead_before)
+        assert np.isclose(paid_all - paid_liv, bonus * len(dead))
+        left_out += len(dead)
     assert left_out > 0
 
 
@@ -71,3 +71,33 @@ def test_a_full_store_grows_mid_game_without_changing_anything():
         np.testing.assert_array_equal(getattr(small, name)[:n], getattr(big, name)[:n])
     for name in ("P_idx", "P_val"):
         np.testing.assert_array_equal(getattr(small, name)[:m], getattr(big, name)[:m])
+
+
+def test_a_timeout_pays_timeout_reward_and_a_dead_unit_no_end_reward():
+    """Games stopped by a short time limit: every living unit's last transition gets exactly
+    timeout_reward on top of the same game with timeout_reward = 0; no other reward changes, and a
+    dead unit's transitions none."""
+    scn = make_scenario("3v3")
+    w = Weights(*init_weights(agent_params(AgentConfig()).input_size, 50, seed=4, output_scale=1.0))
+    seen = 0
+    for game in range(6):
+        runs = {}
+        for x in (0.0, -7.0):
+            ap = agent_params(AgentConfig(timeout_reward=x))
+            setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("builtin"), 150, latency=2)
+            result, rec = np.zeros(N_RESULTS), new_record(151, scn.n_units)
+            store, _, paid = play_agent_game(3, game, setup, w, new_store(64, 4096), POLICY_BOLTZMANN, 0.5,
+                                             True, result, rec)
+            runs[x] = (store, result, rec, paid)
+        (s0, r0, rec, p0), (s7, r7, _, p7) = runs[0.0], runs[-7.0]
+        np.testing.assert_array_equal(r0, r7)
+        if r0[R_TIMEOUT] == 0.0:
+            continue
+        n = s0.cnt[0]
+        diff = s7.R[:n] - s0.R[:n]
+        living = [i for i in range(scn.n_blue) if rec.battle[150, i, ALIVE] == 1.0]
+        assert np.count_nonzero(diff) == len(living) > 0
+        assert np.allclose(diff[diff != 0], -7.0 / 60.0, atol=1e-12)
+        assert np.isclose(p7 - p0, -7.0 / 60.0 * len(living))
+        seen += 1
+    assert seen > 0

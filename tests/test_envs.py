@@ -23,7 +23,7 @@ from starcraft_rl.envs import gym_env, parallel_env
 from starcraft_rl.learn.exploration import POLICY_GREEDY
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, init_weights
 from starcraft_rl.learn.transitions import new_store
-from starcraft_rl.sim.battle import ALIVE, DIED, N_RESULTS, R_OUTCOME
+from starcraft_rl.sim.battle import ALIVE, N_RESULTS, R_OUTCOME
 
 
 def random_actions(env, obs, rng) -> dict[str, int]:
@@ -183,9 +183,9 @@ def test_the_same_decisions_play_trainings_game_and_pay_its_rewards(scenario, en
         assert math.isclose(total, sum(paid), abs_tol=1e-9)
 
 
-def test_end_reward_living_pays_only_the_units_alive_in_the_last_frame():
+def test_end_reward_living_pays_only_the_units_alive_at_the_end():
     """The same 3v3 episodes under end_reward=all and =living differ only in the last step, and
-    only for agents that decided and died before the game's last frame (long steps, so that some do)."""
+    only for agents that decided and are dead at the end (long steps, so that some are)."""
     w = Weights(*init_weights(input_size(9, 6), 50, seed=3, output_scale=1.0))
     envs = {rule: parallel_env("3v3", opponent="builtin", seed=5, decision_interval=50,
                                agent_config=AgentConfig(end_reward=rule)) for rule in ("all", "living")}
@@ -204,7 +204,7 @@ def test_end_reward_living_pays_only_the_units_alive_in_the_last_frame():
         bonus = env._ap.loss_reward if env._result[R_OUTCOME] < 0.5 else env._ap.win_reward
         for a, r in steps["all"][-1].items():
             i = env._index[a]
-            lived = env._b.u[i, ALIVE] == 1.0 or env._b.ev[i, DIED] == 1.0
+            lived = env._b.u[i, ALIVE] == 1.0
             want = r if lived else r - bonus * env._ap.reward_scale
             assert math.isclose(steps["living"][-1][a], want, abs_tol=1e-12)
             differed += not lived

@@ -58,12 +58,13 @@ from starcraft_rl.learn.exploration import choose
 from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, output_from_pre
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
 from starcraft_rl.learn.vector import accumulate_rows, nonzeros
-from starcraft_rl.sim.battle import ALIVE, DIED, R_OUTCOME, RED
+from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, R_OUTCOME, R_TIMEOUT, RED
 from starcraft_rl.sim.game import game_over, new_battle, record_frame, start_game
 from starcraft_rl.sim.jit import inline_kernel, kernel
+from starcraft_rl.sim.latency import commit_commands, deliver_commands, view_commands
 from starcraft_rl.sim.rules import tick
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH
-from starcraft_rl.sim.scripts import attack, run_script
+from starcraft_rl.sim.scripts import attack, is_engine, run_script
 
 # why advance() stopped
 DECISION = 0  # a unit must decide (action-completion steps)
@@ -84,6 +85,7 @@ class Setup(NamedTuple):
     time_limit: int  # frames
     rule: bool  # phase one: the simple rule drives units with no enemy near; False: they decide from frame 0
     diag: float  # the arena's diagonal, px (the distance input's normaliser)
+    latency: int  # frames before a commanded order takes effect (sim/latency.py); the Battle's
 
 
 class AgentState(NamedTuple):
@@ -366,16 +368,17 @@ def dead_units(u, ev, ag, R, ap, n_b: int) -> None:
 
 
 @inline_kernel
-def end_game(u, ev, ag, R, ap, n_b: int, won: bool) -> None:
+def end_game(u, ev, ag, R, ap, n_b: int, won: bool, timeout: bool) -> None:
     """Step (6) at the game's end: every action under way is closed, and the units that are due it
-    (reward.end_reward_due) get win_reward if blue won, loss_reward otherwise, on their last
+    (reward.end_reward_due) get win_reward if blue won, timeout_reward if the time limit stopped the
+    game, loss_reward otherwise (a loss, or both sides emptied in one frame), on their last
     transition."""
     scale = ap.reward_scale
     for i in range(n_b):
         close_action(ag, R, i, scale)
         ag.ready[i] = False
         if end_reward_due(u, ev, i, ag.decided[i], ap):
-            bonus = (ap.win_reward if won else ap.loss_reward) * scale
+            bonus = (ap.win_reward if won else (ap.timeout_reward if timeout else ap.loss_reward)) * scale
             _pay(ag, i, bonus)
             if ag.last[i] >= 0:
                 R[ag.last[i]] += bonus
@@ -388,13 +391,23 @@ def play_frame(setup, b, ag, R, frame: int, result) -> bool:
     u, ev = b.u, b.ev
     sc, table, ap = setup.sc, setup.table, setup.ap
     n_b = int(sc[SC_N_BLUE])
+    lat = setup.latency > 0
+    if lat:  # blue's orders of step (1) become commands (sim/latency.py)
+        commit_commands(u, b.cmd, BLUE, frame)
+    lat_r = lat and not is_engine(setup.opponent)
+    if lat_r:
+        view_commands(u, b.cmd, RED)
     run_script(setup.opponent, u, ev, RED, table, b.reach, b.dist, b.mem_r, b.rng_r, frame)
+    if lat_r:
+        commit_commands(u, b.cmd, RED, frame)
+    if lat:
+        deliver_commands(u, b.cmd, frame)
     tick(u, ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
     frame += 1
     stmr_frame(ev, ag, ap, n_b)
     dead_units(u, ev, ag, R, ap, n_b)
     if game_over(u, frame, setup.time_limit, result):
-        end_game(u, ev, ag, R, ap, n_b, result[R_OUTCOME] > 0.5)
+        end_game(u, ev, ag, R, ap, n_b, result[R_OUTCOME] > 0.5, result[R_TIMEOUT] > 0.5)
         return True
     return False
 
@@ -422,6 +435,8 @@ def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
             if over:
                 return frame, GAME_OVER
             if interval > 0:
+                if setup.latency > 0:
+                    view_commands(b.u, b.cmd, BLUE)
                 for i in range(n_b):
                     if b.u[i, ALIVE] == 1.0 and ag.act[i] == ACT_RULE:
                         _phase_one(b.u, i, b.dist, setup.ap, setup.rule)
@@ -431,6 +446,8 @@ def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
             ag.due[1] = 1 if interval > 0 else 0
         everyone = ag.due[1] == 1
         any_ready = False
+        if setup.latency > 0:  # blue's controller sees its commands in flight (sim/latency.py)
+            view_commands(b.u, b.cmd, BLUE)
         i = next_due(setup, b, ag, store.R, frame, everyone, ag.due[0])
         while i < n_b:
             if dec.inline:
@@ -474,7 +491,7 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
     sc = setup.sc
     n_b = int(sc[SC_N_BLUE])
     n = n_b + int(sc[SC_N_RED])
-    b = new_battle(n)
+    b = new_battle(n, setup.latency)
     start_game(seed, game, sc, setup.table, b)
     if rec is not None:
         record_frame(rec, 0, b)
@@ -490,7 +507,9 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
 
 
 def make_setup(sc: np.ndarray, table: np.ndarray, ap: AgentParams, opponent: int, time_limit: int,
-               rule: bool = True) -> Setup:
-    """The Setup of a scenario array, unit table, agent settings, red script and time limit."""
+               rule: bool = True, latency: int = 0) -> Setup:
+    """The Setup of a scenario array, unit table, agent settings, red script, time limit and command
+    latency (frames; the Battle of its games must be made with the same: ``new_battle(n, latency)``)."""
     width, height = float(sc[SC_WIDTH]), float(sc[SC_HEIGHT])
-    return Setup(sc, table, ap, int(opponent), int(time_limit), bool(rule), float(np.sqrt(width * width + height * height)))
+    return Setup(sc, table, ap, int(opponent), int(time_limit), bool(rule), float(np.sqrt(width * width + height * height)),
+                 int(latency))

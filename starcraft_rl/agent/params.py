@@ -35,10 +35,11 @@ class AgentParams(NamedTuple):
     """layout.input_size(grid_cells, max_units)"""
     end_reward_all: bool
     """agent.end_reward == all"""
+    timeout_reward: float
 
 
 (AP_MAX_UNITS, AP_GRID, AP_CELL, AP_NEAR, AP_TIME_LIMIT, AP_REACH_MARGIN, AP_SURROUNDED, AP_HOLD, AP_KAPPA,
- AP_KILL, AP_WIN, AP_LOSS, AP_SCALE, AP_DEAD_MEAN, AP_INPUT_SIZE, AP_END_ALL) = range(len(AgentParams._fields))
+ AP_KILL, AP_WIN, AP_LOSS, AP_SCALE, AP_DEAD_MEAN, AP_INPUT_SIZE, AP_END_ALL, AP_TIMEOUT) = range(len(AgentParams._fields))
 N_AP = len(AgentParams._fields)
 
 

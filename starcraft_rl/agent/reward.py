@@ -7,8 +7,17 @@ is the game's unit of time), incrementally: m <- kappa m + R_frame, so r_t = m a
 Kills count for the unit whose bullet killed (eq. 5 per unit). A unit that dies receives the mean
 of its living allies' running rewards at that moment (Sec. III-D2; ``dead_reward=own`` keeps its
 own), as a terminal transition; at the game's end the last transition of every unit that decided
-(``end_reward=all``; ``living``: of those alive when the last frame began) also gets the win or loss
-reward. All rewards are multiplied by ``reward_scale`` when paid. Where and when each rule is
+and is alive at the end (``end_reward=living``, the default; ``all``: dead or alive) also gets the
+win, loss or timeout reward.
+
+The paper, Sec. III-D2: "it is not correct nor fair to just give a negative reward (we did not
+achieve good results by punishing dead units). Consequently, the reward of a dead unit during the
+game is the average reward of all living units in the next state." So a unit that died keeps the
+dead-unit reward as its last, terminal reward, and the win/loss reward goes to the living only.
+"In the next state" is read at the frame of the death: the dead unit's transition ends there, and
+with action-completion steps (Sec. III-C) each living ally reaches its own next state at its own
+frame, so there is no one later frame that is everyone's next state; an environment must also pay a
+dead agent in the step in which it dies. All rewards are multiplied by ``reward_scale`` when paid. Where and when each rule is
 applied, for training and the environments alike: agent/controller.py.
 """
 
@@ -16,7 +25,7 @@ from __future__ import annotations
 
 from numba import njit
 
-from starcraft_rl.sim.battle import ALIVE, DEALT, DIED, KILLS, RECEIVED
+from starcraft_rl.sim.battle import ALIVE, DEALT, KILLS, RECEIVED
 from starcraft_rl.sim.jit import inline_kernel, kernel
 
 
@@ -56,5 +65,6 @@ def stmr(rewards, kappa: float = 0.8) -> float:
 @njit(cache=True, inline="always")
 def end_reward_due(u, ev, i: int, decided: bool, ap) -> bool:
     """Whether blue unit i gets the end-of-game reward (``agent.end_reward``): ``all``, if it decided
-    in this game; ``living``, if it also lived when the last frame began (alive, or died in it)."""
-    return decided and (ap.end_reward_all or u[i, ALIVE] == 1.0 or ev[i, DIED] == 1.0)
+    in this game; ``living``, if it also is alive at the end (a unit killed in the last frame was
+    paid the dead-unit reward, like any other dead unit)."""
+    return decided and (ap.end_reward_all or u[i, ALIVE] == 1.0)

@@ -58,6 +58,8 @@ paid here as well. Frames in phase one pay nothing.
 
 Episode end: ``terminated`` when a side has no units left (and for each agent whose unit dies);
 ``truncated`` for the living agents when ``time_limit`` frames have been played with both sides alive.
+``latency`` (default 2, as ``scrl train``): frames before an agent's or the opponent script's order
+takes effect (sim/latency.py).
 
 Seeding: ``seed`` is the run seed; episode k of a run uses the random streams of (seed, k), as game
 k of ``scrl train``/``duel`` does, so its start positions, engine dice and opponent dice are those
@@ -95,6 +97,7 @@ from starcraft_rl.learn.qnet import Weights
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.sim.battle import ALIVE, HP, N_FIELDS, N_RESULTS, R_OUTCOME, R_TIMEOUT, X, Y
 from starcraft_rl.sim.game import new_battle, start_game
+from starcraft_rl.sim.latency import MAX_LATENCY
 from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import unit_table
@@ -123,7 +126,8 @@ class MarineParallelEnv(ParallelEnv):
 
     def __init__(self, scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
                  decision_interval: int | None = None, agent_config: AgentConfig | None = None,
-                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule"):
+                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule",
+                 latency: int = 2):
         # the checks of config.py (UsageError, a ValueError, with one line)
         if not isinstance(scenario, Scenario):
             scenario_sides("scenario", scenario)
@@ -133,6 +137,7 @@ class MarineParallelEnv(ParallelEnv):
         if decision_interval is not None:
             count("decision_interval", decision_interval, 1, MAX_TIME_LIMIT, "frames, or None")
         count("time_limit", time_limit, 1, MAX_TIME_LIMIT, "frames")
+        count("latency", latency, 0, MAX_LATENCY, "frames")
         check_seed("seed", seed)
         if render_mode is not None:
             one_of("render_mode", render_mode, self.metadata["render_modes"])
@@ -147,19 +152,20 @@ class MarineParallelEnv(ParallelEnv):
         self.opponent = opponent
         self.decision_interval = None if decision_interval is None else int(decision_interval)
         self.time_limit = int(time_limit)
+        self.latency = int(latency)
         self.render_mode = render_mode
         self.phase_one = phase_one
 
         self._ap = agent_params(self.agent_config)
         self._setup = make_setup(scenario_array(self.scenario), unit_table(), self._ap, script_index(opponent),
-                                 self.time_limit, rule=phase_one == "rule")
+                                 self.time_limit, rule=phase_one == "rule", latency=self.latency)
         self._n_b, self._n_r = n_b, n_r
         self._n_actions = 1 + m
         self._d = self._ap.input_size
         n = n_b + n_r
         # the controller's bundles: the battle, the agents' state, and a Decider that leaves the
         # decisions to the caller (its networks are never used; no transition is ever stored)
-        self._b = new_battle(n)
+        self._b = new_battle(n, self.latency)
         self._ag = new_agents(n_b)
         d = self._d
         self._decider = Decider(False, POLICY_GREEDY, 1.0, False, 0,
@@ -322,7 +328,8 @@ class MarineParallelEnv(ParallelEnv):
 
 def parallel_env(scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
                  decision_interval: int | None = None, agent_config: AgentConfig | None = None,
-                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule") -> MarineParallelEnv:
+                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule",
+                 latency: int = 2) -> MarineParallelEnv:
     """The battle as a PettingZoo ParallelEnv (see this module's docstring)."""
     return MarineParallelEnv(scenario, opponent, seed, decision_interval, agent_config, time_limit, render_mode,
-                             phase_one)
+                             phase_one, latency)

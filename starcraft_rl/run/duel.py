@@ -46,8 +46,8 @@ def _chunks(games: int, workers: int) -> list[np.ndarray]:
 def _play_chunk(task: tuple) -> np.ndarray:
     from starcraft_rl.sim.game import play_scripted_games
 
-    seed, games, sc, table, blue, red, time_limit = task
-    return play_scripted_games(seed, games, sc, table, blue, red, time_limit)
+    seed, games, sc, table, blue, red, time_limit, latency = task
+    return play_scripted_games(seed, games, sc, table, blue, red, time_limit, True, latency)
 
 
 def _progress(enabled: bool):
@@ -82,11 +82,11 @@ def duel_results(cfg: DuelConfig) -> tuple[np.ndarray, float]:
     table = unit_table()
     blue, red = script_index(cfg.blue), script_index(cfg.red)
     chunks = _chunks(cfg.games, cfg.workers)
-    tasks = [(cfg.seed, games, sc, table, blue, red, cfg.time_limit) for games in chunks]
+    tasks = [(cfg.seed, games, sc, table, blue, red, cfg.time_limit, cfg.latency) for games in chunks]
     with _progress(cfg.progress) as progress:
         bar = progress.add_task("duel", total=cfg.games, rate="compiling the simulator")
         # compile (or load from numba's cache) in this process, so that forked workers inherit it
-        _play_chunk((cfg.seed, np.zeros(0, dtype=np.int64), sc, table, blue, red, cfg.time_limit))
+        _play_chunk((cfg.seed, np.zeros(0, dtype=np.int64), sc, table, blue, red, cfg.time_limit, cfg.latency))
         start = time.perf_counter()
 
         def advance(result: np.ndarray) -> None:

@@ -37,10 +37,10 @@ def _play_chunk(task) -> np.ndarray:
 
 
 def play_policy(weights, agent: AgentConfig, scenario: str, opponent: str, games: int, seed: int,
-                policy: str = "greedy", workers: int = 1, time_limit: int = 2400) -> np.ndarray:
+                policy: str = "greedy", workers: int = 1, time_limit: int = 2400, latency: int = 0) -> np.ndarray:
     """Results (games, N_RESULTS) of the networks ``weights`` playing blue with ``policy``."""
     setup = make_setup(scenario_array(make_scenario(scenario)), unit_table(), agent_params(agent),
-                       script_index(opponent), time_limit)
+                       script_index(opponent), time_limit, latency=latency)
     n_chunks = max(1, min(games, 8 * workers))
     chunks = np.array_split(np.arange(games), n_chunks)
     tasks = [(seed, c, setup, POLICIES[policy], Weights(*weights)) for c in chunks if len(c)]
@@ -62,9 +62,10 @@ def evaluate(cfg: EvaluateConfig) -> dict:
     if agent_params(agent).input_size != nets.weights[0].shape[1]:
         raise checkpoint.CheckpointError(f"networks in '{run}' do not fit the run's own agent settings")
     weights = nets.weights
-    play_policy(weights, agent, scenario, cfg.opponent, 1, cfg.seed, "greedy", 1, cfg.time_limit)  # compile
+    play_policy(weights, agent, scenario, cfg.opponent, 1, cfg.seed, "greedy", 1, cfg.time_limit, cfg.latency)  # compile
     t0 = time.perf_counter()
-    results = play_policy(weights, agent, scenario, cfg.opponent, cfg.games, cfg.seed, "greedy", cfg.workers, cfg.time_limit)
+    results = play_policy(weights, agent, scenario, cfg.opponent, cfg.games, cfg.seed, "greedy", cfg.workers,
+                          cfg.time_limit, cfg.latency)
     summary = summarize(results, time.perf_counter() - t0)
     summary.update({"run": str(run), "scenario": scenario, "opponent": cfg.opponent, "policy": "greedy"})
     return summary

@@ -84,7 +84,7 @@ class Trainer:
         self.scenario = make_scenario(cfg.scenario)
         self.ap = agent_params(cfg.agent)
         self.setup = make_setup(scenario_array(self.scenario), unit_table(), self.ap, script_index(cfg.opponent),
-                                cfg.time_limit)
+                                cfg.time_limit, latency=cfg.latency)
         self.store = new_store()
         self.next_game = 0
         self.wall_before = 0.0

@@ -43,6 +43,15 @@ from starcraft_rl.sim.battle import (
 )
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.jit import inline_kernel, kernel
+from starcraft_rl.sim.latency import (
+    Commands,
+    commit_commands,
+    deliver_commands,
+    new_commands,
+    next_delivery,
+    reset_commands,
+    view_commands,
+)
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, seed_stream
 from starcraft_rl.sim.rules import (
     CH_ALIVE,
@@ -58,7 +67,15 @@ from starcraft_rl.sim.rules import (
     tick,
 )
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, reset_battle
-from starcraft_rl.sim.scripts import MEM_FIELDS, MEM_TARGET, RANDOM, is_pure, random_next_decision, run_script
+from starcraft_rl.sim.scripts import (
+    MEM_FIELDS,
+    MEM_TARGET,
+    RANDOM,
+    is_engine,
+    is_pure,
+    random_next_decision,
+    run_script,
+)
 
 # what a pure script of each side reads (positions, who lives, orders, the enemy's hit points):
 # it must run again after a tick that changed one of these
@@ -83,6 +100,7 @@ class Battle(NamedTuple):
     rng: np.ndarray  # uint64[1] the engine's dice (SIM_STREAM)
     rng_b: np.ndarray  # uint64[1] blue's controller (a script's dice, the learner's exploration)
     rng_r: np.ndarray  # uint64[1] red's controller
+    cmd: Commands  # commands in flight (sim/latency.py); latency 0: unused
 
 
 class Record(NamedTuple):
@@ -95,11 +113,13 @@ class Record(NamedTuple):
 
 
 @njit(cache=True)
-def new_battle(n_units: int) -> Battle:
-    """Buffers for one game of ``n_units`` units (``start_game`` fills them)."""
+def new_battle(n_units: int, latency: int = 0) -> Battle:
+    """Buffers for one game of ``n_units`` units whose commanded orders take effect ``latency``
+    frames after they are given (sim/latency.py); ``start_game`` fills them."""
     return Battle(np.zeros((n_units, N_FIELDS)), np.zeros((n_units, N_EVENTS)), np.zeros((n_units, n_units)),
                   np.zeros((n_units, n_units)), np.zeros((n_units, MEM_FIELDS)), np.zeros((n_units, MEM_FIELDS)),
-                  np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64))
+                  np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64),
+                  new_commands(n_units, latency))
 
 
 @njit(cache=True)
@@ -111,7 +131,8 @@ def new_record(frames: int, n_units: int) -> Record:
 @kernel
 def start_game(seed: int, game: int, sc, table, b) -> None:
     """Start game ``game`` of run ``seed`` in Battle ``b``: its three random streams, the start
-    formation of scenario array ``sc``, the geometry cache, cleared events, empty script memories."""
+    formation of scenario array ``sc``, the geometry cache, cleared events, empty script memories, no
+    command in flight."""
     seed_stream(b.rng, seed, game, SIM_STREAM)
     seed_stream(b.rng_b, seed, game, BLUE_STREAM)
     seed_stream(b.rng_r, seed, game, RED_STREAM)
@@ -124,6 +145,7 @@ def start_game(seed: int, game: int, sc, table, b) -> None:
             b.mem_r[i, k] = 0.0
         b.mem_b[i, MEM_TARGET] = -1.0
         b.mem_r[i, MEM_TARGET] = -1.0
+    reset_commands(b.cmd)
 
 
 @inline_kernel
@@ -173,26 +195,28 @@ def game_over(u, frame: int, time_limit: int, out) -> bool:
 
 @njit(cache=True)
 def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_script: int, time_limit: int,
-                        shortcuts: bool = True):
+                        shortcuts: bool = True, latency: int = 0):
     """Play game indices ``games`` (int64[n]) of scenario array ``sc``; returns results (n, N_RESULTS).
 
     ``shortcuts`` (default) uses the exact shortcuts of the module docstring; False plays every
-    frame in full, for tests and for measuring what they save."""
+    frame in full, for tests and for measuring what they save. ``latency``: frames before a
+    script's order takes effect (sim/latency.py; the engine's own AI has none)."""
     n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
     out = np.zeros((games.shape[0], N_RESULTS))
-    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, new_battle(n_units), None,
-                out)
+    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts,
+                new_battle(n_units, latency), None, out)
     return out
 
 
 @njit(cache=True)
-def record_scripted_game(seed: int, game: int, sc, table, blue_script: int, red_script: int, time_limit: int, rec):
+def record_scripted_game(seed: int, game: int, sc, table, blue_script: int, red_script: int, time_limit: int, rec,
+                         latency: int = 0):
     """Play game ``game`` as play_scripted_games does, keeping its frames in Record ``rec``
     (``time_limit + 1`` frames hold every game); returns its result row."""
     out = np.zeros((1, N_RESULTS))
     games = np.full(1, game, dtype=np.int64)
     _play_games(seed, games, sc, table, blue_script, red_script, time_limit, True,
-                new_battle(rec.battle.shape[1]), rec, out)
+                new_battle(rec.battle.shape[1], latency), rec, out)
     return out[0]
 
 
@@ -200,7 +224,10 @@ def record_scripted_game(seed: int, game: int, sc, table, blue_script: int, red_
 def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, b, rec, out) -> None:
     """The loop of play_scripted_games over Battle ``b`` (a kernel cannot allocate), recording into
     ``rec`` (or None)."""
-    u, ev, reach, dist, mem_b, mem_r, rng, rng_b, rng_r = b
+    u, ev, reach, dist, mem_b, mem_r, rng, rng_b, rng_r, cmd = b
+    lat = cmd.latency[0] > 0
+    lat_b = lat and not is_engine(blue_script)  # the engine's own AI gives no commands
+    lat_r = lat and not is_engine(red_script)
     skip_b = shortcuts and (is_pure(blue_script) or blue_script == RANDOM)
     skip_r = shortcuts and (is_pure(red_script) or red_script == RANDOM)
     jump = skip_b and skip_r and rec is None
@@ -216,19 +243,35 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
         jumped = False
         while True:
             if not (skip_b and changed & inputs_b == 0 and frame < due_b):
+                if lat_b:
+                    view_commands(u, cmd, BLUE)
                 run_script(blue_script, u, ev, BLUE, table, reach, dist, mem_b, rng_b, frame)
+                if lat_b:
+                    commit_commands(u, cmd, BLUE, frame)
                 if blue_script == RANDOM:
                     due_b = random_next_decision(u, BLUE, mem_b)
             if not (skip_r and changed & inputs_r == 0 and frame < due_r):
+                if lat_r:
+                    view_commands(u, cmd, RED)
                 run_script(red_script, u, ev, RED, table, reach, dist, mem_r, rng_r, frame)
+                if lat_r:
+                    commit_commands(u, cmd, RED, frame)
                 if red_script == RANDOM:
                     due_r = random_next_decision(u, RED, mem_r)
+            delivered = 0
+            if lat:  # the commands due now take effect in this frame's tick
+                delivered = deliver_commands(u, cmd, frame)
             # quiet ticks, if the last tick did not move anyone (after a move, the next tick
             # nearly always moves or turns someone, so the check would be wasted; skipping it
             # changes nothing but speed)
-            if jump and not jumped and changed & CH_POS == 0:
-                # (not past a random side's next decision: the scripts are called again there)
-                k = quiet_ticks(u, table, reach, min(time_limit, due_b, due_r) - frame)
+            # (not in a frame that delivered a command: the scripts are called again after it)
+            if jump and not jumped and changed & CH_POS == 0 and delivered == 0:
+                # (not past a random side's next decision: the scripts are called again there,
+                # nor past the next command's delivery)
+                until = min(time_limit, due_b, due_r)
+                if lat:
+                    until = min(until, next_delivery(cmd))
+                k = quiet_ticks(u, table, reach, until - frame)
                 if k > 0:
                     changed = skip_quiet_ticks(u, ev, table, reach, k, rng)
                     frame += k
@@ -237,7 +280,7 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
                         break
                     continue
             jumped = False
-            changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng)
+            changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng) | delivered
             frame += 1
             if rec is not None:
                 record_frame(rec, frame, b)

@@ -50,6 +50,9 @@ FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
 # down (rules.quiet_ticks). A script added here must keep to this. (``random`` is not pure, but
 # between its decisions it does nothing at all, so the loop skips it too: random_next_decision.)
 PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST)
+# The engine's own unit AI: it gives no commands (it runs inside the engine), so no command latency
+# applies to it (sim/latency.py); every other script plays as a program commanding through BWAPI.
+ENGINE_SCRIPTS = (BUILTIN,)
 
 # builtin AI timing (OpenBW): idle and attack-moving units rescan every 15 frames.
 BUILTIN_SCAN_FRAMES = 15
@@ -342,6 +345,12 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
 def is_pure(script: int) -> bool:
     """Whether ``script`` is one of PURE_SCRIPTS."""
     return script == FOCUS_FIRE or script == ATTACK_CLOSEST or script == ATTACK_WEAKEST
+
+
+@inline_kernel
+def is_engine(script: int) -> bool:
+    """Whether ``script`` is one of ENGINE_SCRIPTS (no command latency)."""
+    return script == BUILTIN
 
 
 def script_index(name: str) -> int:

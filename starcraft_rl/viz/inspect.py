@@ -10,7 +10,8 @@ import numpy as np
 from starcraft_rl.config import AgentConfig, InspectConfig, UsageError
 
 
-def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: str, time_limit: int = 2400):
+def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: str, time_limit: int = 2400,
+              latency: int = 0):
     """(battle matrix, Scenario, unit table, frame) of a scripted game after ``frame`` frames, or at
     its end if sooner; the game is the simulator's (``sim.game.record_scripted_game``)."""
     from starcraft_rl.sim.battle import R_FRAMES
@@ -23,7 +24,7 @@ def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: s
     table = unit_table()
     rec = new_record(min(frame, time_limit) + 1, scn.n_units)
     result = record_scripted_game(seed, game, scenario_array(scn), table, script_index(blue), script_index(red),
-                                  time_limit, rec)
+                                  time_limit, rec, latency)
     f = min(frame, int(result[R_FRAMES]))
     return rec.battle[f].copy(), scn, table, f
 
@@ -78,7 +79,7 @@ def inspect(cfg: InspectConfig) -> Path:
     from starcraft_rl.sim.battle import ALIVE, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM
 
     cfg.check()
-    u, scn, table, f = battle_at(cfg.scenario, cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red)
+    u, scn, table, f = battle_at(cfg.scenario, cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red, latency=cfg.latency)
     game = f"game {cfg.game} of seed {cfg.seed} ({cfg.blue} vs {cfg.red})"
     if f < cfg.frame:
         raise UsageError(f"frame={cfg.frame}: {game} ends at frame {f}; give frame=0 to {f}")

@@ -28,8 +28,9 @@ def make_recording(cfg: ReplayConfig) -> Recording:
         nets = final_networks(cfg.run)  # weights.npz, or the last checkpoint if further on
         agent = AgentConfig(**nets.config["agent"])
         return record.record_agent(nets.weights, agent, cfg.scenario, red, cfg.seed, cfg.game, cfg.time_limit,
-                                   run_label=str(cfg.run))
-    return record.record_scripted(cfg.scenario, cfg.blue, red, cfg.seed, cfg.game, cfg.time_limit)
+                                   run_label=str(cfg.run), latency=cfg.latency)
+    return record.record_scripted(cfg.scenario, cfg.blue, red, cfg.seed, cfg.game, cfg.time_limit,
+                                  latency=cfg.latency)
 
 
 def replay(cfg: ReplayConfig) -> Path:

@@ -107,7 +107,7 @@ def _recording(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_
 
 
 def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, time_limit: int = 2400,
-                    agent: AgentConfig | None = None) -> Recording:
+                    agent: AgentConfig | None = None, latency: int = 0) -> Recording:
     """Play game ``game`` of ``seed`` between two scripts, recording every frame: the simulator's
     own loop (``sim.game.record_scripted_game``), so it is the game ``scrl duel`` plays."""
     from starcraft_rl.sim.game import new_record, record_scripted_game
@@ -119,13 +119,13 @@ def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, ti
     scn = make_scenario(scenario)
     rec = new_record(time_limit + 1, scn.n_units)
     result = record_scripted_game(seed, game, scenario_array(scn), unit_table(), script_index(blue), script_index(red),
-                                  time_limit, rec)
+                                  time_limit, rec, latency)
     return _recording(scn, seed, game, {"kind": "script", "name": blue}, {"kind": "script", "name": red},
                       time_limit, agent or AgentConfig(), rec, result)
 
 
 def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int, game: int,
-                 time_limit: int = 2400, run_label: str = "") -> Recording:
+                 time_limit: int = 2400, run_label: str = "", latency: int = 0) -> Recording:
     """Play game ``game`` of ``seed`` with the networks ``weights`` as blue (greedy policy, no
     learning) against the script ``red``, recording every frame: the agent's own loop
     (``agent.controller.play_agent_game``), so it is the game ``scrl evaluate`` plays."""
@@ -148,7 +148,7 @@ def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int
     if ap.input_size != weights.w1.shape[1]:
         raise ValueError(f"the networks have {weights.w1.shape[1]} inputs; the run's agent settings need "
                          f"{ap.input_size}")
-    setup = make_setup(scenario_array(scn), unit_table(), ap, script_index(red), time_limit)
+    setup = make_setup(scenario_array(scn), unit_table(), ap, script_index(red), time_limit, latency=latency)
     rec = new_record(time_limit + 1, scn.n_units)
     result = np.zeros(B.N_RESULTS)
     play_agent_game(seed, game, setup, weights, new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)

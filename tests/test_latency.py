@@ -1,0 +1,157 @@
+"""Command latency (sim/latency.py): an order takes effect exactly ``latency`` frames after it is
+given; the controller sees its commands in flight; repeated orders are no commands; the exact
+shortcuts stay exact with latency; the engine's own AI has none."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from starcraft_rl.agent.controller import make_setup, play_agent_game
+from starcraft_rl.agent.params import agent_params
+from starcraft_rl.config import AgentConfig, TrainConfig, UsageError
+from starcraft_rl.learn.exploration import POLICY_BOLTZMANN
+from starcraft_rl.learn.qnet import Weights, init_weights
+from starcraft_rl.learn.transitions import new_store
+from starcraft_rl.sim.battle import (
+    BLUE,
+    N_RESULTS,
+    ORDER,
+    ORDER_MOVE,
+    ORDER_STOP,
+    ORDER_X,
+    X,
+    empty_events,
+    place_units,
+)
+from starcraft_rl.sim.game import play_scripted_games
+from starcraft_rl.sim.geometry import update_geometry
+from starcraft_rl.sim.latency import (
+    MAX_LATENCY,
+    commit_commands,
+    deliver_commands,
+    new_commands,
+    next_delivery,
+    view_commands,
+)
+from starcraft_rl.sim.rng import SIM_STREAM, new_state
+from starcraft_rl.sim.rules import CH_ORDER, tick
+from starcraft_rl.sim.scenarios import make_scenario, scenario_array
+from starcraft_rl.sim.scripts import move, script_index
+from starcraft_rl.sim.units import unit_table
+
+TABLE = unit_table()
+
+
+def _far_apart():
+    """One blue marine at (100, 100) facing east, one red far away: nothing but the order acts."""
+    u = place_units([(100.0, 100.0)], [(900.0, 700.0)], TABLE)
+    n = u.shape[0]
+    reach, dist = np.zeros((n, n)), np.zeros((n, n))
+    update_geometry(u, TABLE, reach, dist)
+    return u, empty_events(n), reach, dist, new_state(0, 0, SIM_STREAM)
+
+
+@pytest.mark.parametrize("latency", [0, 1, 2, 5])
+def test_an_order_takes_effect_exactly_latency_frames_after_it_is_given(latency):
+    """A move east given at frame 0: with latency L the marine stands through the ticks of frames
+    0..L-1 and takes its first 4 px step in the tick of frame L (with L = 0: at once)."""
+    u, ev, reach, dist, rng = _far_apart()
+    c = new_commands(u.shape[0], latency)
+    xs = []
+    for frame in range(latency + 3):
+        if latency > 0:
+            view_commands(u, c, BLUE)
+        if frame == 0:
+            move(u, 0, 400.0, 100.0)
+        if latency > 0:
+            commit_commands(u, c, BLUE, frame)
+            deliver_commands(u, c, frame)
+        tick(u, ev, TABLE, reach, dist, 1000.0, 1000.0, rng)
+        xs.append(u[0, X])
+    assert xs[:latency] == [100.0] * latency
+    assert xs[latency:] == [104.0, 108.0, 112.0]
+
+
+def test_the_controller_sees_its_command_in_flight_and_a_repeat_is_no_command():
+    u, _ev, _reach, _dist, _rng = _far_apart()
+    c = new_commands(u.shape[0], 2)
+    view_commands(u, c, BLUE)
+    move(u, 0, 400.0, 100.0)
+    commit_commands(u, c, BLUE, 0)
+    assert u[0, ORDER] == ORDER_STOP  # the effective order, until frame 2
+    assert c.count[0] == 1 and next_delivery(c) == 2
+    view_commands(u, c, BLUE)
+    assert u[0, ORDER] == ORDER_MOVE and u[0, ORDER_X] == 400.0  # latency compensation
+    move(u, 0, 400.0, 100.0)  # the same order again: no new command
+    commit_commands(u, c, BLUE, 1)
+    assert c.count[0] == 1 and u[0, ORDER] == ORDER_STOP
+    assert deliver_commands(u, c, 1) == 0 and u[0, ORDER] == ORDER_STOP
+    assert deliver_commands(u, c, 2) == CH_ORDER and u[0, ORDER] == ORDER_MOVE and c.count[0] == 0
+
+
+def test_commands_queue_one_a_frame_and_a_dead_units_are_dropped():
+    u, _ev, _reach, _dist, _rng = _far_apart()
+    c = new_commands(u.shape[0], 3)
+    for frame, x in enumerate((300.0, 310.0, 320.0)):
+        view_commands(u, c, BLUE)
+        move(u, 0, x, 100.0)
+        commit_commands(u, c, BLUE, frame)
+    assert c.count[0] == 3 and [c.queue[0, k, 0] for k in range(3)] == [3.0, 4.0, 5.0]
+    deliver_commands(u, c, 3)
+    assert u[0, ORDER_X] == 300.0 and c.count[0] == 2
+    u[0, 5] = 0.0  # ALIVE: the unit died
+    deliver_commands(u, c, 4)
+    assert c.count[0] == 0 and u[0, ORDER_X] == 300.0
+
+
+PAIRS = [("focus_fire", "focus_fire"), ("attack_closest", "random"), ("random", "attack_weakest"),
+         ("kiter", "focus_fire"), ("builtin", "attack_closest"), ("random", "random")]
+
+
+@pytest.mark.parametrize(("blue", "red"), PAIRS)
+@pytest.mark.parametrize("scenario", ["3v3", "6v6"])
+def test_the_shortcuts_stay_exact_with_latency(blue, red, scenario):
+    sc = scenario_array(make_scenario(scenario))
+    games = np.arange(60, dtype=np.int64)
+    b, r = script_index(blue), script_index(red)
+    fast = play_scripted_games(4, games, sc, TABLE, b, r, 2400, True, 2)
+    full = play_scripted_games(4, games, sc, TABLE, b, r, 2400, False, 2)
+    np.testing.assert_array_equal(fast, full)
+
+
+def test_latency_changes_scripted_games_but_not_the_engines_own_ai():
+    """builtin against builtin plays the same games at any latency (it gives no commands);
+    focus_fire's games change."""
+    sc = scenario_array(make_scenario("3v3"))
+    games = np.arange(100, dtype=np.int64)
+    bi, ff = script_index("builtin"), script_index("focus_fire")
+    np.testing.assert_array_equal(play_scripted_games(1, games, sc, TABLE, bi, bi, 2400, True, 0),
+                                  play_scripted_games(1, games, sc, TABLE, bi, bi, 2400, True, 5))
+    assert not np.array_equal(play_scripted_games(1, games, sc, TABLE, ff, bi, 2400, True, 0),
+                              play_scripted_games(1, games, sc, TABLE, ff, bi, 2400, True, 2))
+
+
+def test_the_agents_games_change_with_latency_and_are_deterministic():
+    scn = make_scenario("3v3")
+    ap = agent_params(AgentConfig())
+    w = Weights(*init_weights(ap.input_size, 50, seed=4, output_scale=1.0))
+    out = {}
+    for latency in (0, 2, 2):
+        setup = make_setup(scenario_array(scn), TABLE, ap, script_index("focus_fire"), 2400, latency=latency)
+        rows = []
+        for game in range(20):
+            result = np.zeros(N_RESULTS)
+            _, decisions, paid = play_agent_game(5, game, setup, w, new_store(64, 4096), POLICY_BOLTZMANN, 0.5,
+                                                 True, result, None)
+            rows.append((*result, decisions, paid))
+        out.setdefault(latency, []).append(np.array(rows))
+    np.testing.assert_array_equal(out[2][0], out[2][1])
+    assert not np.array_equal(out[0][0], out[2][0])
+
+
+@pytest.mark.parametrize("value", [-1, MAX_LATENCY + 1, 1.5, "2"])
+def test_a_bad_latency_is_one_line(value):
+    with pytest.raises(UsageError, match=r"^latency="):
+        TrainConfig(latency=value).check()
+
