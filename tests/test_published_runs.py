@@ -1,5 +1,6 @@
 """The published runs are reproducible: every non-incremental experiment's seed 0, against both
-opponents, retrained from its recorded overrides for its first 1000 games, writes the first 1000
+opponents, retrained from its recorded overrides (and, for a run made before identity format 2, the
+rules it was made under: run.folder.own_rules) for its first 1000 games, writes the first 1000
 rows of the published games.csv byte for byte. A refactor of the game loop, the agent or the
 learners that changes any number fails here."""
 
@@ -11,6 +12,7 @@ import pytest
 import yaml
 
 from starcraft_rl import cli
+from starcraft_rl.run.folder import own_rules
 from starcraft_rl.run.train import train
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,7 +46,8 @@ def test_published_run_reproduces_byte_for_byte(experiment, opponent, tmp_path):
     run = OPPONENTS[opponent] / experiment / "seed0"
     overrides = yaml.safe_load((run / ".hydra" / "overrides.yaml").read_text())
     assert f"opponent={opponent}" in overrides and not any(o.startswith("init=") for o in overrides)
-    cfg = compose_train([o for o in overrides if not o.startswith("games=")] + [f"games={GAMES}", "progress=false"])
+    cfg = compose_train([o for o in overrides if not o.startswith("games=")] + own_rules(run)
+                        + [f"games={GAMES}", "progress=false"])
     train(cfg, tmp_path)
     got = (tmp_path / "games.csv").read_bytes()
     assert got.count(b"\n") == GAMES + 1

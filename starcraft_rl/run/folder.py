@@ -59,10 +59,19 @@ IDENTITY_FILE = "identity.json"
 LOCK_FILE = ".lock"
 WEIGHTS_FILE = "weights.npz"
 CHECKPOINT = Path("checkpoints") / "last.pt"
-IDENTITY_FORMAT = 1
-IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "time_limit")
+IDENTITY_FORMAT = 2
+IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "time_limit", "latency")
 """what makes two runs different runs; ``games`` may change (a run is extended by raising it), and
 ``checkpoint_every`` and ``progress`` change no game"""
+
+
+FORMAT_1_RULES = {"agent": {"end_reward": "all", "timeout_reward": -60.0}, "latency": 0}
+"""The rules a folder written before identity format 2 was made under, where it does not record them:
+every unit that decided got the end reward, no command latency (format 2 made ``living`` and a
+latency of 2 frames the defaults, and recorded the latency)."""
+FORMAT_1_OPPONENTS = {"builtin": "legacy_builtin"}
+"""Format 2 rewrote ``builtin`` after OpenBW; a folder written before played the first version,
+which lives on as ``legacy_builtin``."""
 
 
 class RunFolderError(UsageError):
@@ -212,10 +221,17 @@ def identity(cfg: TrainConfig, run_dir: Path) -> dict:
     return {"format": IDENTITY_FORMAT, **ident, "games": cfg.games}
 
 
-def _with_defaults(recorded: dict) -> dict:
+def _with_defaults(recorded: dict, fmt: int = IDENTITY_FORMAT) -> dict:
     # a setting added after the folder was written had its default then (a new setting's default
-    # keeps the old behaviour), so it is compared with that
+    # keeps the old behaviour), so it is compared with that; format 2 changed defaults, so a folder
+    # of an earlier format takes FORMAT_1_RULES where it is silent, and FORMAT_1_OPPONENTS
     out = {key: value for key, value in dataclasses.asdict(TrainConfig()).items() if key in IDENTITY_KEYS}
+    if fmt < 2:
+        recorded = {**recorded}
+        if recorded.get("opponent") in FORMAT_1_OPPONENTS:
+            recorded["opponent"] = FORMAT_1_OPPONENTS[recorded["opponent"]]
+        out["latency"] = FORMAT_1_RULES["latency"]
+        out["agent"] = {**out["agent"], **FORMAT_1_RULES["agent"]}
     for key, value in recorded.items():
         if isinstance(value, dict) and isinstance(out.get(key), dict):
             out[key] = {**out[key], **value}
@@ -233,10 +249,10 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
     if path.exists():
         try:
             data = json.loads(path.read_text())
-            assert isinstance(data, dict) and data.get("format") == IDENTITY_FORMAT
+            assert isinstance(data, dict) and data.get("format") in (1, IDENTITY_FORMAT)
         except (OSError, ValueError, AssertionError):
             raise RunFolderError(f"'{path}' is damaged; nothing was changed") from None
-        return _with_defaults({k: v for k, v in data.items() if k != "format"}), IDENTITY_FILE
+        return _with_defaults({k: v for k, v in data.items() if k != "format"}, data["format"]), IDENTITY_FILE
     if not ((run_dir / "games.csv").exists() or (run_dir / "summary.json").exists()):
         return None, ""
     hydra = run_dir / ".hydra" / "config.yaml"
@@ -250,7 +266,7 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
             raise RunFolderError(f"'{hydra}' is damaged; nothing was changed") from None
         ident = {key: data[key] for key in (*IDENTITY_KEYS, "games") if key in data}
         ident["init"] = legacy_init(ident.get("init"))
-        return _with_defaults(ident), ".hydra/config.yaml"
+        return _with_defaults(ident, 1), ".hydra/config.yaml"
     summary = read_summary(run_dir)
     if summary is not None:
         ident = {key: summary[key] for key in ("scenario", "seed", "opponent", "init") if key in summary}
@@ -258,8 +274,31 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
             ident["init"] = legacy_init(ident["init"])
         if "algo" in summary:
             ident["algo"] = {"name": summary["algo"]}
+        if ident.get("opponent") in FORMAT_1_OPPONENTS:
+            ident["opponent"] = FORMAT_1_OPPONENTS[ident["opponent"]]
         return ident, "summary.json"
     return None, ""
+
+
+def own_rules(run_dir: Path) -> list[str]:
+    """The overrides that make ``scrl train`` play a folder's games by the rules it was made under,
+    added to its recorded command (.hydra/overrides.yaml): none for format 2, FORMAT_1_RULES and
+    FORMAT_1_OPPONENTS for a folder written before."""
+    recorded, source = recorded_identity(run_dir)
+    if recorded is None:
+        return []
+    fmt = IDENTITY_FORMAT
+    if source == IDENTITY_FILE:
+        fmt = json.loads((Path(run_dir) / IDENTITY_FILE).read_text())["format"]
+    elif source:
+        fmt = 1
+    if fmt >= 2:
+        return []
+    out = [f"agent.{key}={value}" for key, value in FORMAT_1_RULES["agent"].items()]
+    out.append(f"latency={FORMAT_1_RULES['latency']}")
+    if recorded.get("opponent") in FORMAT_1_OPPONENTS.values():
+        out.append(f"opponent={recorded['opponent']}")
+    return out
 
 
 def _flat(d: dict, prefix: str = "") -> dict[str, Any]:

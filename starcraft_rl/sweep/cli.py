@@ -311,6 +311,9 @@ def _run(console: Console, setup: Setup, start: Start, status_every_s: float, gr
             launcher=args.launcher,
             runs_planned=len(runs),
         ),
+        # --replace of every run the folder held: the earlier sittings made none of the runs now
+        fresh=bool(setup.others) and args.replace
+        and all(state.kind in ("other", "new") for state in setup.states.values()),
     )
     ended: list[Outcome] = []
 

@@ -10,8 +10,9 @@ the runs root (``init: ${runs}/3v3_nfs/seed${seed}``) starts from that experimen
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 _ROOT = "@runs"
 """a stand-in runs root, so that an ``init`` under the real one can be told from any other path"""
@@ -31,6 +32,9 @@ class Experiment:
     """the experiment whose run of the same seed (same runs root) starts this one (Sec. III-F)"""
     init: str | None = None
     """a fixed run folder that starts every seed, when ``init`` is not a run of the sweep"""
+    config: Any = field(default=None, compare=False, repr=False)
+    """the composed TrainConfig (seed 0's; ``init`` as above): what a run folder's identity is
+    compared with (plan.folder_state)"""
 
 
 def experiment_names() -> tuple[str, ...]:
@@ -97,7 +101,7 @@ def load_experiments(
                 except ValueError as e:
                     raise ValueError(f"experiment {name}: {e}") from None
                 found[name] = Experiment(
-                    name, obj.scenario, obj.algo.name, obj.games, obj.opponent, init_from, fixed
+                    name, obj.scenario, obj.algo.name, obj.games, obj.opponent, init_from, fixed, obj
                 )
     finally:
         GlobalHydra.instance().clear()

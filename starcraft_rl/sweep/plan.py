@@ -8,10 +8,12 @@ the by-hand command of its experiment file with the sweep's knobs; Hydra puts it
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from starcraft_rl.run import layout
 from starcraft_rl.sweep.experiments import Experiment
@@ -31,6 +33,8 @@ class Run:
     command: tuple[str, ...]
     after: str | None = None
     """name of the run whose final networks this one starts from; it must finish first"""
+    config: Any = field(default=None, compare=False, repr=False)
+    """its experiment's composed TrainConfig (Experiment.config), or None"""
 
     @property
     def name(self) -> str:
@@ -79,7 +83,8 @@ def plan(
             after = f"{exp.init_from}/seed{seed}" if exp.init_from else None
             folder = layout.run_folder(root, exp.name, seed)
             runs.append(
-                Run(exp.name, seed, folder, exp.games, exp.opponent, exp.scenario, exp.algo, command, after)
+                Run(exp.name, seed, folder, exp.games, exp.opponent, exp.scenario, exp.algo, command, after,
+                    exp.config)
             )
     return runs
 
@@ -98,9 +103,31 @@ class FolderState:
     """``other``: what the folder holds, e.g. ``a run of 50000 games against focus_fire``"""
 
 
+def _other_rules(run: Run) -> str:
+    """The identity keys (run/folder.py) other than games and init in which the folder's run differs
+    from what ``run`` trains, e.g. a run made before identity format 2 (other rules, FORMAT_1_RULES),
+    as ``key=now (the folder's: then)``; "" if none, or if either side is unknown."""
+    from starcraft_rl.run import folder as run_folder
+
+    if run.config is None:
+        return ""
+    try:
+        recorded, _ = run_folder.recorded_identity(run.folder)
+    except run_folder.RunFolderError:
+        return ""  # damaged: the checks below and scrl train's own say so
+    if recorded is None:
+        return ""
+    now = run_folder.identity(dataclasses.replace(run.config, seed=run.seed, init=None), run.folder)
+    diff = [d for d in run_folder.differences(recorded, now) if not d.startswith(("init=", "games="))]
+    return ", ".join(diff[:3]) + (f" and {len(diff) - 3} more" if len(diff) > 3 else "")
+
+
 def folder_state(run: Run) -> FolderState:
     """What ``run.folder`` holds, compared with what the run will train."""
     written = layout.games_written(run.folder)
+    rules = _other_rules(run)
+    if rules:
+        return FolderState("other", written, f"a run made under other settings ({rules})")
     recorded = layout.recorded_settings(run.folder)
     if recorded is not None:
         wanted = {"games": run.games, "scenario": run.scenario, "algo": run.algo, "opponent": run.opponent}

@@ -73,7 +73,9 @@ class Sitting:
 class SittingLog:
     """``sitting`` appended to ``<out>/sweep.json`` now, and rewritten in place by ``update``."""
 
-    def __init__(self, out: Path, sitting: Sitting):
+    def __init__(self, out: Path, sitting: Sitting, fresh: bool = False):
+        """``fresh``: the sweep replaces every run the folder held, so the earlier sittings no
+        longer made any of its runs: they move to ``replaced_sittings``, out of the wall time."""
         self.path = Path(out) / "sweep.json"
         self.sitting = sitting
         self.t0 = time.monotonic()
@@ -83,6 +85,9 @@ class SittingLog:
             self.record = {}
         if not isinstance(self.record, dict) or not isinstance(self.record.get("sittings"), list):
             self.record = {"sittings": []}  # none yet, or a file that is not ours: start the record
+        if fresh and self.record["sittings"]:
+            self.record["replaced_sittings"] = self.record.get("replaced_sittings", []) + self.record["sittings"]
+            self.record["sittings"] = []
         self.record["sittings"].append(asdict(sitting))
         self.write()
 
