@@ -558,3 +558,52 @@ def test_kill_9_of_the_sweep_ends_its_runs_too(tmp_path):
         proc.kill()
     sitting = json.loads((out / "sweep.json").read_text())["sittings"][-1]
     assert sitting["interrupted"]  # written as the sitting started, so a kill -9 leaves it true
+
+
+def test_a_run_made_under_other_rules_is_never_taken_for_a_finished_one(experiments, tmp_path):
+    """A folder whose identity says other rules (a format-1 folder: end_reward=all, no latency) is
+    'other', naming the settings; the same folder under today's identity is finished."""
+    import dataclasses
+
+    from starcraft_rl.run import folder as run_folder
+
+    (run,) = sweep.plan(sweep.select(quick(experiments, 100), ["3v3_sarsa"]), seeds=1, out=tmp_path)
+    write_fake_run(run.folder, [1] * 100, "3v3", "sarsa")
+    cfg = dataclasses.replace(run.config, seed=0, init=None, games=100)
+    ident = run_folder.identity(cfg, run.folder)
+    (run.folder / "identity.json").write_text(json.dumps(ident))
+    assert sweep.folder_state(run).kind == "finished"
+    old = {**ident, "format": 1}
+    old.pop("latency")
+    old["agent"] = {k: v for k, v in ident["agent"].items() if k not in ("end_reward", "timeout_reward")}
+    (run.folder / "identity.json").write_text(json.dumps(old))
+    state = sweep.folder_state(run)
+    assert state.kind == "other"
+    assert "agent.end_reward='living' (the folder's: 'all')" in state.holds and "latency=2" in state.holds
+    assert run_folder.own_rules(run.folder) == ["agent.end_reward=all", "agent.timeout_reward=-60.0", "latency=0"]
+
+
+def test_a_format_1_builtin_run_is_a_legacy_builtin_run(tmp_path):
+    from starcraft_rl.run import folder as run_folder
+
+    write_fake_run(tmp_path, [1] * 10, opponent="builtin")
+    recorded, source = run_folder.recorded_identity(tmp_path)
+    assert source == "summary.json" and recorded["opponent"] == "legacy_builtin"
+
+
+def test_a_replace_of_every_run_moves_the_earlier_sittings_out_of_the_wall_time(tmp_path):
+    from starcraft_rl.sweep.sittings import Sitting, SittingLog
+
+    def sitting():
+        return Sitting(started="t", games=10, seeds=1, workers=1, opponent=None, launcher="local", runs_planned=1)
+
+    log = SittingLog(tmp_path, sitting())
+    log.update(wall_time_s=0.0)
+    log.record["sittings"][-1]["wall_time_s"] = 50.0
+    log.write()
+    kept = SittingLog(tmp_path, sitting())
+    assert len(kept.record["sittings"]) == 2 and kept.record["wall_time_s"] >= 50.0
+    fresh = SittingLog(tmp_path, sitting(), fresh=True)
+    record = json.loads((tmp_path / "sweep.json").read_text())
+    assert len(record["replaced_sittings"]) == 2 and len(record["sittings"]) == 1
+    assert record["wall_time_s"] < 50.0 and fresh.record is not None
