@@ -1,6 +1,6 @@
 """The published runs are reproducible: every non-incremental experiment's seed 0, against both
 opponents, retrained from its recorded overrides for its first 1000 games, writes the first 1000
-rows of the published games.csv byte for byte. A refactor of the game loop, the agent or the
+rows of the published games.csv (games.csv.gz once published, run/publish.py) byte for byte. A refactor of the game loop, the agent or the
 learners that changes any number fails here."""
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 from starcraft_rl import cli
+from starcraft_rl.run.publish import games_file, open_games
 from starcraft_rl.run.train import train
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -35,7 +36,8 @@ def compose_train(overrides: list[str]):
 
 
 def first_lines(path: Path, n: int) -> bytes:
-    with open(path, "rb") as f:
+    """The first ``n`` lines of games.csv or, decompressed, games.csv.gz."""
+    with open_games(path) as f:
         return b"".join(f.readline() for _ in range(n))
 
 
@@ -48,4 +50,4 @@ def test_published_run_reproduces_byte_for_byte(experiment, opponent, tmp_path):
     train(cfg, tmp_path)
     got = (tmp_path / "games.csv").read_bytes()
     assert got.count(b"\n") == GAMES + 1
-    assert got == first_lines(run / "games.csv", GAMES + 1)
+    assert got == first_lines(games_file(run), GAMES + 1)

@@ -247,6 +247,45 @@ def test_a_published_run_is_known_by_its_hydra_config_or_summary(finished, tmp_p
     refused(run, cfg(seed=1), r"another run \(summary.json\): seed=1")
 
 
+def test_a_published_run_with_only_games_csv_gz_is_finished_and_left_as_it_is(finished, tmp_path):
+    from starcraft_rl.run import layout, publish
+
+    run = published(finished, tmp_path)
+    plain = (run / "games.csv").read_bytes()
+    publish.compress(run)
+    assert not (run / "games.csv").exists() and (run / "games.csv.gz").exists()
+    before = snapshot(run)
+    assert folder.check_run(cfg(), run) == folder.RunState("complete", 40)  # a sweep over results/ skips it
+    assert train(cfg(), run)["games"] == 40 and snapshot(run) == before
+    assert layout.games_written(run) == 40  # the sweep's plan and display
+    refused(run, cfg(games=50), "40 finished games but no checkpoint")
+    assert publish.read_games_bytes(run / "games.csv.gz") == plain
+
+
+def test_extending_a_compressed_run_decompresses_it_first_exactly(finished, tmp_path):
+    from starcraft_rl.run import publish
+
+    run = copy(finished, tmp_path)
+    plain = (run / "games.csv").read_bytes()
+    publish.compress(run)  # a local run published with its checkpoints
+    assert folder.check_run(cfg(games=60), run) == folder.RunState("resume", 40)
+    train(cfg(games=60), run)
+    train(cfg(games=60), tmp_path / "long")
+    assert not (run / "games.csv.gz").exists()
+    assert (run / "games.csv").read_bytes() == (tmp_path / "long" / "games.csv").read_bytes()
+    assert (run / "games.csv").read_bytes().startswith(plain)
+
+
+def test_a_damaged_games_csv_gz_is_refused_and_nothing_changes(finished, tmp_path):
+    from starcraft_rl.run import publish
+
+    run = published(finished, tmp_path)
+    publish.compress(run)
+    gz = run / "games.csv.gz"
+    gz.write_bytes(gz.read_bytes()[:-20])  # cut short
+    refused(run, cfg(), "games.csv.gz' cannot be read")
+
+
 def test_init_is_recorded_relative_to_the_results_folder(finished, tmp_path, monkeypatch):
     results = tmp_path / "results"
     start = Path(shutil.copytree(finished, results / "runs" / "3v3_nfs" / "seed5"))

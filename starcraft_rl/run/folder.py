@@ -2,7 +2,9 @@
 
     identity.json         what the run is (IDENTITY_KEYS: scenario, learner and agent settings,
                           opponent, seed, init, time limit) and its target games; written first
-    games.csv             one row per game, appended in blocks just before each checkpoint
+    games.csv             one row per game, appended in blocks just before each checkpoint; a
+                          published run holds games.csv.gz instead (run/publish.py), which counts
+                          the same here and is decompressed back, byte for byte, before a resume
     checkpoints/last.pt   networks, NFS window, next game, wall time so far (run/checkpoint.py); the
                           first is written before the first game, so rows never exist without one
     weights.npz           the final networks, compact (run/checkpoint.py), when the target is reached
@@ -37,6 +39,7 @@ from pathlib import Path
 from typing import Any, NamedTuple
 
 from starcraft_rl.config import TrainConfig, UsageError
+from starcraft_rl.run.publish import games_file, read_games_bytes
 
 
 class GameRow(NamedTuple):
@@ -237,7 +240,7 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
         except (OSError, ValueError, AssertionError):
             raise RunFolderError(f"'{path}' is damaged; nothing was changed") from None
         return _with_defaults({k: v for k, v in data.items() if k != "format"}), IDENTITY_FILE
-    if not ((run_dir / "games.csv").exists() or (run_dir / "summary.json").exists()):
+    if not (games_file(run_dir).exists() or (run_dir / "summary.json").exists()):
         return None, ""
     hydra = run_dir / ".hydra" / "config.yaml"
     if hydra.exists():
@@ -309,9 +312,12 @@ class CsvState(NamedTuple):
 
 
 def scan_csv(path: Path, numbered: int) -> tuple[CsvState, str]:
-    """The file's state, and the first problem among its first ``numbered`` rows ('' if none):
-    each must have every column and be game k in row k."""
-    data = path.read_bytes()
+    """The file's state (games.csv, or games.csv.gz decompressed), and the first problem among its
+    first ``numbered`` rows ('' if none): each must have every column and be game k in row k."""
+    try:
+        data = read_games_bytes(path)
+    except (EOFError, OSError) as e:  # a damaged .gz (a damaged games.csv is found by its rows)
+        raise RunFolderError(f"'{path}' cannot be read ({type(e).__name__}); nothing was changed") from None
     lines = data.split(b"\n")
     torn = lines[-1] != b""
     body = lines[1:-1] if len(lines) > 1 else []
@@ -342,7 +348,7 @@ def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
                 f"{where} holds another run ({source}): {'; '.join(diff)}; use its settings or another hydra.run.dir"
             )
     summary = read_summary(run_dir)
-    csv = run_dir / "games.csv"
+    csv = games_file(run_dir)  # games.csv, or a published run's games.csv.gz
     damaged = f"{where} is damaged, nothing was changed:"
     if (run_dir / CHECKPOINT).exists():
         try:
@@ -402,7 +408,7 @@ def networks_file(run: str | Path, key: str = "run") -> Path:
     for path in (run_dir / WEIGHTS_FILE, run_dir / CHECKPOINT):
         if path.is_file():
             return path
-    if (run_dir / "games.csv").is_file() or (run_dir / "summary.json").is_file():
+    if games_file(run_dir).is_file() or (run_dir / "summary.json").is_file():
         raise UsageError(
             f"{key}='{run}' holds the run's games (games.csv) but not its networks: no {WEIGHTS_FILE} "
             f"(runs published before they were kept have none) and no {CHECKPOINT.as_posix()}"

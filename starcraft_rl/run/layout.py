@@ -96,11 +96,14 @@ def recorded_settings(folder: Path) -> dict | None:
 
 
 def games_written(folder: Path) -> int:
-    """Rows of ``games.csv`` so far (header excluded): a live run's progress."""
+    """Rows of ``games.csv`` so far (header excluded): a live run's progress; a published run's
+    ``games.csv.gz`` (run/publish.py) is counted decompressed."""
+    from starcraft_rl.run.publish import games_file, open_games
+
     try:
-        with open(Path(folder) / "games.csv", "rb") as f:
+        with open_games(games_file(folder)) as f:
             return max(sum(chunk.count(b"\n") for chunk in iter(lambda: f.read(1 << 20), b"")) - 1, 0)
-    except OSError:
+    except (OSError, EOFError):
         return 0
 
 

@@ -29,7 +29,7 @@ from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import Weights, init_weights
 from starcraft_rl.learn.sarsa import sarsa_update
 from starcraft_rl.learn.transitions import Store, drop_games_before, new_store
-from starcraft_rl.run import checkpoint
+from starcraft_rl.run import checkpoint, publish
 from starcraft_rl.run import folder as runlog
 from starcraft_rl.run.folder import GameRow
 from starcraft_rl.sim.battle import N_RESULTS, R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
@@ -189,12 +189,13 @@ def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:
 
 def _begin(cfg: TrainConfig, run_dir: Path, trainer: Trainer) -> None:
     """The folder made ready for this sitting's first game (check_run has passed): its identity
-    recorded, games.csv cut back to the checkpoint, a summary of an earlier target removed (the run
+    recorded, games.csv (decompressed if the run was published) cut back to the checkpoint, a summary of an earlier target removed (the run
     is being extended), and a first checkpoint if there was none."""
     ident = runlog.identity(cfg, run_dir)
     path = run_dir / runlog.IDENTITY_FILE
     if not path.exists() or json.loads(path.read_text()) != ident:
         runlog.write_json(path, ident)
+    publish.decompress(run_dir)  # a published run's games.csv.gz back to games.csv, byte for byte
     runlog.truncate_to(run_dir / "games.csv", trainer.next_game)
     (run_dir / "summary.json").unlink(missing_ok=True)
     if checkpoint.latest(run_dir) is None:
