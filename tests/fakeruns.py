@@ -30,11 +30,19 @@ def write_fake_run(
     complete: bool = True,
     init: str | None = None,
     opponent: str = "focus_fire",
+    draw=None,
+    frames=None,
+    time_limit: int | None = None,
 ) -> Path:
-    """A run folder whose games.csv has ``won`` (0/1 per game) and, if ``complete``, a summary.json."""
+    """A run folder whose games.csv has ``won`` (0/1 per game), ``draw`` (0/1, default none) and
+    ``frames`` (default 900) and, if ``complete``, a summary.json; with ``time_limit`` an identity.json
+    that records it (else the run has the default's)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     won = np.asarray(won, dtype=int)
+    draw = np.zeros_like(won) if draw is None else np.asarray(draw, dtype=int)
+    frames = np.full_like(won, 900) if frames is None else np.asarray(frames, dtype=int)
+    assert not np.any(won & draw), "a game is won or drawn, not both"
     n_units = int(scenario.split("v")[0])
     with open(folder / "games.csv", "w", newline="") as f:
         w = csv.writer(f)
@@ -44,14 +52,18 @@ def write_fake_run(
                 [
                     g,
                     int(x),
-                    0,
-                    900,
+                    int(draw[g]),
+                    int(frames[g]),
                     n_units if x else 0,
                     0 if x else 1,
                     1.0 if x else -1.0,
                     round(0.51 * 0.995 ** (g // 100), 6),
                 ]
             )
+    if time_limit is not None:
+        identity = {"format": 1, "scenario": scenario, "algo": {"name": algo}, "seed": seed,
+                    "opponent": opponent, "init": init, "time_limit": time_limit, "games": len(won)}
+        (folder / "identity.json").write_text(json.dumps(identity))
     if complete:
         summary = {
             "games": len(won),

@@ -408,3 +408,89 @@ def test_plot_functions_take_an_ax_and_return_it():
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert labels == ["68% band (mean \u00b1 s.e.)", "mean of 2 seeds", "paper, Table II: 0.70"]
     assert figures.plot_missing(fig.subplots(), "NFS") is not None
+
+
+# ---------------------------------------------------------------- draws, trapped seeds, the time limit
+
+
+def write_drawn_runs(runs: Path) -> None:
+    """Three seeds of 3v3_sarsa whose numbers are worked out by hand in the test below.
+
+    seed0 (time_limit=100 in its identity): 200 wins, then 950 draws at 100 frames (timeouts) and 50
+    losses; seed1 (the default 2400): 500 wins, 300 draws at 900 frames (both sides emptied, not
+    timeouts), 100 draws at 2400 frames (timeouts), 100 losses; seed2: 100 wins, 900 draws at 900 frames.
+    """
+    won = np.r_[np.ones(200), np.zeros(1000)]
+    draw = np.r_[np.zeros(200), np.ones(950), np.zeros(50)]
+    frames = np.r_[np.full(200, 50), np.full(950, 100), np.full(50, 40)]
+    write_fake_run(runs / "3v3_sarsa" / "seed0", won, draw=draw, frames=frames, time_limit=100)
+    won = np.r_[np.ones(500), np.zeros(500)]
+    draw = np.r_[np.zeros(500), np.ones(400), np.zeros(100)]
+    frames = np.r_[np.full(800, 900), np.full(100, 2400), np.full(100, 700)]
+    write_fake_run(runs / "3v3_sarsa" / "seed1", won, seed=1, draw=draw, frames=frames)
+    won = np.r_[np.ones(100), np.zeros(900)]
+    write_fake_run(runs / "3v3_sarsa" / "seed2", won, seed=2, draw=1 - won)
+
+
+def test_table2_counts_draws_trapped_seeds_and_time_limit_games_by_hand(tmp_path):
+    write_drawn_runs(tmp_path / "runs")
+    records, _ = load_runs(tmp_path / "runs")
+    assert [records["3v3_sarsa"][k].time_limit for k in range(3)] == [100, 2400, 2400]
+    report(str(tmp_path / "runs"), str(tmp_path / "out"))
+    row = next(csv.DictReader((tmp_path / "out" / "table2.csv").read_text().splitlines()))
+    assert row["experiment"] == "3v3_sarsa" and row["mean"] == "0.2000"  # (0 + 0.5 + 0.1) / 3
+    # draws over the last 1000: 0.95, 0.40, 0.90 (exactly 0.9 is not over it: one trapped seed);
+    # time limit: (950 + 100 + 0) of 3200 games
+    assert (row["draw_mean"], row["trapped_seeds"], row["timeout_share"]) == ("0.7500", "1", "0.3281")
+    md = (tmp_path / "out" / "table2.md").read_text()
+    assert "| -0.30 | 0.75 | 1 | 32.8% |" in md  # best - paper (0.50 - 0.80), then the draw columns
+    assert "| 3v3 Online Sarsa | 0 | 1200 | 0.00 | 0.95 (trapped) | 950 (79.2%) |" in md
+    assert "| 3v3 Online Sarsa | 1 | 1000 | 0.50 | 0.40 | 100 (10.0%) |" in md
+    assert "| 3v3 Online Sarsa | 2 | 1000 | 0.10 | 0.90 | 0 (0.0%) |" in md
+
+
+def test_trapped_seeds_are_those_over_the_threshold():
+    assert stats.TRAPPED_DRAW_RATIO == 0.9
+    assert stats.trapped_seeds(np.array([0.95, 0.9, 0.91, np.nan, 0.2])) == 2
+    assert stats.trapped_seeds(np.array([0.5, 0.6]), threshold=0.55) == 1
+
+
+def test_the_time_limit_comes_from_the_runs_identity_or_its_hydra_config(tmp_path):
+    from starcraft_rl.report.runs import run_time_limit
+
+    run = write_fake_run(tmp_path / "x" / "seed0", [1, 0], time_limit=300)
+    assert run_time_limit(run) == 300
+    (run / "identity.json").unlink()
+    (run / ".hydra").mkdir()
+    (run / ".hydra" / "config.yaml").write_text("scenario: 3v3\ntime_limit: 1200\nseed: 0\n")
+    assert run_time_limit(run) == 1200
+    (run / ".hydra" / "config.yaml").unlink()
+    assert run_time_limit(run) == 2400  # summary.json alone: the default
+
+
+def test_the_report_of_compressed_runs_equals_that_of_the_same_runs_uncompressed(tmp_path):
+    import shutil
+
+    from starcraft_rl.run import publish
+
+    write_fake_sweep(tmp_path / "plain" / "runs", games=1500, seeds=2, skip=("3v3_sarsa",))
+    write_drawn_runs(tmp_path / "plain" / "runs")
+    packed = Path(shutil.copytree(tmp_path / "plain", tmp_path / "packed"))
+    compressed, _ = publish.publish(packed / "runs")
+    assert len(compressed) == 13 and not list(packed.rglob("games.csv"))
+    report(str(tmp_path / "plain" / "runs"), str(tmp_path / "plain"))
+    report(str(packed / "runs"), str(packed))
+    for name in ("fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"):
+        assert (packed / name).read_bytes() == (tmp_path / "plain" / name).read_bytes(), name
+
+
+def test_figures_draw_the_draw_ratio_in_a_panel_under_each_learner():
+    won = stats.mean_band(np.array([[0.2, 0.4, 0.5], [0.4, 0.6, 0.7]]), block=500)
+    drawn = stats.mean_band(np.array([[0.6, 0.2, 0.0], [0.4, 0.2, 0.2]]), block=500)
+    spec = figures.FIGURES[0]
+    fig = figures.learning_figure(spec, {"3v3_sarsa": won}, {}, None, {"3v3_sarsa": drawn})
+    top_left, _, low_left, low_right = fig.axes
+    np.testing.assert_allclose(low_left.lines[0].get_ydata(), [0.5, 0.2, 0.1])
+    assert low_left.get_ylabel() == "draw ratio" and not low_right.axison  # 3v3_nfs: no runs
+    assert top_left.get_ylabel() == "win ratio per 500-game block"
+    assert len(figures.learning_figure(spec, {"3v3_sarsa": won}, {}).axes) == 2  # without draws: one row

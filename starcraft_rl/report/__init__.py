@@ -1,7 +1,8 @@
 """``scrl report``: Figures 3-5 and Table II (with the paper's numbers and comparisons) from run folders.
 
 ``report(runs, out)`` reads every run folder under ``runs`` (``<runs>/<experiment>/seed<k>``, the layout of
-starcraft_rl/run/layout.py that ``scrl train`` and the sweep write; games.csv, summary.json) and writes
+starcraft_rl/run/layout.py that ``scrl train`` and the sweep write; games.csv or a published run's
+games.csv.gz, summary.json, the time limit from the run's identity) and writes
 ``fig3.png``, ``fig4.png``, ``fig5.png``, ``table2.csv`` and ``table2.md`` to ``out``. Experiments with
 no runs are reported as missing; figures and tables show what exists. With no finished run at all it
 writes nothing and raises ReportError (``scrl report``: one line, exit 2).
@@ -21,7 +22,14 @@ from starcraft_rl.report import figures, stats, table2
 from starcraft_rl.report.runs import RunRecord, load_runs
 from starcraft_rl.run import layout
 
-__all__ = ["ReportError", "check_report", "experiment_numbers", "report"]
+__all__ = ["ReportError", "check_report", "draw_bands", "experiment_numbers", "report"]
+
+
+def _block(runs: dict[str, dict[int, RunRecord]]) -> int:
+    """The paper's 500-game blocks unless some run is too short for five of them (a quick sweep), in
+    which case every experiment uses the same smaller block (stats.block_size)."""
+    lengths = [r.n_games for seeds in runs.values() for r in seeds.values() if r.n_games]
+    return stats.block_size(min(lengths, default=stats.BLOCK))
 
 
 def experiment_numbers(
@@ -29,11 +37,9 @@ def experiment_numbers(
 ) -> tuple[dict[str, stats.Band], dict[str, np.ndarray]]:
     """Per experiment, the Fig. 3-5 band over seeds and the per-seed last-window win ratios ``(n_seeds,)``.
 
-    Every experiment uses the paper's 500-game blocks unless some run is too short for five of them
-    (a quick sweep), in which case all use the same smaller block (stats.block_size).
+    Every experiment uses the same block (``_block``).
     """
-    lengths = [r.n_games for seeds in runs.values() for r in seeds.values() if r.n_games]
-    block = stats.block_size(min(lengths, default=stats.BLOCK))
+    block = _block(runs)
     bands, last = {}, {}
     for name, seeds in runs.items():
         ordered = [seeds[k] for k in sorted(seeds)]
@@ -41,6 +47,17 @@ def experiment_numbers(
         bands[name] = stats.mean_band(stats.stack_blocks(curves), block)
         last[name] = np.array([stats.last_window_win_ratio(r.won) for r in ordered if r.n_games])
     return bands, last
+
+
+def draw_bands(runs: dict[str, dict[int, RunRecord]]) -> dict[str, stats.Band]:
+    """Per experiment, the draw ratio per block over seeds (the same blocks as ``experiment_numbers``)."""
+    block = _block(runs)
+    return {
+        name: stats.mean_band(
+            stats.stack_blocks([stats.block_win_ratios(seeds[k].draws, block) for k in sorted(seeds)]), block
+        )
+        for name, seeds in runs.items()
+    }
 
 
 class ReportError(ValueError):
@@ -106,7 +123,8 @@ def report(runs: str, out: str) -> None:
     missing = [name for name in paper if name not in records]
     games = {name: [r.n_games for r in seeds.values()] for name, seeds in records.items()}
     complete = {name: sum(r.complete for r in seeds.values()) for name, seeds in records.items()}
-    rows = table2.table_rows(last, games, complete)
+    seeds = {name: table2.seed_rows(s) for name, s in records.items()}
+    rows = table2.table_rows(last, games, complete, seeds)
     comps = table2.comparisons(last)
     notes = []
     if any(b.block != stats.BLOCK for b in bands.values()):
@@ -129,7 +147,11 @@ def report(runs: str, out: str) -> None:
     try:
         names = [f.file for f in figures.FIGURES] + ["table2.csv", "table2.md"]
         figures.write_figures(
-            bands, {k: v.mean for k, v in paper.items()}, staging, {m: "no runs yet" for m in missing}
+            bands,
+            {k: v.mean for k, v in paper.items()},
+            staging,
+            {m: "no runs yet" for m in missing},
+            draw_bands(records),
         )
         table2.write_csv(rows, staging / "table2.csv")
         table2.write_markdown(

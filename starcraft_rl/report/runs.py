@@ -1,7 +1,10 @@
-"""Reading run folders (found through starcraft_rl/run/layout.py) into arrays: games.csv and summary.json.
+"""Reading run folders (found through starcraft_rl/run/layout.py) into arrays: games.csv (or a published
+run's games.csv.gz, run/publish.py), summary.json and the run's time limit (its identity).
 
 A games.csv row that cannot be read (a half-written last line, a field that is not a number, ``won``
 other than 0 or 1, a game index seen before) is left out, and said so in a warning: never silently.
+A kept row whose ``draw`` or ``frames`` cannot be read (a row cut short after ``won``) counts as
+neither a draw nor a timeout; so does every row of a file without those columns.
 """
 
 from __future__ import annotations
@@ -12,7 +15,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from starcraft_rl.config import TrainConfig
 from starcraft_rl.run import layout
+from starcraft_rl.run.publish import games_file, open_games
 
 
 @dataclass(frozen=True)
@@ -26,6 +31,13 @@ class RunRecord:
     """``(n_games,)`` 0/1 in game order"""
     summary: dict | None
     """summary.json, None while the run has not finished"""
+    draw: np.ndarray | None = None
+    """``(n_games,)`` 0/1 in game order: the game was a draw (games.csv ``draw``); None: all 0"""
+    frames: np.ndarray | None = None
+    """``(n_games,)`` frames each game lasted (games.csv ``frames``; -1 where unknown); None: all -1"""
+    time_limit: int = TrainConfig.time_limit
+    """the run's time limit in frames (``run_time_limit``): a game of ``frames >= time_limit`` was
+    stopped by it (sim/game.py ``game_over``)"""
 
     @property
     def n_games(self) -> int:
@@ -35,22 +47,53 @@ class RunRecord:
     def complete(self) -> bool:
         return bool(self.summary and self.summary.get("complete"))
 
+    @property
+    def draws(self) -> np.ndarray:
+        """``(n_games,)`` 0/1: draws (time limit or both sides emptied in one frame)"""
+        return np.zeros(self.n_games, np.int8) if self.draw is None else self.draw
+
+    @property
+    def timeouts(self) -> np.ndarray:
+        """``(n_games,)`` bool: games stopped by the time limit (``frames >= time_limit``; games.csv has
+        no column of its own for it: a draw may also be both sides emptied in one frame)"""
+        if self.frames is None:
+            return np.zeros(self.n_games, bool)
+        return self.frames >= self.time_limit
+
+
+def run_time_limit(folder: Path) -> int:
+    """A run's time limit in frames, from its identity (run/folder.py ``recorded_identity``:
+    identity.json, else a published run's .hydra/config.yaml, a setting the folder predates taking
+    its default); TrainConfig's default where neither says (a folder of summary.json alone)."""
+    from starcraft_rl.run.folder import RunFolderError, recorded_identity
+
+    try:
+        ident, _ = recorded_identity(Path(folder))
+    except RunFolderError:  # a damaged identity: the run's games are still worth reporting
+        ident = None
+    value = (ident or {}).get("time_limit")
+    return int(value) if isinstance(value, int | float) and value > 0 else TrainConfig.time_limit
+
 
 def _data_lines(path: Path) -> int:
     """Non-empty lines after the header."""
-    with open(path, "rb") as f:
+    with open_games(path) as f:
         f.readline()
         return sum(1 for line in f if line.strip())
 
 
 def load_run(folder: Path, experiment: str, seed: int) -> tuple[RunRecord, str | None]:
     """One run folder and a warning about damaged rows (None if there are none); raises OSError or
-    ValueError if its games.csv is missing or has no ``game``/``won`` columns."""
-    path = Path(folder) / "games.csv"
+    ValueError if its games.csv (or games.csv.gz) is missing or has no ``game``/``won`` columns."""
+    path = games_file(folder)
     # every column is read, so that a row with more fields than the header is skipped as damaged
+    # (pandas decompresses a .gz itself)
     games = pd.read_csv(path, dtype={"game": str, "won": str}, on_bad_lines="skip", skip_blank_lines=True)
     lines = _data_lines(path)
-    number = games[["game", "won"]].apply(pd.to_numeric, errors="coerce")
+    for column in ("draw", "frames"):
+        if column not in games:
+            games[column] = np.nan
+    number = games[["game", "won", "draw", "frames"]].apply(pd.to_numeric, errors="coerce")
     good = (
         number["game"].notna()
         & number["won"].isin([0, 1])
@@ -68,13 +111,21 @@ def load_run(folder: Path, experiment: str, seed: int) -> tuple[RunRecord, str |
             "range, or a game seen twice)"
         )
     record = RunRecord(
-        experiment, seed, Path(folder), number["won"].to_numpy(dtype=np.int8), layout.read_summary(folder)
+        experiment,
+        seed,
+        Path(folder),
+        number["won"].to_numpy(dtype=np.int8),
+        layout.read_summary(folder),
+        (number["draw"] == 1).to_numpy(dtype=np.int8),
+        number["frames"].fillna(-1).to_numpy(dtype=np.int64),
+        run_time_limit(folder),
     )
     return record, warning
 
 
 def load_runs(runs: Path) -> tuple[dict[str, dict[int, RunRecord]], list[str]]:
-    """Every run folder under ``runs`` (layout.find_runs) with a readable games.csv: ``{experiment: {seed: run}}``.
+    """Every run folder under ``runs`` (layout.find_runs) with a readable games.csv (or games.csv.gz):
+    ``{experiment: {seed: run}}``.
 
     Folders that are not runs (Hydra's ``.submitit``, ``multirun.yaml``, ...) are ignored; run folders
     that cannot be read, and damaged rows, are returned as warnings, one line each, not raised.

@@ -18,6 +18,11 @@ BLOCK = 500
 """games per point of Figures 3-5 (Sec. IV, Fig. 3 caption)"""
 WINDOW = 1000
 """Table II: win ratio over each run's last 1000 games"""
+TRAPPED_DRAW_RATIO = 0.9
+"""a seed is trapped when more than this share of its last WINDOW games are draws: it has settled on
+not ending games (evading until the time limit) instead of winning them, and its win ratio says
+little about what it learnt. Ours, not the paper's (it reports no draws): 0.9 leaves room for the
+odd game that still ends in a win or loss"""
 
 
 def block_size(n_games: int, block: int = BLOCK, min_blocks: int = 5) -> int:
@@ -103,9 +108,16 @@ def wilson_interval(successes: int, n: int, confidence: float = 0.95) -> tuple[f
 
 
 def last_window_win_ratio(won: np.ndarray, window: int = WINDOW) -> float:
-    """Win ratio of the last ``window`` games of ``won`` ``(n_games,)``; all of them if fewer; NaN if none."""
+    """Win ratio of the last ``window`` games of ``won`` ``(n_games,)``; all of them if fewer; NaN if none.
+    The same of a run's ``draw`` column ``(n_games,)`` 0/1 is its draw ratio."""
     won = np.asarray(won, dtype=float)
     return float(won[-window:].mean()) if len(won) else math.nan
+
+
+def trapped_seeds(draw_ratios: np.ndarray, threshold: float = TRAPPED_DRAW_RATIO) -> int:
+    """Seeds whose last-window draw ratio ``(n_seeds,)`` is over ``threshold`` (NaN: not trapped)."""
+    d = np.asarray(draw_ratios, dtype=float)
+    return int(np.sum(d[~np.isnan(d)] > threshold))
 
 
 @dataclass(frozen=True)

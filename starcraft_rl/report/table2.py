@@ -1,7 +1,10 @@
 """Table II beside the paper's, the comparisons the paper draws (Sec. IV), and the sweep's wall time.
 
-Writes ``table2.csv`` (one row per experiment) and ``table2.md`` (the table, the comparisons with
-95% intervals, and the wall time and machine from ``sweep.json``); prints the table with rich.
+Writes ``table2.csv`` (one row per experiment) and ``table2.md`` (the table, every seed, the
+comparisons with 95% intervals, and the wall time and machine from ``sweep.json``); prints the table
+with rich. Beside the paper's columns, each experiment's draws: the mean over seeds of the last-1000
+draw ratio, the seeds trapped in draws (stats.TRAPPED_DRAW_RATIO) and the share of all its games
+stopped by the time limit.
 """
 
 from __future__ import annotations
@@ -16,7 +19,16 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl.report.stats import WINDOW, Difference, Summary, summarise, welch_difference
+from starcraft_rl.report.stats import (
+    TRAPPED_DRAW_RATIO,
+    WINDOW,
+    Difference,
+    Summary,
+    last_window_win_ratio,
+    summarise,
+    trapped_seeds,
+    welch_difference,
+)
 
 LEARNER_ALGO = {"online_sarsa": "sarsa", "nfs": "nfs"}
 """the paper table's learner column -> our ``algo``"""
@@ -70,6 +82,24 @@ COMPARISONS: tuple[tuple[str, str, str], ...] = (
 
 
 @dataclass(frozen=True)
+class SeedRow:
+    """One seed of an experiment: its last-WINDOW win and draw ratios and its games stopped by the time limit."""
+
+    seed: int
+    games: int
+    win: float
+    draw: float
+    timeouts: int
+    """games of the whole run with ``frames >= time_limit``"""
+    time_limit: int
+    complete: bool
+
+    @property
+    def trapped(self) -> bool:
+        return bool(np.isfinite(self.draw) and self.draw > TRAPPED_DRAW_RATIO)
+
+
+@dataclass(frozen=True)
 class Row:
     """One experiment of our Table II."""
 
@@ -82,6 +112,25 @@ class Row:
     complete: int
     """seeds whose run finished"""
     paper: PaperRow | None
+    seeds: tuple[SeedRow, ...] = ()
+    """every seed, in seed order (the draw columns come from them)"""
+
+    @property
+    def draw_mean(self) -> float:
+        """mean over seeds of the last-WINDOW draw ratio (NaN without seeds)"""
+        d = [s.draw for s in self.seeds if np.isfinite(s.draw)]
+        return float(np.mean(d)) if d else math.nan
+
+    @property
+    def trapped(self) -> int:
+        """seeds whose last WINDOW games are more than TRAPPED_DRAW_RATIO draws"""
+        return trapped_seeds(np.array([s.draw for s in self.seeds]))
+
+    @property
+    def timeout_share(self) -> float:
+        """timeouts of all seeds / games of all seeds (NaN without games)"""
+        total = sum(s.games for s in self.seeds)
+        return float(sum(s.timeouts for s in self.seeds) / total) if total else math.nan
 
 
 @dataclass(frozen=True)
@@ -94,12 +143,37 @@ class Comparison:
     """the same difference of the paper's Table II means (NaN if either is not in it)"""
 
 
+def seed_rows(records: Mapping[int, object]) -> tuple[SeedRow, ...]:
+    """SeedRows of one experiment's runs ``{seed: report.runs.RunRecord}``, in seed order (runs with games)."""
+    out = []
+    for seed in sorted(records):
+        r = records[seed]
+        if not r.n_games:
+            continue
+        out.append(
+            SeedRow(
+                seed,
+                r.n_games,
+                last_window_win_ratio(r.won),
+                last_window_win_ratio(r.draws),
+                int(np.sum(r.timeouts)),
+                r.time_limit,
+                r.complete,
+            )
+        )
+    return tuple(out)
+
+
 def table_rows(
-    last_window: Mapping[str, np.ndarray], games: Mapping[str, Sequence[int]], complete: Mapping[str, int]
+    last_window: Mapping[str, np.ndarray],
+    games: Mapping[str, Sequence[int]],
+    complete: Mapping[str, int],
+    seeds: Mapping[str, Sequence[SeedRow]] | None = None,
 ) -> list[Row]:
     """One Row per experiment: the paper's six in its order (missing ones too), then any others.
 
-    ``last_window[experiment]``: ``(n_seeds,)`` per-seed win ratios over the last WINDOW games.
+    ``last_window[experiment]``: ``(n_seeds,)`` per-seed win ratios over the last WINDOW games;
+    ``seeds[experiment]``: its SeedRows (seed_rows), for the draw columns and the list of seeds.
     """
     paper = paper_table2()
     names = list(paper) + sorted(set(last_window) - set(paper))
@@ -115,6 +189,7 @@ def table_rows(
                 tuple(games.get(name, ())),
                 complete.get(name, 0),
                 paper.get(name),
+                tuple((seeds or {}).get(name, ())),
             )
         )
     return rows
@@ -164,6 +239,9 @@ CSV_COLUMNS = (
     "paper_best",
     "mean_minus_paper",
     "best_minus_paper",
+    "draw_mean",
+    "trapped_seeds",
+    "timeout_share",
 )
 
 
@@ -195,6 +273,9 @@ def write_csv(rows: Sequence[Row], path: Path) -> None:
                     cell(p.best if p else None),
                     cell(s.mean - p.mean if p else None),
                     cell(s.best - p.best if p else None),
+                    cell(r.draw_mean),
+                    r.trapped if r.seeds else "",
+                    cell(r.timeout_share),
                 ]
             )
 
@@ -203,9 +284,9 @@ def markdown_table(rows: Sequence[Row]) -> str:
     lines = [
         (
             "| experiment | seeds | games | mean | std | best | paper mean | paper std | paper best "
-            "| mean \u2212 paper | best \u2212 paper |"
+            "| mean \u2212 paper | best \u2212 paper | draws | trapped | time limit |"
         ),
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in rows:
         p, s = r.paper, r.summary
@@ -213,8 +294,30 @@ def markdown_table(rows: Sequence[Row]) -> str:
         lines.append(
             f"| {r.label} | {seeds} | {_games(r.games)} | {_num(s.mean)} | {_num(s.std)} | {_num(s.best)} "
             f"| {_num(p.mean if p else math.nan)} | {_num(p.std if p else math.nan)} | {_num(p.best if p else math.nan)} "
-            f"| {_num(s.mean - p.mean if p else math.nan, True)} | {_num(s.best - p.best if p else math.nan, True)} |"
+            f"| {_num(s.mean - p.mean if p else math.nan, True)} | {_num(s.best - p.best if p else math.nan, True)} "
+            f"| {_num(r.draw_mean)} | {r.trapped if r.seeds else _num(math.nan)} | {_share(r.timeout_share)} |"
         )
+    return "\n".join(lines)
+
+
+def _share(x: float) -> str:
+    return "\u2013" if x is None or not np.isfinite(x) else f"{100 * x:.1f}%"
+
+
+def markdown_seeds(rows: Sequence[Row]) -> str:
+    """Every seed of every experiment: games, last-WINDOW win and draw ratios, time-limit games."""
+    lines = [
+        f"| experiment | seed | games | win (last {WINDOW}) | draws (last {WINDOW}) | time limit (all games) |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        for s in r.seeds:
+            trapped = " (trapped)" if s.trapped else ""
+            games = f"{s.games}" if s.complete else f"{s.games} (not finished)"
+            lines.append(
+                f"| {r.label} | {s.seed} | {games} | {_num(s.win)} | {_num(s.draw)}{trapped} "
+                f"| {s.timeouts} ({_share(s.timeouts / s.games if s.games else math.nan)}) |"
+            )
     return "\n".join(lines)
 
 
@@ -278,7 +381,10 @@ def write_markdown(
         "",
         (
             f"Per seed, the win ratio over its last {WINDOW} games (all of them if it played fewer); then the mean, "
-            "sample standard deviation (ddof=1) and best over seeds. The paper's numbers are its Table II."
+            "sample standard deviation (ddof=1) and best over seeds. The paper's numbers are its Table II. "
+            f"*draws*: the mean over seeds of the draw ratio over the same last {WINDOW} games; *trapped*: seeds "
+            f"whose last {WINDOW} games are more than {TRAPPED_DRAW_RATIO:.0%} draws; *time limit*: the share "
+            "of all the experiment's games stopped by the run's time limit (frames \u2265 `time_limit`)."
         ),
         "",
         markdown_table(rows),
@@ -296,6 +402,15 @@ def write_markdown(
         ),
         "",
         markdown_comparisons(comps),
+        "",
+        "## Every seed",
+        "",
+        (
+            f"Each seed's win and draw ratios over its last {WINDOW} games, and its games stopped by the time "
+            "limit over the whole run."
+        ),
+        "",
+        markdown_seeds(rows),
         "",
         "## Wall time and machine",
         "",
@@ -323,8 +438,10 @@ def rich_table(rows: Sequence[Row]):
         ("paper std", "right"),
         ("paper best", "right"),
         ("mean \u2212 paper", "right"),
+        ("draws", "right"),
+        ("trapped", "right"),
     ):
-        t.add_column(col, justify=justify)
+        t.add_column(col, justify=justify, no_wrap=col == "experiment")  # the other columns make room
     for r in rows:
         p, s = r.paper, r.summary
         t.add_row(
@@ -338,6 +455,8 @@ def rich_table(rows: Sequence[Row]):
             _num(p.std if p else math.nan),
             _num(p.best if p else math.nan),
             _num(s.mean - p.mean if p else math.nan, True),
+            _num(r.draw_mean),
+            str(r.trapped) if r.seeds else _num(math.nan),
         )
     return t
 
