@@ -1,7 +1,7 @@
 """The published runs are reproducible: every non-incremental experiment's seed 0, against both
 opponents, retrained from its recorded overrides (and, for a run made before identity format 2, the
 rules it was made under: run.folder.own_rules) for its first 1000 games, writes the first 1000
-rows of the published games.csv byte for byte. A refactor of the game loop, the agent or the
+rows of the published games.csv (games.csv.gz once published, run/publish.py) byte for byte. A refactor of the game loop, the agent or the
 learners that changes any number fails here."""
 
 from __future__ import annotations
@@ -12,7 +12,8 @@ import pytest
 import yaml
 
 from starcraft_rl import cli
-from starcraft_rl.run.folder import own_rules
+from starcraft_rl.run.folder import FORMAT_1_OPPONENTS, own_rules
+from starcraft_rl.run.publish import games_file, open_games
 from starcraft_rl.run.train import train
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -37,7 +38,8 @@ def compose_train(overrides: list[str]):
 
 
 def first_lines(path: Path, n: int) -> bytes:
-    with open(path, "rb") as f:
+    """The first ``n`` lines of games.csv or, decompressed, games.csv.gz."""
+    with open_games(path) as f:
         return b"".join(f.readline() for _ in range(n))
 
 
@@ -45,10 +47,11 @@ def first_lines(path: Path, n: int) -> bytes:
 def test_published_run_reproduces_byte_for_byte(experiment, opponent, tmp_path):
     run = OPPONENTS[opponent] / experiment / "seed0"
     overrides = yaml.safe_load((run / ".hydra" / "overrides.yaml").read_text())
-    assert f"opponent={opponent}" in overrides and not any(o.startswith("init=") for o in overrides)
-    cfg = compose_train([o for o in overrides if not o.startswith("games=")] + own_rules(run)
+    assert not any(o.startswith("init=") for o in overrides)
+    cfg = compose_train([o for o in overrides if not o.startswith(("games=", "runs="))] + own_rules(run)
                         + [f"games={GAMES}", "progress=false"])
+    assert cfg.opponent == FORMAT_1_OPPONENTS.get(opponent, opponent) if own_rules(run) else cfg.opponent == opponent
     train(cfg, tmp_path)
     got = (tmp_path / "games.csv").read_bytes()
     assert got.count(b"\n") == GAMES + 1
-    assert got == first_lines(run / "games.csv", GAMES + 1)
+    assert got == first_lines(games_file(run), GAMES + 1)
