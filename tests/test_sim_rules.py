@@ -35,7 +35,7 @@ from starcraft_rl.sim.geometry import in_weapon_range, update_geometry
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
 from starcraft_rl.sim.rules import tick
 from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
-from starcraft_rl.sim.scripts import MEM_FIELDS, SCRIPTS, run_script, script_index
+from starcraft_rl.sim.scripts import MEM_FIELDS, PLACEHOLDER_SCRIPTS, SCRIPTS, run_script, script_index
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SPEED, shots_to_kill, unit_table
 
 TABLE = unit_table()
@@ -174,6 +174,8 @@ MATCHES = [
     ("12v12", "builtin", "kiter"),
     ("5v6", "focus_fire", "attack_closest"),
     ("24v24", "focus_fire", "focus_fire"),
+    ("6v6", "no_overkill", "weakest_closest"),
+    ("15v16", "weakest_closest", "no_overkill"),
 ]
 
 
@@ -209,4 +211,5 @@ def test_every_frame_keeps_speed_boxes_arena_and_hit_points_in_bounds(scenario, 
 
 
 def test_all_scripts_are_covered_by_the_invariant_games():
-    assert {name for _, b, r in MATCHES for name in (b, r)} == set(SCRIPTS)
+    real = {name for k, name in enumerate(SCRIPTS) if k not in PLACEHOLDER_SCRIPTS}  # (placeholders give no orders here)
+    assert {name for _, b, r in MATCHES for name in (b, r)} == real

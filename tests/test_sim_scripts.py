@@ -11,6 +11,7 @@ import pytest
 from starcraft_rl.sim.battle import (
     ALIVE,
     BLUE,
+    BULLET_TARGET,
     COOLDOWN,
     HIT_BY,
     HP,
@@ -38,6 +39,7 @@ from starcraft_rl.sim.scripts import (
     KITE_STEP,
     MEM_FIELDS,
     MEM_TARGET,
+    PLACEHOLDER_SCRIPTS,
     RANDOM_INTERVAL,
     RANDOM_MOVE,
     SCRIPTS,
@@ -46,8 +48,10 @@ from starcraft_rl.sim.scripts import (
     builtin,
     focus_fire,
     kiter,
+    no_overkill,
     random_player,
     script_index,
+    weakest_closest,
 )
 from starcraft_rl.sim.units import unit_table
 
@@ -242,8 +246,101 @@ def test_every_script_gives_orders_only_to_its_own_living_units():
                 assert p.u[target, ALIVE] == 1.0 and target < 3, name
 
 
+# --- no_overkill -------------------------------------------------------------------------------------
+# three blue marines in a column, three red ones facing them 140 px away: each blue reaches the red
+# one level with it and its neighbour, not the far one (checked in each test)
+RED3 = [(240.0, 200.0), (240.0, 232.0), (240.0, 264.0)]
+
+
+def test_no_overkill_assigns_one_shot_each_and_leaves_a_covered_enemy():
+    # red 4 has 12 hit points, two shots of 6: blue 0 and 1 take it, blue 2 takes its closest
+    # uncovered one in reach (red 5); attack_weakest sends all three at red 4
+    p = Position(BLUE3, RED3, hp={4: 12.0})
+    assert p.reach[:3, 4].all() and p.reach[2, 5] and not p.reach[2, 3]
+    assert p.play(no_overkill).targets([0, 1, 2]) == [4, 4, 5]
+    assert p.mem[:3, MEM_TARGET].tolist() == [4.0, 4.0, 5.0]  # kept from now on
+    assert Position(BLUE3, RED3, hp={4: 12.0}).play(attack_weakest).targets([0, 1, 2]) == [4, 4, 4]
+
+
+def test_no_overkill_ranks_by_hit_points_left_after_the_assigned_damage():
+    # red 3 (18 hp) has a bullet of blue 2 in flight: 12 left, fewer than red 4's 16
+    p = Position(BLUE3, RED3, hp={3: 18.0, 4: 16.0})
+    p.u[2, BULLET_TARGET] = 3.0
+    assert p.reach[0, 3] and p.reach[0, 4]
+    assert p.play(no_overkill).targets([0]) == [3]
+
+
+def test_no_overkill_counts_bullets_in_flight_even_of_the_dead():
+    # red 4 (6 hp) will die of blue 2's bullet, though blue 2 has just died: nobody else shoots it
+    p = Position(BLUE3, RED3, hp={4: 6.0, 3: 40.0})
+    p.u[2, BULLET_TARGET] = 4.0
+    p.u[2, ALIVE], p.u[2, HP] = 0.0, 0.0
+    p.refresh()
+    assert p.play(no_overkill).targets([0, 1]) == [3, 3]
+    assert p.u[2, ORDER] == ORDER_STOP  # the dead get no order
+
+
+def test_no_overkill_keeps_its_target_while_it_lives_and_counts_the_keepers_first():
+    # blue 2 keeps red 3 (6 hp; out of its reach: it chases), so blue 0, choosing first in row order,
+    # leaves red 3 to it; blue 1 keeps red 5 although red 3 and red 4 are weaker
+    p = Position(BLUE3, RED3, hp={3: 6.0, 4: 20.0})
+    assert not p.reach[2, 3]
+    p.mem[2, MEM_TARGET], p.mem[1, MEM_TARGET] = 3.0, 5.0
+    assert p.play(no_overkill).targets([0, 1, 2]) == [4, 5, 3]
+    p.u[5, ALIVE], p.u[5, HP] = 0.0, 0.0  # blue 1's target dies: it chooses again
+    p.refresh()
+    assert p.play(no_overkill).targets([0, 1, 2]) == [4, 4, 3]
+    assert p.mem[1, MEM_TARGET] == 4.0
+
+
+def test_no_overkill_stands_when_every_enemy_in_reach_is_covered():
+    # blue 0 reaches red 3 and red 4 only; both are covered by bullets in flight
+    p = Position(BLUE3, RED3, hp={3: 6.0, 4: 6.0})
+    assert p.reach[0, 3] and p.reach[0, 4] and not p.reach[0, 5]
+    p.u[1, BULLET_TARGET], p.u[2, BULLET_TARGET] = 3.0, 4.0
+    p.play(no_overkill)
+    assert p.u[0, ORDER] == ORDER_STOP and p.mem[0, MEM_TARGET] == -1.0
+
+
+def test_no_overkill_with_nobody_in_reach_walks_toward_the_closest_without_keeping_it():
+    p = Position([(100.0, 300.0)], [(700.0, 300.0), (500.0, 500.0)], hp={1: 1.0})
+    assert not p.reach.any() and p.dist[0, 2] < p.dist[0, 1]
+    assert p.play(no_overkill).targets([0]) == [2]
+    assert p.mem[0, MEM_TARGET] == -1.0
+
+
+# --- weakest_closest ----------------------------------------------------------------------------------
+def test_weakest_closest_all_attack_the_weakest_enemy_even_out_of_reach():
+    p = Position(BLUE3, [(240.0, 200.0), (240.0, 270.0), (700.0, 232.0)], hp={4: 10.0, 5: 6.0})
+    assert not p.reach[:3, 5].any()
+    assert p.play(weakest_closest).targets([0, 1, 2]) == [5, 5, 5]
+    assert Position(BLUE3, [(240.0, 200.0), (240.0, 270.0), (700.0, 232.0)],
+                    hp={4: 10.0, 5: 6.0}).play(focus_fire).targets([0, 1, 2]) == [4, 4, 4]  # reach only
+
+
+def test_weakest_closest_breaks_ties_by_distance_to_our_centroid_then_row():
+    # red 4 is closest to the centroid (100, 232): 105 px against red 3's 108; red 3 is closer to blue 0
+    p = Position(BLUE3, [(200.0, 190.0), (205.0, 232.0), (240.0, 264.0)])
+    assert p.dist[0, 3] < p.dist[0, 4]
+    assert p.play(weakest_closest).targets([0, 1, 2]) == [4, 4, 4]
+    q = Position(BLUE3, [(200.0, 200.0), (200.0, 264.0), (600.0, 232.0)])  # 3 and 4 equally far
+    assert q.play(weakest_closest).targets([0, 1, 2]) == [3, 3, 3]
+
+
+def test_weakest_closest_reads_no_memory_and_no_hit_points_of_its_own():
+    p = Position(BLUE3, RED3, hp={4: 30.0})
+    before = p.mem.copy()
+    p.play(weakest_closest)
+    q = Position(BLUE3, RED3, hp={4: 30.0, 0: 5.0, 1: 7.0})
+    q.u[0, BULLET_TARGET] = 3.0
+    q.play(weakest_closest)
+    assert p.targets([0, 1, 2]) == q.targets([0, 1, 2]) == [4, 4, 4]
+    np.testing.assert_array_equal(p.mem, before)
+
+
 # --- mirror matches -----------------------------------------------------------------------------------
-@pytest.mark.parametrize("script", SCRIPTS)
+@pytest.mark.parametrize("script", [pytest.param(s, marks=pytest.mark.skip(reason="a placeholder on this branch"))
+                                    if script_index(s) in PLACEHOLDER_SCRIPTS else s for s in SCRIPTS])
 def test_a_script_against_itself_from_mirrored_starts_is_even(script):
     games = 3000
     sc = scenario_array(make_scenario("3v3", mirror=True))

@@ -62,7 +62,8 @@ PURE = [SCRIPTS[k] for k in PURE_SCRIPTS]
 
 @pytest.mark.parametrize(("scenario", "games"), [("3v3", 400), ("6v6", 200), ("5v6", 150), ("12v12", 40)])
 @pytest.mark.parametrize(("blue", "red"), [*itertools.product(PURE, PURE), ("focus_fire", "builtin"),
-                                           ("kiter", "attack_closest")])
+                                           ("kiter", "attack_closest"), ("no_overkill", "weakest_closest"),
+                                           ("weakest_closest", "builtin"), ("builtin", "no_overkill")])
 def test_the_shortcuts_give_the_results_of_playing_every_frame(scenario, games, blue, red):
     sc = scenario_array(make_scenario(scenario))
     idx = np.arange(games, dtype=np.int64)

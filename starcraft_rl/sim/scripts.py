@@ -14,6 +14,7 @@ import math
 
 from starcraft_rl.sim.battle import (
     ALIVE,
+    BULLET_TARGET,
     COOLDOWN,
     HIT_BY,
     HP,
@@ -34,22 +35,29 @@ from starcraft_rl.sim.battle import (
 from starcraft_rl.sim.geometry import box_distance, centre_distance
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import randint, uniform
+from starcraft_rl.sim.rules import hit_damage
 from starcraft_rl.sim.units import ACQUISITION_RANGE
 
 # script memory columns
-MEM_TARGET = 0  # builtin: current automatic target (-1 none); random: unused
+MEM_TARGET = 0  # builtin: current automatic target; no_overkill: the target it keeps (-1 none); random: unused
 MEM_NEXT = 1  # random: frame of the next decision
-MEM_FIELDS = 2
+MEM_ASSIGNED = 2  # no_overkill, in an enemy's row: damage assigned to that enemy (scratch, rebuilt every call)
+MEM_FIELDS = 3
 
-SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random")
-FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
+SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random", "legacy_builtin",
+           "builtin_nochase", "no_overkill", "weakest_closest")
+(FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM, LEGACY_BUILTIN, BUILTIN_NOCHASE, NO_OVERKILL,
+ WEAKEST_CLOSEST) = range(10)
+# LEGACY_BUILTIN and BUILTIN_NOCHASE are placeholders on this branch (another branch writes them):
+# run_script gives them no orders until that branch is merged.
+PLACEHOLDER_SCRIPTS = (LEGACY_BUILTIN, BUILTIN_NOCHASE)
 # Scripts whose orders depend only on positions, who lives, the enemy's hit points and the
 # geometry cache (not on their own side's hit points, timers, events, the frame number, their
 # memory or dice). Called again on a battle in which none of these changed, they write the orders
 # they wrote last time; so a loop may skip them then, and skip frames in which only timers count
 # down (rules.quiet_ticks). A script added here must keep to this. (``random`` is not pure, but
 # between its decisions it does nothing at all, so the loop skips it too: random_next_decision.)
-PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST)
+PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST, WEAKEST_CLOSEST)
 
 # builtin AI timing (OpenBW): idle and attack-moving units rescan every 15 frames.
 BUILTIN_SCAN_FRAMES = 15
@@ -322,6 +330,104 @@ def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
 
 
 @kernel
+def no_overkill(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """No overkill (SparCraft ``Player_NOKDPS``, with TorchCraft's "no change" of ``defnok_nc``,
+    Usunier et al. 2016's ``nok_nc``): each unit attacks the enemy in weapon range with the fewest
+    hit points left once the damage already assigned to it is taken off, among those that damage
+    does not kill; it keeps that target while the target lives.
+
+    Damage assigned to an enemy j, rebuilt at every call (``mem[j, MEM_ASSIGNED]``), one shot's
+    damage (rules.hit_damage) for each of:
+    - a bullet of ours in flight at j (BULLET_TARGET; it lands even if its shooter has died);
+    - a living unit of ours keeping j (its next shot, or the attack under way at j, WINDUP:
+      a unit winds up only on the target it keeps, so the two are one shot);
+    - a unit of ours that chose j earlier in this call.
+    The keepers are counted first, then the units without a target choose in row order, each
+    seeing what the earlier ones chose (SparCraft's ``hpRemaining``). Choice: least ``HP -
+    assigned`` among enemies in reach with ``HP > assigned``, ties by centre distance, then row
+    (SparCraft ranks by ``dpf / hpRemaining``, the same order for one unit type; TorchCraft's
+    ``defnok`` ranks by hit points before the assigned damage).
+    With no such enemy: a unit with an enemy in reach (every one already covered) stands
+    (ORDER_STOP: SparCraft's reload move, waiting out the shots assigned); one with no enemy in
+    reach walks toward (attacks) the closest enemy, without keeping it or counting its damage.
+    Not pure: it remembers its targets and reads the bullets in flight.
+    """
+    n = u.shape[0]
+    for j in range(n):
+        mem[j, MEM_ASSIGNED] = 0.0
+    for k in range(n):
+        if u[k, TEAM] == team and u[k, BULLET_TARGET] >= 0.0:
+            j = int(u[k, BULLET_TARGET])
+            mem[j, MEM_ASSIGNED] += hit_damage(table, int(u[k, TYPE]), int(u[j, TYPE]))
+    for i in range(n):  # the keepers
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
+            continue
+        t = int(mem[i, MEM_TARGET])
+        if t >= 0 and u[t, ALIVE] == 0.0:
+            mem[i, MEM_TARGET] = -1.0
+        elif t >= 0:
+            mem[t, MEM_ASSIGNED] += hit_damage(table, int(u[i, TYPE]), int(u[t, TYPE]))
+            attack(u, i, t)
+    for i in range(n):  # the others choose, in row order
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team or mem[i, MEM_TARGET] >= 0.0:
+            continue
+        best, best_left, best_d = -1, 1e18, 1e18
+        in_reach = False
+        for j in range(n):
+            if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or reach[i, j] == 0.0:
+                continue
+            in_reach = True
+            left = u[j, HP] - mem[j, MEM_ASSIGNED]
+            if left <= 0.0:
+                continue
+            if left < best_left or (left == best_left and dist[i, j] < best_d):
+                best, best_left, best_d = j, left, dist[i, j]
+        if best >= 0:
+            mem[i, MEM_TARGET] = best
+            mem[best, MEM_ASSIGNED] += hit_damage(table, int(u[i, TYPE]), int(u[best, TYPE]))
+            attack(u, i, best)
+        elif in_reach:
+            u[i, ORDER] = ORDER_STOP
+        else:
+            j = closest_enemy(u, i, False, reach, dist)
+            if j >= 0:
+                attack(u, i, j)
+
+
+@kernel
+def weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Weakest-closest (TorchCraft ``wc``, ``get_weakest_and_closest`` in
+    examples/lua/targeting_heuristics.lua; Usunier et al. 2016): every unit attacks the same enemy,
+    the one with the fewest hit points, ties broken by centre distance to our centroid, then by row.
+    No restriction to reach: units out of range walk toward it. (Focus fire without its reach
+    condition. TorchCraft measures the tie's distance with its own ``utils.distance`` and does not
+    reset it when a weaker enemy turns up, and its players give orders every 9 frames; we use the
+    engine's centre ``xy_length`` and order every frame.) Pure."""
+    cx, cy, n = 0.0, 0.0, 0
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
+            cx += u[i, X]
+            cy += u[i, Y]
+            n += 1
+    if n == 0:
+        return
+    cx /= n
+    cy /= n
+    best, best_hp, best_d = -1, 1e18, 1e18
+    for j in range(u.shape[0]):
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or u[j, HP] > best_hp:
+            continue
+        d = float(centre_distance(cx, cy, u[j, X], u[j, Y]))
+        if u[j, HP] < best_hp or d < best_d:
+            best, best_hp, best_d = j, u[j, HP], d
+    if best < 0:
+        return
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
+            attack(u, i, best)
+
+
+@kernel
 def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Dispatch to a script by its index in ``SCRIPTS``."""
     if script == FOCUS_FIRE:
@@ -336,12 +442,16 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
         kiter(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == RANDOM:
         random_player(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == NO_OVERKILL:
+        no_overkill(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == WEAKEST_CLOSEST:
+        weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame)
 
 
 @inline_kernel
 def is_pure(script: int) -> bool:
     """Whether ``script`` is one of PURE_SCRIPTS."""
-    return script == FOCUS_FIRE or script == ATTACK_CLOSEST or script == ATTACK_WEAKEST
+    return script == FOCUS_FIRE or script == ATTACK_CLOSEST or script == ATTACK_WEAKEST or script == WEAKEST_CLOSEST
 
 
 def script_index(name: str) -> int:
