@@ -124,6 +124,26 @@ def script(key: str, value: Any) -> None:
     one_of(key, value, SCRIPTS)
 
 
+def blue_player(key: str, value: Any) -> None:
+    """A player for blue in ``scrl duel``: a script, or one of the players that drive blue through
+    the agent's controller (agent/evader.py AGENT_PLAYERS)."""
+    from starcraft_rl.agent.evader import AGENT_PLAYERS
+    from starcraft_rl.sim.scripts import SCRIPTS
+
+    one_of(key, value, SCRIPTS + AGENT_PLAYERS)
+
+
+def red_player(key: str, value: Any) -> None:
+    """A script for red; an agent player is refused by name (the controller drives blue only)."""
+    from starcraft_rl.agent.evader import AGENT_PLAYERS
+    from starcraft_rl.sim.scripts import SCRIPTS
+
+    if value in AGENT_PLAYERS:
+        raise UsageError(f"{key}={value!r} plays blue only (the agent's controller drives blue units); "
+                         f"{key} is one of {', '.join(SCRIPTS)}")
+    one_of(key, value, SCRIPTS)
+
+
 def scenario_sides(key: str, value: Any) -> tuple[int, int]:
     """(n_blue, n_red) of a scenario name, which must be spelt ``NvM`` exactly (``3v3``, not
     ``03v3``, ``3V3`` or `` 3v3``): the name is part of the run folder's name, so two spellings of
@@ -403,8 +423,8 @@ class DuelConfig:
 
     def check(self) -> None:
         scenario_sides("scenario", self.scenario)
-        script("blue", self.blue)
-        script("red", self.red)
+        blue_player("blue", self.blue)
+        red_player("red", self.red)
         count("games", self.games, 1, MAX_GAMES, "a count of games")
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)

@@ -118,6 +118,8 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["duel", "games=10000000000"], "games=10000000000: must be an integer in [1, 1,000,000,000]"),
         (["train", "games=100000000"], "games=100000000"),
         (["duel", "time_limit=1000000"], "time_limit=1000000"),
+        (["duel", "red=evader"], "red='evader' plays blue only"),
+        (["duel", "blue=nobody"], "blue='nobody' is not one of focus_fire"),
         (["train", "algo.hidden=100000"], "algo.hidden=100000"),
         (["train", "agent.max_units=65"], "agent.max_units=65"),
         (["train", "agent.cell_size=inf"], "agent.cell_size=inf"),

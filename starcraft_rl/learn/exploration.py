@@ -12,6 +12,7 @@ from starcraft_rl.sim.rng import uniform
 POLICY_BOLTZMANN = 0
 POLICY_GREEDY = 1
 POLICY_UNIFORM = 2
+POLICY_EVADE = 3  # always candidate 0, evade (controller.score_candidates): the calibration's ``evader`` (agent/evader.py)
 
 
 def temperature(game: int, start: float, decay: float, every: int) -> float:
@@ -36,7 +37,10 @@ def boltzmann_probabilities(q, n: int, tau: float, out) -> None:
 
 @kernel
 def choose(q, n: int, tau: float, policy: int, rng, probs) -> int:
-    """Pick one of n candidates: Boltzmann (eq. 4), greedy (first maximum) or uniform."""
+    """Pick one of n candidates: Boltzmann (eq. 4), greedy (first maximum), uniform, or always the
+    first (POLICY_EVADE; no dice)."""
+    if policy == POLICY_EVADE:
+        return 0
     if policy == POLICY_GREEDY:
         best = 0
         for k in range(1, n):

@@ -2,7 +2,8 @@
 
 Games are played in chunks of consecutive game indices (0 .. games-1 of the run seed), by one or
 more worker processes; each game's randomness is its own (sim/rng.py), so the results are the same
-for any number of workers or chunk size.
+for any number of workers or chunk size. Blue may also be the ``evader`` (agent/evader.py), which
+plays through the agent's controller.
 """
 
 from __future__ import annotations
@@ -47,6 +48,10 @@ def _play_chunk(task: tuple) -> np.ndarray:
     from starcraft_rl.sim.game import play_scripted_games
 
     seed, games, sc, table, blue, red, time_limit = task
+    if blue < 0:  # an agent player (agent/evader.py): the controller plays blue
+        from starcraft_rl.agent.evader import evader_setup, play_evader_games
+
+        return play_evader_games(seed, games, evader_setup(sc, table, red, time_limit))
     return play_scripted_games(seed, games, sc, table, blue, red, time_limit)
 
 
@@ -73,6 +78,7 @@ def duel_results(cfg: DuelConfig) -> tuple[np.ndarray, float]:
 
     The seconds exclude compiling the simulator (done once, before the clock starts).
     """
+    from starcraft_rl.agent.evader import AGENT_PLAYERS
     from starcraft_rl.sim.scenarios import make_scenario, scenario_array
     from starcraft_rl.sim.scripts import script_index
     from starcraft_rl.sim.units import unit_table
@@ -80,7 +86,9 @@ def duel_results(cfg: DuelConfig) -> tuple[np.ndarray, float]:
     cfg.check()
     sc = scenario_array(make_scenario(cfg.scenario, mirror=cfg.mirror))
     table = unit_table()
-    blue, red = script_index(cfg.blue), script_index(cfg.red)
+    # blue: a script's index, or -1 for the evader (the only agent player)
+    blue = -1 - AGENT_PLAYERS.index(cfg.blue) if cfg.blue in AGENT_PLAYERS else script_index(cfg.blue)
+    red = script_index(cfg.red)
     chunks = _chunks(cfg.games, cfg.workers)
     tasks = [(cfg.seed, games, sc, table, blue, red, cfg.time_limit) for games in chunks]
     with _progress(cfg.progress) as progress:
