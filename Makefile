@@ -3,6 +3,7 @@
 # make bench       simulator (and other) benchmarks, one core
 # make lint        ruff (pinned in pyproject.toml's dev extra)
 # make reproduce-table2   the paper's experiments and Table II (GAMES= SEEDS= WORKERS= OUT= OPPONENT= REPLACE=1)
+# make calibration  every scripted player against builtin, a markdown table (GAMES= WORKERS= OUT=)
 VENV ?= .venv
 PYTHON ?= python3
 PY := $(VENV)/bin/python
@@ -51,3 +52,11 @@ REPLACE ?=
 reproduce-table2: $(STAMP)
 	$(PY) -m starcraft_rl.sweep --seeds "$(SEEDS)" --workers "$(WORKERS)" $(if $(GAMES),--games "$(GAMES)") \
 	    $(if $(OUT),--out "$(OUT)") $(if $(OPPONENT),--opponent "$(OPPONENT)") $(if $(REPLACE),--replace)
+
+# make calibration [GAMES= WORKERS= OUT=]: every scripted player (and the evader) as blue against red=builtin
+# at 3v3, 6v6 and 15v16, seed 0, as a markdown table (default 2000 games a row, into results/calibration.md):
+#   make calibration GAMES=200 OUT=/tmp/calibration.md          (a quick look)
+.PHONY: calibration
+calibration: $(STAMP)
+	$(PY) -m starcraft_rl.run.calibration --seed 0 --workers "$(WORKERS)" $(if $(GAMES),--games "$(GAMES)") \
+	    $(if $(OUT),--out "$(OUT)")
