@@ -51,7 +51,10 @@ def _play_chunk(task: tuple) -> np.ndarray:
     if blue < 0:  # an agent player (agent/evader.py): the controller plays blue
         from starcraft_rl.agent.evader import evader_setup, play_evader_games
 
-        return play_evader_games(seed, games, evader_setup(sc, table, red, time_limit))
+        setup = evader_setup(sc, table, red, time_limit)
+        if len(games) == 0:  # duel_results' warm-up: compile here (one game), so forked workers inherit it
+            return play_evader_games(seed, np.zeros(1, dtype=np.int64), setup)[:0]
+        return play_evader_games(seed, games, setup)
     return play_scripted_games(seed, games, sc, table, blue, red, time_limit)
 
 
