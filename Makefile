@@ -3,6 +3,7 @@
 # make bench       simulator (and other) benchmarks, one core
 # make lint        ruff (pinned in pyproject.toml's dev extra)
 # make reproduce-table2   the paper's experiments and Table II (GAMES= SEEDS= WORKERS= OUT= OPPONENT= REPLACE=1)
+# make ablations  one-at-a-time variants of our free choices against builtin (GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=)
 VENV ?= .venv
 PYTHON ?= python3
 PY := $(VENV)/bin/python
@@ -51,3 +52,19 @@ REPLACE ?=
 reproduce-table2: $(STAMP)
 	$(PY) -m starcraft_rl.sweep --seeds "$(SEEDS)" --workers "$(WORKERS)" $(if $(GAMES),--games "$(GAMES)") \
 	    $(if $(OUT),--out "$(OUT)") $(if $(OPPONENT),--opponent "$(OPPONENT)") $(if $(REPLACE),--replace)
+
+# make ablations [GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=]: the four base experiments (3v3/6v6 x
+# sarsa/nfs) against builtin with the defaults and with one free choice changed at a time
+# (starcraft_rl/sweep/ablations.py VARIANTS), then table.md, table.csv, runs.csv and ablations.png.
+# With the published settings (GAMES=20000 SEEDS=3, every variant) the table and figure go to
+# results/ablations and the run folders to outputs/ablations/runs (never under results/: too big);
+# other settings go to outputs/ablations_<games>games_<seeds>seeds. A rerun skips finished runs.
+ABL_GAMES ?= $(if $(GAMES),$(GAMES),20000)
+ABL_SEEDS ?= $(if $(filter file,$(origin SEEDS)),3,$(SEEDS))
+RUNS ?=
+VARIANTS ?=
+.PHONY: ablations
+ablations: $(STAMP)
+	$(PY) -m starcraft_rl.sweep.ablations --games "$(ABL_GAMES)" --seeds "$(ABL_SEEDS)" --workers "$(WORKERS)" \
+	    $(if $(OUT),--out "$(OUT)") $(if $(RUNS),--runs "$(RUNS)") $(if $(VARIANTS),--variants $(VARIANTS)) \
+	    $(if $(REPLACE),--replace)

@@ -9,7 +9,9 @@ each sitting. ``--launcher submitit_slurm`` hands the same runs to Hydra's launc
 
 One module per job: ``experiments`` (the files, composed), ``plan`` (runs, commands, what their folders
 hold), ``pool`` (the local child processes and their stopping), ``launcher`` (Hydra launchers),
-``sittings`` (sweep.json), ``display`` (progress and ETA), ``cli`` (the command line).
+``sittings`` (sweep.json), ``display`` (progress and ETA), ``cli`` (the command line); ``ablations``
+(``python -m starcraft_rl.sweep.ablations``, make ablations) runs one-at-a-time variants of our free
+choices through the same plan states, pool, display and sittings.
 """
 
 from starcraft_rl.sweep.cli import default_out, main, parse_args, prepare
