@@ -93,10 +93,13 @@ VARIANTS: tuple[Variant, ...] = (
             ("agent.reward_scale=1.0",)),
     Variant("temperature_scaled", "eq. 4's temperature divides Q as the networks hold it (scaled), not "
             "in the paper's raw reward units", ("agent.temperature_units=scaled",)),
-    # nfs_window counts games and the store keeps at most that many (run/train.py drop_games_before):
-    # a window of the run's own games keeps every game of the run
-    Variant("nfs_window_all", "NFS fits on every game played so far (window = the run's games), not "
-            "the last 50", ("algo.nfs_window={games}",), ("nfs",)),
+    # nfs_window counts games and the store keeps at most that many (run/train.py drop_games_before).
+    # "All games" (algo.nfs_window={games}) is possible but its cost grows with the square of the games:
+    # measured on the 2-core machine under load, a 3000-game 3v3 NFS run took 226 s of CPU with every
+    # game kept against about 5 s with 50 (and its checkpoint held 92 MB of transitions at game 2000), so
+    # 20,000 games would take hours a run and ~1-2 GB checkpoints. Ten fits' worth of games instead.
+    Variant("nfs_window_500", "NFS fits on the transitions of the last 500 games, not the last 50 (all "
+            "games costs quadratically: see VARIANTS' comment)", ("algo.nfs_window=500",), ("nfs",)),
     Variant("action_time_limit_24", "an unfinished action is cancelled after 24 frames (1 s), not 48",
             ("agent.action_time_limit=24",)),
     Variant("timeout_reward_0", "a game stopped by the time limit ends with reward 0, not -60 "
@@ -368,7 +371,7 @@ def write_figure(rows: Sequence[Row], path: Path) -> None:
     variants = list(dict.fromkeys(r.variant for r in rows if r.variant != DEFAULT))
     fig = Figure(figsize=(3.2 * max(len(experiments), 1) + 1.6, 0.42 * max(len(variants), 1) + 1.4),
                  layout="constrained")
-    axes = fig.subplots(1, max(len(experiments), 1), sharey=True, squeeze=False)[0]
+    axes = fig.subplots(1, max(len(experiments), 1), sharex=True, sharey=True, squeeze=False)[0]
     y = {v: i for i, v in enumerate(reversed(variants))}
     for ax, exp in zip(axes, experiments):
         default = next((r for r in rows if r.experiment == exp and r.variant == DEFAULT), None)
