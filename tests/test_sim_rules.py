@@ -174,6 +174,7 @@ MATCHES = [
     ("12v12", "builtin", "kiter"),
     ("5v6", "focus_fire", "attack_closest"),
     ("24v24", "focus_fire", "focus_fire"),
+    ("6v6", "legacy_builtin", "builtin_nochase"),
 ]
 
 

@@ -43,9 +43,9 @@ from starcraft_rl.sim.scripts import (
     SCRIPTS,
     attack_closest,
     attack_weakest,
-    builtin,
     focus_fire,
     kiter,
+    legacy_builtin,
     random_player,
     script_index,
 )
@@ -190,39 +190,39 @@ def test_random_decides_every_interval_or_at_once_when_its_target_dies():
     assert p.u[0, ORDER] == ORDER_MOVE or p.targets([0]) == [2]
 
 
-# --- builtin ----------------------------------------------------------------------------------------
-def test_builtin_with_no_enemy_within_acquisition_range_attack_moves_to_the_enemy_centroid():
+# --- legacy_builtin (the first version's builtin; builtin itself: tests/test_builtin.py) -------------
+def test_legacy_builtin_with_no_enemy_within_acquisition_range_attack_moves_to_the_enemy_centroid():
     p = Position([(100.0, 300.0)], [(700.0, 200.0), (800.0, 500.0)])
-    p.play(builtin, frame=0)
+    p.play(legacy_builtin, frame=0)
     assert p.u[0, ORDER] == ORDER_MOVE
     assert (p.u[0, ORDER_X], p.u[0, ORDER_Y]) == pytest.approx((750.0, 350.0))
 
 
-def test_builtin_takes_the_closest_enemy_within_acquisition_range_and_keeps_it():
+def test_legacy_builtin_takes_the_closest_enemy_within_acquisition_range_and_keeps_it():
     p = Position([(100.0, 300.0)], [(230.0, 300.0), (200.0, 420.0)], hp={1: 40.0, 2: 5.0})
-    assert p.play(builtin, frame=0).targets([0]) == [1]  # the closest, not the weakest
+    assert p.play(legacy_builtin, frame=0).targets([0]) == [1]  # the closest, not the weakest
     # an enemy now comes closer than the target, which stays in range: the unit sticks to its target
     p.u[2, X], p.u[2, Y] = 200.0, 300.0
     p.refresh()
     assert p.dist[0, 2] < p.dist[0, 1] and p.reach[0, 1]
-    assert p.play(builtin, frame=15).targets([0]) == [1]
+    assert p.play(legacy_builtin, frame=15).targets([0]) == [1]
     # the target dies: it switches at once to the closest within acquisition range
     p.u[1, ALIVE], p.u[1, HP] = 0.0, 0.0
     p.refresh()
-    assert p.play(builtin, frame=16).targets([0]) == [2]
+    assert p.play(legacy_builtin, frame=16).targets([0]) == [2]
 
 
-def test_builtin_retaliates_and_friends_within_96_px_join_but_not_farther_ones():
+def test_legacy_builtin_retaliates_and_friends_within_96_px_join_but_not_farther_ones():
     # blue 0 is hit by red 5; blue 1 is 50 px from it, blue 2 is 300 px away; reds 3, 4 are far
     blue = [(300.0, 300.0), (300.0, 350.0), (300.0, 600.0)]
     red = [(900.0, 100.0), (900.0, 700.0), (420.0, 300.0)]
     # frame 1 is not a rescan frame for any of them (rescans every 15 frames, staggered by row),
     # so without the hit none would pick red 5 although it is within acquisition range
-    quiet = Position(blue, red).play(builtin, frame=1)
+    quiet = Position(blue, red).play(legacy_builtin, frame=1)
     assert [quiet.u[i, ORDER] for i in range(3)] == [ORDER_MOVE] * 3
     p = Position(blue, red)
     p.ev[0, RECEIVED], p.ev[0, HIT_BY] = 6.0, 5
-    p.play(builtin, frame=1)
+    p.play(legacy_builtin, frame=1)
     assert p.targets([0, 1]) == [5, 5]
     assert p.u[2, ORDER] == ORDER_MOVE
 

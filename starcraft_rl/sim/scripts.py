@@ -34,15 +34,23 @@ from starcraft_rl.sim.battle import (
 from starcraft_rl.sim.geometry import box_distance, centre_distance
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import randint, uniform
-from starcraft_rl.sim.units import ACQUISITION_RANGE
+from starcraft_rl.sim.units import ACQUISITION_RANGE, BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SIGHT_RANGE
 
-# script memory columns
-MEM_TARGET = 0  # builtin: current automatic target (-1 none); random: unused
+# script memory columns (start_game zeroes them all and sets MEM_TARGET to -1)
+MEM_TARGET = 0  # builtin scripts: current target (-1 none: attack-moving); random: unused
 MEM_NEXT = 1  # random: frame of the next decision
-MEM_FIELDS = 2
+MEM_OPT = 2  # builtin: the engine's order_process_timer
+MEM_MAIN = 3  # builtin: the engine's main_order_timer
+MEM_AUTO = 4  # builtin: the engine's auto_target_unit, as row + 1 (0: none, which a zeroed memory means)
+MEM_GOAL_X = 5  # builtin: the point of its attack-move
+MEM_GOAL_Y = 6
+MEM_FOLLOW_X = 7  # builtin: where it last followed its target to (try_follow_unit's move target)
+MEM_FOLLOW_Y = 8
+MEM_FIELDS = 9
 
-SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random")
-FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
+SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random", "legacy_builtin",
+           "builtin_nochase")
+FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM, LEGACY_BUILTIN, BUILTIN_NOCHASE = range(8)
 # Scripts whose orders depend only on positions, who lives, the enemy's hit points and the
 # geometry cache (not on their own side's hit points, timers, events, the frame number, their
 # memory or dice). Called again on a battle in which none of these changed, they write the orders
@@ -51,9 +59,23 @@ FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM = range(6)
 # between its decisions it does nothing at all, so the loop skips it too: random_next_decision.)
 PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST)
 
-# builtin AI timing (OpenBW): idle and attack-moving units rescan every 15 frames.
+# legacy_builtin (the first version's builtin): idle and attack-moving units rescan every 15 frames
 BUILTIN_SCAN_FRAMES = 15
-BUILTIN_HELP_BOX = 96.0  # px: friends within this box around a damaged unit retaliate too
+BUILTIN_HELP_BOX = 96.0  # px: friends within this box around a damaged unit retaliate too (also builtin)
+
+# builtin: the engine's order timers (OpenBW bwgame.h, commit 8265ec4)
+ORDER_PROCESS_CYCLE = 8  # execute_main_order (l. 7758-7762): orders run when the timer is 0, which then
+#                          restarts at 8: every 9th frame
+MAIN_ORDER_SCAN = 15  # order_AttackMove (l. 4807-4818): main_order_timer = 15 before each scan
+RESTAGGER_FIRST = 9  # update_units (l. 12879-12888): st.order_timer_counter starts at 10 (l. 19945) and
+#                      is decremented at the start of each frame's update; our frame 0 is its first
+RESTAGGER_PERIOD = 150  # ... and restarts at 150; each time, units get order_process_timer 0, 1, .., 7, 0, ..
+RESTAGGER_SPREAD = 8
+FOLLOW_GIVE_UP = 32.0 * 14  # try_follow_unit (l. 2666): an invisible target farther than 14 tiles
+# ours: an attack-move "arrives" within one tile of its point. The engine asks for the exact point
+# (unit_is_at_move_target); our collision rule jams a crowd around a point the engine's pathing would
+# reach or give up on, and a unit that never arrives would never move on.
+BUILTIN_ARRIVE = 32
 KITE_STEP = 64.0  # px: how far a kiter backs off during its cooldown
 RANDOM_INTERVAL = 24  # frames between a random unit's decisions (about one game second)
 RANDOM_MOVE = 128.0  # px: radius of a random unit's move points
@@ -245,9 +267,11 @@ def random_next_decision(u, team: int, mem) -> int:
 
 
 @kernel
-def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
-    """The game's own unit AI for units given an attack-move toward the enemy (OpenBW
-    ``order_AttackMove``, ``find_acquire_target``, ``on_hit_change_target``):
+def legacy_builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """The first published version's ``builtin``, kept unchanged so that runs made against it stay
+    reproducible (it does not chase: see ``builtin``). The game's own unit AI for units given an
+    attack-move toward the enemy, as first read (OpenBW ``order_AttackMove``, ``find_acquire_target``,
+    ``on_hit_change_target``):
 
     - Each unit attack-moves toward the centroid of the living enemies.
     - Target choice: every ``BUILTIN_SCAN_FRAMES`` frames (staggered by row), a unit without a target
@@ -321,6 +345,231 @@ def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             move(u, i, cx, cy)
 
 
+@inline_kernel
+def _acquire(u, i: int, team: int, table, dist) -> int:
+    """OpenBW ``find_acquire_target`` (bwgame.h l. 1893): the living enemy closest to unit i by
+    centre ``xy_length`` among those within its acquisition range (box distance, ``units_distance``
+    <= acquisition range; a marine's minimum range is 0); every marine is in the first priority
+    class (``unit_target_attack_priority``, l. 1841: a target that can shoot back is class 0). Ties
+    by row (the engine: the unit finder's order). -1 if none."""
+    ti = int(u[i, TYPE])
+    acq = table[ti, ACQUISITION_RANGE]
+    best, best_d = -1, 1e18
+    for j in range(u.shape[0]):
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team:
+            continue
+        if box_distance(u[i, X], u[i, Y], u[j, X], u[j, Y], table, ti, int(u[j, TYPE])) > acq:
+            continue
+        if dist[i, j] < best_d:
+            best, best_d = j, dist[i, j]
+    return best
+
+
+@inline_kernel
+def _should_change(u, i: int, auto: int, a: int, reach) -> bool:
+    """OpenBW ``on_hit_should_change_target`` (l. 13516) for unit i, whose auto target is ``auto``
+    (-1 none), hit by ``a``: yes if it has none, or its auto target can no longer be attacked
+    (dead), or ``a`` is within weapon range and the auto target is not."""
+    if auto == a:
+        return False
+    if auto < 0 or u[auto, ALIVE] == 0.0:
+        return True
+    return reach[i, a] == 1.0 and reach[i, auto] == 0.0
+
+
+@inline_kernel
+def _visible(u, team: int, j: int, table, dist) -> bool:
+    """Whether enemy j is visible to ``team`` (``unit_target_is_visible``, l. 1461: the player's
+    vision): here, within the sight range (centre distance) of one of its living units. (The
+    engine's vision is by tiles and sees over nothing here: the arena has no terrain.)"""
+    for k in range(u.shape[0]):
+        if u[k, ALIVE] == 1.0 and u[k, TEAM] == team and dist[k, j] <= table[int(u[k, TYPE]), SIGHT_RANGE]:
+            return True
+    return False
+
+
+@inline_kernel
+def _lost(u, i: int, t: int, team: int, table, dist) -> bool:
+    """try_follow_unit's (l. 2666) test for no longer following target t: invisible to the team and
+    farther than ``FOLLOW_GIVE_UP`` (``unit_target_in_range``: box distance)."""
+    if _visible(u, team, t, table, dist):
+        return False
+    return box_distance(u[i, X], u[i, Y], u[t, X], u[t, Y], table, int(u[i, TYPE]), int(u[t, TYPE])) > FOLLOW_GIVE_UP
+
+
+@inline_kernel
+def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None:
+    """``builtin`` (``chase``) and ``builtin_nochase``: see builtin's docstring."""
+    n = u.shape[0]
+    if frame == 0:  # the attack-move point, given once at the start (as a map trigger would)
+        cx, cy, m = 0.0, 0.0, 0
+        for j in range(n):
+            if u[j, ALIVE] == 1.0 and u[j, TEAM] != team:
+                cx += u[j, X]
+                cy += u[j, Y]
+                m += 1
+        for i in range(n):
+            if u[i, TEAM] == team and m > 0:
+                mem[i, MEM_GOAL_X] = cx / m
+                mem[i, MEM_GOAL_Y] = cy / m
+    # update_units: re-staggering of every unit's order_process_timer
+    if frame % RESTAGGER_PERIOD == RESTAGGER_FIRST:
+        v = 0
+        for i in range(n):
+            if u[i, ALIVE] == 0.0:
+                continue
+            if u[i, TEAM] == team:
+                mem[i, MEM_OPT] = v
+            v = (v + 1) % RESTAGGER_SPREAD
+    # on_unit_damage (l. 13601): hits of the frame just played set auto targets
+    for h in range(n):
+        # (a hit that kills still alerts the friends: unit_deal_damage calls on_unit_damage first)
+        if u[h, TEAM] != team or ev[h, RECEIVED] <= 0.0 or ev[h, HIT_BY] < 0.0:
+            continue
+        a = int(ev[h, HIT_BY])
+        if u[a, ALIVE] == 0.0:
+            continue  # ours: a shooter that died is no target
+        for f in range(n):
+            if u[f, ALIVE] == 0.0 or u[f, TEAM] != team:
+                continue
+            if f != h:  # on_hit_aoe_change_target: friends whose box meets the 96 px box around it
+                tf = int(u[f, TYPE])
+                if (u[f, X] - table[tf, BOX_LEFT] >= u[h, X] + BUILTIN_HELP_BOX
+                        or u[f, X] + table[tf, BOX_RIGHT] < u[h, X] - BUILTIN_HELP_BOX
+                        or u[f, Y] - table[tf, BOX_UP] >= u[h, Y] + BUILTIN_HELP_BOX
+                        or u[f, Y] + table[tf, BOX_DOWN] < u[h, Y] - BUILTIN_HELP_BOX):
+                    continue
+            if _should_change(u, f, int(mem[f, MEM_AUTO]) - 1, a, reach):
+                mem[f, MEM_AUTO] = a + 1
+    for i in range(n):
+        if u[i, TEAM] != team or u[i, ALIVE] == 0.0:
+            continue
+        # update_unit_values (l. 1210): the main order timer counts down before the order runs
+        if mem[i, MEM_MAIN] > 0.0:
+            mem[i, MEM_MAIN] -= 1.0
+        t = int(mem[i, MEM_TARGET])
+        auto = int(mem[i, MEM_AUTO]) - 1
+        if auto >= 0 and u[auto, ALIVE] == 0.0:
+            auto = -1
+            mem[i, MEM_AUTO] = 0.0
+        if mem[i, MEM_OPT] > 0.0:  # execute_main_order: not this unit's frame
+            mem[i, MEM_OPT] -= 1.0
+        else:
+            mem[i, MEM_OPT] = ORDER_PROCESS_CYCLE
+            if t < 0:  # order_AttackMove
+                if auto >= 0:  # attack_move_movement: take the attacker at once
+                    t = auto
+                    mem[i, MEM_AUTO] = 0.0
+                    mem[i, MEM_OPT] = 0.0  # activate_next_order: the attack runs next frame
+                elif mem[i, MEM_MAIN] == 0.0:
+                    mem[i, MEM_MAIN] = MAIN_ORDER_SCAN
+                    gx, gy = mem[i, MEM_GOAL_X], mem[i, MEM_GOAL_Y]
+                    if centre_distance(u[i, X], u[i, Y], gx, gy) > BUILTIN_ARRIVE:
+                        t = _acquire(u, i, team, table, dist)  # attack_move_acquire_target
+                        if t >= 0:
+                            mem[i, MEM_OPT] = 0.0
+                    else:  # arrived with nothing to fight (ours): on toward the nearest enemy
+                        k = closest_enemy(u, i, False, reach, dist)
+                        if k >= 0:
+                            mem[i, MEM_GOAL_X] = u[k, X]
+                            mem[i, MEM_GOAL_Y] = u[k, Y]
+            else:  # order_AttackUnit
+                # attack_unit_reacquire_target: a target in weapon range is kept; one out of range
+                # (class 1) gives way to an attacker in range or to anyone within acquisition range
+                prio = 2
+                if u[t, ALIVE] == 0.0 or (not chase and reach[i, t] == 0.0):
+                    t = -1
+                elif reach[i, t] == 1.0:
+                    prio = 0
+                else:
+                    prio = 1
+                if prio != 0:
+                    if auto >= 0:
+                        pa = 0 if reach[i, auto] == 1.0 else 1
+                        if pa < prio:
+                            t, prio = auto, pa
+                    if prio != 0:
+                        k = _acquire(u, i, team, table, dist)
+                        if k >= 0:
+                            t, prio = k, 0
+                if t < 0:  # attack_unit_move_in_range: nothing to attack: order_done, attack-move again
+                    mem[i, MEM_OPT] = 0.0
+                elif reach[i, t] == 0.0:  # unit_target_out_of_max_range: try_follow_unit
+                    if _lost(u, i, t, team, table, dist):
+                        if u[i, X] == mem[i, MEM_FOLLOW_X] and u[i, Y] == mem[i, MEM_FOLLOW_Y]:
+                            t = -1  # at its last follow point: order_done
+                            mem[i, MEM_OPT] = 0.0
+                        # else: on to the last follow point (the move target stands)
+                    else:
+                        mem[i, MEM_FOLLOW_X] = u[t, X]  # move_to_target
+                        mem[i, MEM_FOLLOW_Y] = u[t, Y]
+                else:  # in range: attack_unit_fire_weapon runs its order again when the weapon is ready
+                    cd = int(u[i, COOLDOWN]) - 1  # the cooldown once this frame's tick counted it down
+                    if cd > 0 and mem[i, MEM_OPT] > cd - 1:
+                        mem[i, MEM_OPT] = cd - 1
+        mem[i, MEM_TARGET] = t
+        if t < 0:
+            move(u, i, mem[i, MEM_GOAL_X], mem[i, MEM_GOAL_Y])
+        elif u[t, ALIVE] == 1.0 and reach[i, t] == 0.0 and _lost(u, i, t, team, table, dist):
+            move(u, i, mem[i, MEM_FOLLOW_X], mem[i, MEM_FOLLOW_Y])  # lost from sight: to where it was
+        else:
+            attack(u, i, t)
+
+
+@kernel
+def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """The game's own unit AI for units given one attack-move at the start, as OpenBW plays it
+    (bwgame.h at commit 8265ec4; function names and lines cited). It writes its orders directly (no
+    command latency). Per unit, in each call (one engine frame), in the engine's order:
+
+    - Attack-move point (``order_AttackMove``, l. 4807): the enemy team's start centre (the centroid
+      of the enemy's positions at frame 0, as a map trigger would give it). Ours: arriving there
+      (within ``BUILTIN_ARRIVE`` px) with nothing to fight, it attack-moves on to where the nearest
+      enemy is then (the engine would go idle, ``order_done``).
+    - Timers: ``main_order_timer`` counts down first (``update_unit_values``, l. 1210). Orders run
+      only when ``order_process_timer`` is 0; it then restarts at ``ORDER_PROCESS_CYCLE`` (8), so
+      every 9th frame (``execute_main_order``, l. 7758); else it counts down. All units start at 0
+      (``initialize_unit``); at frame ``RESTAGGER_FIRST`` (9) and every ``RESTAGGER_PERIOD`` (150)
+      frames after, the units' timers are set to 0, 1, ..., 7, 0, ... in row order over all living
+      units of both teams (``update_units``, l. 12879). A new order (target taken or dropped) runs
+      on the next frame (``activate_next_order``, l. 16904: timer 0). A unit in weapon range whose
+      weapon is cooling down runs its order again when the weapon is ready (``attack_unit_fire_weapon``,
+      l. 2871: timer at most cooldown - 1; the cooldown as this frame's tick leaves it).
+    - Attack-moving, at an order frame (``attack_move_movement``, l. 2708): an auto target (an
+      attacker, below) is attacked at once. Otherwise, when ``main_order_timer`` is 0, it is set to
+      ``MAIN_ORDER_SCAN`` (15) and the unit takes ``find_acquire_target`` (``_acquire``: the closest
+      enemy within acquisition range), if any (``attack_move_acquire_target``, l. 2729). Scans thus
+      fall every 18 frames (15 rounded up to the 9-frame cycle).
+    - Attacking, at an order frame (``attack_unit_reacquire_target``, l. 2743): a target in weapon
+      range is kept. A living target out of range is kept too (class 1) unless an auto target in
+      range, or an enemy within acquisition range (``find_acquire_target``), is there (class 0)
+      to take instead. A dead target is dropped for the auto target (in range or not), else the
+      closest within acquisition range, else the unit attack-moves again. (No halt distance:
+      our units do not decelerate, so ``unit_target_in_weapon_movement_range`` is weapon range.)
+    - Following (``attack_unit_move_in_range``, l. 2785; ``try_follow_unit``, l. 2666): a kept
+      target out of range is chased (our attack order walks toward it). Only a target invisible to
+      the team (``_visible``) and more than ``FOLLOW_GIVE_UP`` (14 tiles) away is not followed: the
+      unit walks to where it last followed it and, there, drops it.
+    - Retaliation (``on_unit_damage``, l. 13601; ``on_hit_should_change_target``, l. 13516;
+      ``on_hit_change_target``, ``on_hit_aoe_change_target``): a unit hit in the frame just played,
+      and every friend whose box meets the ``BUILTIN_HELP_BOX`` (96) px box around it, takes the
+      shooter as its auto target if it has none, its auto target is dead, or the shooter is in
+      weapon range and the auto target is not. The auto target is used as above.
+
+    Departures: between order frames our attack order walks toward the target's current position
+    (the engine: toward where it was at the last order frame), and our weapons rule fires on any
+    frame (tick); a unit whose target died stands until its next order frame (the rules stop it).
+    """
+    _engine_ai(u, ev, team, table, reach, dist, mem, frame, True)
+
+
+@kernel
+def builtin_nochase(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """``builtin`` except that at an order frame a target out of weapon range is dropped (as
+    ``legacy_builtin`` did), not kept and followed: for the ablation of chasing."""
+    _engine_ai(u, ev, team, table, reach, dist, mem, frame, False)
+
+
 @kernel
 def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Dispatch to a script by its index in ``SCRIPTS``."""
@@ -336,6 +585,10 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
         kiter(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == RANDOM:
         random_player(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == LEGACY_BUILTIN:
+        legacy_builtin(u, ev, team, table, reach, dist, mem, rng, frame)
+    elif script == BUILTIN_NOCHASE:
+        builtin_nochase(u, ev, team, table, reach, dist, mem, rng, frame)
 
 
 @inline_kernel
