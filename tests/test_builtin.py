@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from starcraft_rl.sim.battle import (
+    ALIVE,
     BLUE,
     HIT_BY,
     ORDER,
@@ -106,7 +107,7 @@ def test_orders_run_every_9th_frame_restaggered_at_frame_9_and_every_150_frames(
                 ran[i].append(f)
             if g.mem[BLUE][i, MEM_MAIN] == 15:
                 scans[i].append(f)
-    # frame 0: all run (timers start at 0); frame 9: rows 0..5 (both teams) get 0..5
+    # frame 0: all run (timers start at 0); frame 9: the team's rows 0, 1, 2 get 0, 1, 2
     assert ran[0] == [0, *range(9, 154, 9), 159, 168]  # 153 + 9 = 162 > 159: restaggered to 0
     assert ran[1] == [0, *range(10, 155, 9), 160, 169]
     assert ran[2] == [0, *range(11, 156, 9), 161, 170]
@@ -297,3 +298,14 @@ def test_legacy_builtin_plays_the_first_versions_games_bit_for_bit(scenario, blu
     out = play_scripted_games(0, np.arange(games, dtype=np.int64), sc, TABLE, script_index(blue),
                               script_index(red), 2400)
     assert hashlib.sha256(out.tobytes()).hexdigest()[:16] == digest
+
+
+# --- the case ---------------------------------------------------------------------------------
+@pytest.mark.parametrize(("script", "kills"), [(builtin, 2), (legacy_builtin, 0)])
+def test_against_a_team_split_into_two_corners_builtin_hunts_both_down(script, kills):
+    # two red marines that never move nor shoot, in opposite corners: the start centre lies between
+    # them, out of everyone's range; builtin arrives there, goes on to the nearest, then the other
+    g = Game([(700.0, 150.0), (700.0, 650.0)], [(60.0, 60.0), (1340.0, 740.0)])
+    for _ in range(1500):
+        g.step(script, play=True)
+    assert int((g.u[2:, ALIVE] == 0.0).sum()) == kills

@@ -412,15 +412,15 @@ def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None
             if u[i, TEAM] == team and m > 0:
                 mem[i, MEM_GOAL_X] = cx / m
                 mem[i, MEM_GOAL_Y] = cy / m
-    # update_units: re-staggering of every unit's order_process_timer
+    # update_units: re-staggering of every unit's order_process_timer. Ours: counted over the team's
+    # own living units in row order; the engine counts over its one list of both players' units, an
+    # order that would give one side the later order frames (mirrored starts would not be even)
     if frame % RESTAGGER_PERIOD == RESTAGGER_FIRST:
         v = 0
         for i in range(n):
-            if u[i, ALIVE] == 0.0:
-                continue
-            if u[i, TEAM] == team:
+            if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
                 mem[i, MEM_OPT] = v
-            v = (v + 1) % RESTAGGER_SPREAD
+                v = (v + 1) % RESTAGGER_SPREAD
     # on_unit_damage (l. 13601): hits of the frame just played set auto targets
     for h in range(n):
         # (a hit that kills still alerts the friends: unit_deal_damage calls on_unit_damage first)
@@ -530,8 +530,8 @@ def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
       only when ``order_process_timer`` is 0; it then restarts at ``ORDER_PROCESS_CYCLE`` (8), so
       every 9th frame (``execute_main_order``, l. 7758); else it counts down. All units start at 0
       (``initialize_unit``); at frame ``RESTAGGER_FIRST`` (9) and every ``RESTAGGER_PERIOD`` (150)
-      frames after, the units' timers are set to 0, 1, ..., 7, 0, ... in row order over all living
-      units of both teams (``update_units``, l. 12879). A new order (target taken or dropped) runs
+      frames after, the units' timers are set to 0, 1, ..., 7, 0, ... (``update_units``, l. 12879;
+      ours: over the team's living units in row order, the engine's over its list of all units). A new order (target taken or dropped) runs
       on the next frame (``activate_next_order``, l. 16904: timer 0). A unit in weapon range whose
       weapon is cooling down runs its order again when the weapon is ready (``attack_unit_fire_weapon``,
       l. 2871: timer at most cooldown - 1; the cooldown as this frame's tick leaves it).
