@@ -38,7 +38,8 @@ def test_the_evader_never_fires_so_red_keeps_every_hit_point():
 
 def test_a_duel_plays_the_evader_as_play_evader_games_on_any_number_of_workers():
     sc = scenario_array(make_scenario("3v3"))
-    direct = play_evader_games(5, np.arange(10, dtype=np.int64), evader_setup(sc, TABLE, script_index("builtin"), 600))
+    direct = play_evader_games(5, np.arange(10, dtype=np.int64),
+                               evader_setup(sc, TABLE, script_index("builtin"), 600, DuelConfig().latency))
     for workers in (1, 2):
         cfg = DuelConfig(blue="evader", red="builtin", games=10, seed=5, workers=workers, time_limit=600,
                          progress=False)

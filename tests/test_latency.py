@@ -106,7 +106,8 @@ def test_commands_queue_one_a_frame_and_a_dead_units_are_dropped():
 
 
 PAIRS = [("focus_fire", "focus_fire"), ("attack_closest", "random"), ("random", "attack_weakest"),
-         ("kiter", "focus_fire"), ("builtin", "attack_closest"), ("random", "random")]
+         ("kiter", "focus_fire"), ("builtin", "attack_closest"), ("random", "random"),
+         ("weakest_closest", "no_overkill"), ("no_overkill", "builtin")]
 
 
 @pytest.mark.parametrize(("blue", "red"), PAIRS)
