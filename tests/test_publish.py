@@ -51,8 +51,8 @@ def test_readers_take_either_file(tmp_path):
     assert publish.games_file(tmp_path / "nothing") == tmp_path / "nothing" / "games.csv"
 
 
-def run_publish(root: Path) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "starcraft_rl.run.publish", str(root)], capture_output=True,
+def run_publish(root: Path, *more: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "starcraft_rl.run.publish", str(root), *more], capture_output=True,
                           text=True, check=False, env={**os.environ, "PYTHONPATH": str(REPO)})
 
 
@@ -92,3 +92,17 @@ def test_publish_of_a_folder_without_runs_is_one_line(tmp_path):
     assert result.returncode == 2 and result.stderr.startswith("error: runs=") and len(result.stderr.splitlines()) == 1
     result = run_publish(tmp_path)
     assert result.returncode == 2 and "holds no run folders" in result.stderr
+
+
+def test_publish_keeps_the_networks_of_the_seeds_named_only(tmp_path):
+    runs = tmp_path / "runs"
+    for seed in range(3):
+        folder = write_fake_run(runs / "3v3_nfs" / f"seed{seed}", bernoulli_games(20, 0.5, seed), seed=seed)
+        (folder / "weights.npz").write_bytes(b"nets")
+    result = run_publish(runs, "--weights-seeds", "0")
+    assert result.returncode == 0, result.stderr
+    assert sorted(p.parent.name for p in runs.rglob("weights.npz")) == ["seed0"]
+    assert result.stdout.splitlines()[-1] == "removed weights.npz from 2 runs (kept: seeds 0)"
+    bad = run_publish(runs, "--weights-seeds", "zero")
+    assert bad.returncode == 2 and bad.stderr.startswith("error: --weights-seeds='zero'")
+    assert len(bad.stderr.splitlines()) == 1 and (runs / "3v3_nfs" / "seed0" / "weights.npz").exists()

@@ -169,18 +169,47 @@ def publish(runs: str | Path) -> tuple[list[Path], list[Path]]:
     return todo, done
 
 
+def drop_weights(runs: str | Path, keep_seeds: set[int]) -> list[Path]:
+    """Remove ``weights.npz`` from every finished run folder under ``runs`` whose seed is not in
+    ``keep_seeds``; returns the files removed. The published sweeps keep the networks of seed 0 only:
+    a republish then adds about 7 MB of networks, not 35, and any other seed's networks come back bit
+    for bit by retraining it with its recorded command."""
+    removed = []
+    for run in layout.find_runs(Path(runs)):
+        weights = run.folder / "weights.npz"
+        if run.seed not in keep_seeds and weights.exists():
+            weights.unlink()
+            removed.append(weights)
+    return removed
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    args = list(sys.argv[1:] if argv is None else argv)
-    if len(args) != 1 or args[0].startswith("-"):
-        print("usage: python -m starcraft_rl.run.publish RUNS (a folder of run folders, e.g. results/runs)",
-              file=sys.stderr)
-        return 2
-    runs = Path(args[0])
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m starcraft_rl.run.publish",
+                                     description="compress every finished run's games.csv under RUNS")
+    parser.add_argument("runs", metavar="RUNS", help="a folder of run folders, e.g. results/runs")
+    parser.add_argument("--weights-seeds", default=None, metavar="K,K",
+                        help="keep weights.npz only in the runs of these seeds (e.g. 0); default: keep all")
+    try:
+        args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    except SystemExit as e:
+        return int(e.code or 0)
+    keep = None
+    if args.weights_seeds is not None:
+        try:
+            keep = {int(k) for k in args.weights_seeds.split(",")}
+            assert all(k >= 0 for k in keep)
+        except (ValueError, AssertionError):
+            print(f"error: --weights-seeds={args.weights_seeds!r}: must be seeds >= 0 separated by commas, "
+                  "e.g. 0 or 0,1", file=sys.stderr)
+            return 2
+    runs = Path(args.runs)
     if not runs.is_dir():
-        print(f"error: runs={args[0]!r}: no such folder (the folder holding run folders)", file=sys.stderr)
+        print(f"error: runs={args.runs!r}: no such folder (the folder holding run folders)", file=sys.stderr)
         return 2
     if not layout.find_runs(runs):
-        print(f"error: runs={args[0]!r} holds no run folders (<experiment>/seed<k>)", file=sys.stderr)
+        print(f"error: runs={args.runs!r} holds no run folders (<experiment>/seed<k>)", file=sys.stderr)
         return 2
     try:
         todo, done = publish(runs)
@@ -188,8 +217,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     print(f"compressed {len(todo)} runs' games.csv into {GAMES_GZ}; {len(done)} were already compressed")
+    if keep is not None:
+        removed = drop_weights(runs, keep)
+        print(f"removed weights.npz from {len(removed)} runs (kept: seeds {','.join(map(str, sorted(keep)))})")
     return 0
-
 
 if __name__ == "__main__":
     sys.exit(main())
