@@ -4,6 +4,7 @@
 # make lint        ruff (pinned in pyproject.toml's dev extra)
 # make reproduce-table2   the paper's experiments and Table II (GAMES= SEEDS= WORKERS= OUT= OPPONENT= REPLACE=1)
 # make calibration  every scripted player against builtin, a markdown table (GAMES= WORKERS= OUT=)
+# make publish    compress the published runs' games, keep seed 0's networks (after a republishing sweep)
 # make ablations  one-at-a-time variants of our free choices against builtin (GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=)
 VENV ?= .venv
 PYTHON ?= python3
@@ -77,3 +78,10 @@ ablations: $(STAMP)
 	$(PY) -m starcraft_rl.sweep.ablations --games "$(ABL_GAMES)" --seeds "$(ABL_SEEDS)" --workers "$(WORKERS)" \
 	    $(if $(OUT),--out "$(OUT)") $(if $(RUNS),--runs "$(RUNS)") $(if $(VARIANTS),--variants $(VARIANTS)) \
 	    $(if $(REPLACE),--replace)
+
+# make publish: after a sweep into results/ (make reproduce-table2 [OPPONENT=builtin]), store its runs as
+# published (run/publish.py): games.csv.gz, weights.npz of seed 0 only. Refused while a run is unfinished.
+.PHONY: publish
+publish: $(STAMP)
+	$(PY) -m starcraft_rl.run.publish results/runs --weights-seeds 0
+	$(PY) -m starcraft_rl.run.publish results/builtin/runs --weights-seeds 0
