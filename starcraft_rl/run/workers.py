@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import multiprocessing
 import os
-import sys
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable
+from concurrent.futures import ProcessPoolExecutor
 from typing import Any, TypeVar
 
 T = TypeVar("T")
@@ -22,16 +22,15 @@ THREAD_VARIABLES = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"
 
 
 def pin_threads() -> None:
-    """Limit this process's thread pools to one thread.
+    """Limit this process's thread pools to one thread: the environment variables act on pools not
+    yet started. Called at the start of every worker.
 
-    The environment variables act on pools not yet started; torch's pool (if torch is loaded) is
-    set directly. Called at the start of every worker.
+    It does not touch torch: a forked child that called ``torch.set_num_threads`` after its parent
+    had used torch's pool waited for ever on a futex (seen in ``make test`` on a fresh clone), and
+    the workers never run torch (the hot path is compiled numba).
     """
     for name in THREAD_VARIABLES:
         os.environ[name] = "1"
-    torch = sys.modules.get("torch")
-    if torch is not None:
-        torch.set_num_threads(1)
 
 
 def map_ordered(
@@ -44,7 +43,8 @@ def map_ordered(
 
     ``fn`` must be a module-level function (it is sent to the workers by name). ``on_result`` is
     called in this process with each result as it arrives, in task order (for progress bars).
-    A worker's exception is raised here; the other workers are stopped.
+    A worker's exception is raised here, and so is a worker that dies (``BrokenProcessPool``, where
+    ``multiprocessing.Pool`` would wait for ever); the tasks not yet started are cancelled.
     """
     if workers < 1:
         raise ValueError(f"workers={workers}: need at least 1")
@@ -56,10 +56,15 @@ def map_ordered(
                 on_result(results[-1])
         return results
     context = multiprocessing.get_context("fork")
-    with context.Pool(workers, initializer=pin_threads) as pool:
-        iterator: Iterator[R] = pool.imap(fn, tasks)  # imap keeps task order
-        for result in iterator:
-            results.append(result)
-            if on_result is not None:
-                on_result(result)
+    with ProcessPoolExecutor(workers, mp_context=context, initializer=pin_threads) as pool:
+        futures = [pool.submit(fn, task) for task in tasks]
+        try:
+            for future in futures:  # in task order
+                results.append(future.result())
+                if on_result is not None:
+                    on_result(results[-1])
+        except BaseException:
+            for future in futures:
+                future.cancel()
+            raise
     return results
