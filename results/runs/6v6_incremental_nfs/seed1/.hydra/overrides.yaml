@@ -1,6 +1,3 @@
-- scenario=6v6
-- algo=nfs
+- experiment=6v6_incremental_nfs
 - seed=1
-- games=50000
-- opponent=focus_fire
-- init=results/runs/3v3_nfs/seed1
+- runs=results/runs

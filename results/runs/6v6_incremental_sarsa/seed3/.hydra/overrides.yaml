@@ -1,6 +1,3 @@
-- scenario=6v6
-- algo=sarsa
+- experiment=6v6_incremental_sarsa
 - seed=3
-- games=50000
-- opponent=focus_fire
-- init=results/runs/3v3_sarsa/seed3
+- runs=results/runs

@@ -1,5 +1,3 @@
-- scenario=6v6
-- algo=nfs
+- experiment=6v6_nfs
 - seed=0
-- games=50000
-- opponent=focus_fire
+- runs=results/runs

@@ -1,5 +1,3 @@
-- scenario=6v6
-- algo=sarsa
+- experiment=6v6_sarsa
 - seed=0
-- games=50000
-- opponent=focus_fire
+- runs=results/runs
