@@ -80,7 +80,7 @@ def test_multirun_commands_for_a_hydra_launcher(tmp_path):
 def test_only_unfinished_seeds_go_to_the_launcher(tmp_path):
     experiments = sweep.load_experiments(overrides=["games=20"])
     runs = sweep.plan(sweep.select(experiments, ["3v3_sarsa"]), seeds=3, out=tmp_path, games=20)
-    write_fake_run(runs[1].folder, [1] * 20)
+    write_fake_run(runs[1].folder, [1] * 20, seed=1)  # (a folder of another seed is another run)
     todo = [r for r in runs if sweep.folder_state(r).kind != "finished"]
     (cmd,) = sweep.multirun_commands(todo, tmp_path, "submitit_slurm", games=20)
     assert "seed=0,2" in cmd

@@ -19,10 +19,11 @@ TABLE = unit_table()
 PAIRS = [("focus_fire", "focus_fire"), ("builtin", "random"), ("kiter", "attack_weakest")]
 
 
-def play(seed: int, games, scenario: str = "3v3", blue: str = "focus_fire", red: str = "focus_fire"):
+def play(seed: int, games, scenario: str = "3v3", blue: str = "focus_fire", red: str = "focus_fire",
+         latency: int = 0):
     sc = scenario_array(make_scenario(scenario))
     games = np.asarray(games, dtype=np.int64)
-    return play_scripted_games(seed, games, sc, TABLE, script_index(blue), script_index(red), 2400)
+    return play_scripted_games(seed, games, sc, TABLE, script_index(blue), script_index(red), 2400, True, latency)
 
 
 @pytest.mark.parametrize(("blue", "red"), PAIRS)
@@ -47,7 +48,7 @@ def test_two_workers_give_the_same_results_as_one():
     one, _ = duel_results(cfg)
     two, _ = duel_results(dataclasses.replace(cfg, workers=2))
     assert np.array_equal(one, two)
-    assert np.array_equal(one, play(9, range(3000), "3v3", "builtin", "random"))
+    assert np.array_equal(one, play(9, range(3000), "3v3", "builtin", "random", cfg.latency))
 
 
 def test_the_duel_summary_does_not_depend_on_the_workers():

@@ -97,7 +97,9 @@ def format_table(rows: list[dict], games: int, run_seed: int) -> str:
         "compared: their marines fought on a real map with the engine's pathing and unit pushing (ours: "
         "boxes that block, sim/rules.py move_units), in formations and distances of their maps (ours: "
         "sim/scenarios.py), and their players ordered every few frames through BWAPI's command latency "
-        "(ours: every frame, at once); their `wc` and `nok_nc` (TorchCraft examples) differ in details "
+        f"(ours: every frame, {DuelConfig().latency} frames late, sim/latency.py, as BWAPI's single-player "
+        "latency; `builtin`, the engine's own AI, at once); their `wc` and `nok_nc` (TorchCraft examples) "
+        "differ in details "
         "the scripts' docstrings name; and their figures are quoted, not re-measured."),
         "",
     ]
