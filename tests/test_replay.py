@@ -91,7 +91,8 @@ def test_agent_recording_replays_to_the_same_final_state(tmp_path):
     np.testing.assert_array_equal(first.battle, second.battle)
     np.testing.assert_array_equal(first.result, second.result)
     # recording does not change the game: the same as evaluate's greedy play of game 0
-    np.testing.assert_array_equal(first.result, play_policy(weights, agent, "3v3", "focus_fire", 1, 3)[0])
+    np.testing.assert_array_equal(first.result, play_policy(weights, agent, "3v3", "focus_fire", 1, 3,
+                                                            latency=cfg.latency)[0])
     _assert_last_frame_is_the_result(first)
     assert first.header["players"]["blue"] == {"kind": "run", "run": str(run), "policy": "greedy"}
     assert first.header["players"]["red"]["name"] == "focus_fire"
