@@ -40,7 +40,16 @@ from rich.markup import escape
 
 from starcraft_rl.report.stats import WINDOW, Difference, welch_difference
 from starcraft_rl.run import layout
-from starcraft_rl.sweep.cli import USAGE_EXIT, FolderLock, SweepUsageError, _count, _counts, _Parser, shown
+from starcraft_rl.sweep.cli import (
+    USAGE_EXIT,
+    FolderLock,
+    SweepUsageError,
+    _count,
+    _counts,
+    _Parser,
+    refuse_others,
+    shown,
+)
 from starcraft_rl.sweep.display import STATUS_EVERY_S, Tracker, fmt_seconds, make_display
 from starcraft_rl.sweep.experiments import Experiment, load_experiments
 from starcraft_rl.sweep.plan import FolderState, Run, default_trainer, folder_state
@@ -519,15 +528,8 @@ def prepare(
     except ValueError as e:
         raise SweepUsageError(str(e)) from None
     setup = Setup(args, out, p, {r.name: folder_state(r) for r in p.runs})
-    others = setup.others
-    if others and not args.replace:
-        first = others[0]
-        more = f" (and {len(others) - 1} more run folders)" if len(others) > 1 else ""
-        raise SweepUsageError(
-            f"--runs {runs_root}: {first.folder} holds {setup.states[first.name].holds}{more}, but this trains "
-            f"{first.games} games against {first.opponent}: choose another --runs, or add --replace to delete "
-            "those runs and train them again"
-        )
+    if not args.replace:
+        refuse_others(setup.others, setup.states, f"--runs {runs_root}", "this trains", "--runs")
     return setup
 
 

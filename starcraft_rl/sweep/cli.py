@@ -195,16 +195,23 @@ def prepare(argv: Sequence[str] | None, trainer: Sequence[str] | None = None) ->
     trainer = tuple(trainer) if trainer is not None else default_trainer()
     runs = plan(experiments, args.seeds, out, args.games, args.opponent, trainer)
     setup = Setup(args, out, experiments, runs, {r.name: folder_state(r) for r in runs}, trainer)
-    others = setup.others
-    if others and not args.replace:
-        first = others[0]
-        more = f" (and {len(others) - 1} more run folders)" if len(others) > 1 else ""
-        raise SweepUsageError(
-            f"--out {out}: {first.folder} holds {setup.states[first.name].holds}{more}, but this sweep trains "
-            f"{first.games} games against {first.opponent}: choose another --out, or add --replace to delete "
-            "those runs and train them again"
-        )
+    if not args.replace:
+        refuse_others(setup.others, setup.states, f"--out {out}", "this sweep trains", "--out")
     return setup
+
+
+def refuse_others(others: Sequence[Run], states: dict, where: str, what: str, flag: str) -> None:
+    """SweepUsageError (one line) naming the first of ``others``, folders holding other runs than those
+    planned, unless there are none (the sweep's and the ablations' check before any work)."""
+    if not others:
+        return
+    first = others[0]
+    more = f" (and {len(others) - 1} more run folders)" if len(others) > 1 else ""
+    raise SweepUsageError(
+        f"{where}: {first.folder} holds {states[first.name].holds}{more}, but {what} "
+        f"{first.games} games against {first.opponent}: choose another {flag}, or add --replace to delete "
+        "those runs and train them again"
+    )
 
 
 def shown(command: Sequence[str]) -> str:
