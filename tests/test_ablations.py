@@ -20,7 +20,7 @@ from starcraft_rl.sweep import ablations as ab
 
 TESTS = Path(__file__).parent
 FAKE_TRAINER = (sys.executable, str(TESTS / "fake_trainer.py"))
-TODAY = ("default", "end_reward_all", "reward_scale_1", "temperature_scaled", "nfs_window_500",
+TODAY = ("default", "end_reward_all", "reward_scale_1", "temperature_scaled", "nfs_window_200",
          "action_time_limit_24", "output_init_random")
 """the variants whose keys exist in this checkout (the integrator adds agent.timeout_reward, latency and
 the builtin_nochase script)"""
@@ -53,7 +53,7 @@ def test_the_variant_table_covers_the_issues_choices_once_each():
     assert variant("builtin_nochase").overrides == ("opponent=builtin_nochase",)
     assert variant("latency_0").overrides == ("latency=0",)
     assert variant("end_reward_all").overrides == ("agent.end_reward=all",)
-    assert variant("nfs_window_500").learners == ("nfs",)
+    assert variant("nfs_window_200").learners == ("nfs",)
     assert ab.Variant("all", "", ("algo.nfs_window={games}",)).overrides_for(20000) == ("algo.nfs_window=20000",)
     # 4 experiments: 9 variants (default included) for Sarsa, 10 for NFS -> 38 cells, 114 runs at 3 seeds
     cells = sum(exp.split("_")[1] in v.learners for exp in ab.BASE_EXPERIMENTS for v in ab.VARIANTS)
@@ -75,12 +75,12 @@ def test_the_plan_is_every_variant_on_every_learner_it_applies_to_seed_by_seed(t
     assert [r.seed for r in p.runs] == [0] * 26 + [1] * 26 + [2] * 26
     assert [r.scenario for r in p.runs[:26]] == ["6v6"] * 13 + ["3v3"] * 13  # the slow runs first
     assert len({r.name for r in p.runs}) == len(p.runs)
-    run = next(r for r in p.runs if r.name == "nfs_window_500/6v6_nfs/seed2")
+    run = next(r for r in p.runs if r.name == "nfs_window_200/6v6_nfs/seed2")
     assert run.command == ("scrl", "train", "experiment=6v6_nfs", "seed=2", "games=20000", "opponent=builtin",
-                           "algo.nfs_window=500", f"runs={tmp_path / 'runs' / 'nfs_window_500'}")
-    assert run.folder == tmp_path / "runs" / "nfs_window_500" / "6v6_nfs" / "seed2"
+                           "algo.nfs_window=200", f"runs={tmp_path / 'runs' / 'nfs_window_200'}")
+    assert run.folder == tmp_path / "runs" / "nfs_window_200" / "6v6_nfs" / "seed2"
     assert (run.games, run.opponent, run.algo) == (20000, "builtin", "nfs")
-    assert not any(r.experiment.startswith("nfs_window_500/") and r.algo == "sarsa" for r in p.runs)
+    assert not any(r.experiment.startswith("nfs_window_200/") and r.algo == "sarsa" for r in p.runs)
     default = next(r for r in p.runs if r.name == "default/3v3_sarsa/seed0")
     assert default.command[2:] == ("experiment=3v3_sarsa", "seed=0", "games=20000", "opponent=builtin",
                                    f"runs={tmp_path / 'runs' / 'default'}")
@@ -194,17 +194,17 @@ def test_an_unfinished_run_is_left_out_and_named(tmp_path):
 
 def test_the_machinery_runs_skips_finished_runs_and_refuses_another_games_count(tmp_path, capsys):
     argv = ["--games", "40", "--seeds", "2", "--workers", "2", "--out", str(tmp_path / "out"),
-            "--experiments", "3v3_sarsa", "6v6_nfs", "--variants", "nfs_window_500"]
+            "--experiments", "3v3_sarsa", "6v6_nfs", "--variants", "nfs_window_200"]
     assert ab.main(argv, trainer=FAKE_TRAINER, variants=today()) == 0
     out = capsys.readouterr().out
     assert "6 runs (3 variant x experiment cells" in out
     runs = tmp_path / "out" / "runs"
     assert sorted(str(p.parent.relative_to(runs)) for p in runs.rglob("summary.json")) == [
         "default/3v3_sarsa/seed0", "default/3v3_sarsa/seed1", "default/6v6_nfs/seed0", "default/6v6_nfs/seed1",
-        "nfs_window_500/6v6_nfs/seed0", "nfs_window_500/6v6_nfs/seed1"]
-    assert "algo.nfs_window=500" in (runs / "nfs_window_500" / "6v6_nfs" / "seed1" / "train.log").read_text()
+        "nfs_window_200/6v6_nfs/seed0", "nfs_window_200/6v6_nfs/seed1"]
+    assert "algo.nfs_window=200" in (runs / "nfs_window_200" / "6v6_nfs" / "seed1" / "train.log").read_text()
     md = (tmp_path / "out" / "table.md").read_text()
-    assert "| 6v6_nfs | nfs_window_500 | 2 |" in md and "| 3v3_sarsa | default | 2 |" in md
+    assert "| 6v6_nfs | nfs_window_200 | 2 |" in md and "| 3v3_sarsa | default | 2 |" in md
     assert (tmp_path / "out" / "ablations.png").exists()
     assert ab.main(argv, trainer=FAKE_TRAINER, variants=today()) == 0
     assert "all 6 runs have finished" in capsys.readouterr().out
