@@ -1,5 +1,4 @@
-- scenario=3v3
-- algo=sarsa
+- experiment=3v3_sarsa
 - seed=4
-- games=50000
 - opponent=builtin
+- runs=results/builtin/runs

@@ -1,9 +1,9 @@
 hydra:
   run:
-    dir: results/builtin/runs/6v6_incremental_nfs/seed0
+    dir: ${runs}/${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   sweep:
-    dir: runs
-    subdir: ${scenario}/${algo.name}/seed${seed}
+    dir: ${runs}
+    subdir: ${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   launcher:
     _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
   sweeper:
@@ -14,8 +14,9 @@ hydra:
     app_name: scrl train
     header: 'scrl train: train the agent with online Sarsa (algo=sarsa) or neural-fitted
       Sarsa (algo=nfs)'
-    footer: 'example: scrl train algo=nfs scenario=3v3 seed=0   (run folder: runs/3v3/nfs/seed0;
-      hydra.run.dir=... to choose)'
+    footer: "examples: scrl train algo=nfs scenario=3v3 seed=0   (run folder: runs/3v3_nfs/seed0;\
+      \ runs=... for another root)\n          scrl train experiment=6v6_incremental_nfs\
+      \ seed=3   (runs/6v6_incremental_nfs/seed3, from runs/3v3_nfs/seed3)"
     template: '${hydra.help.header}
 
 
@@ -99,19 +100,16 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.run.dir=results/builtin/runs/6v6_incremental_nfs/seed0
     - hydra.mode=RUN
     task:
-    - scenario=6v6
-    - algo=nfs
+    - experiment=6v6_incremental_nfs
     - seed=0
-    - games=50000
     - opponent=builtin
-    - init=results/builtin/runs/3v3_nfs/seed0
+    - runs=results/builtin/runs
   job:
     name: train
     chdir: null
-    override_dirname: algo=nfs,games=50000,init=results/builtin/runs/3v3_nfs/seed0,opponent=builtin,scenario=6v6,seed=0
+    override_dirname: experiment=6v6_incremental_nfs,opponent=builtin,runs=results/builtin/runs,seed=0
     id: ???
     num: ???
     config_name: train
@@ -138,6 +136,7 @@ hydra:
       provider: schema
     output_dir: results/builtin/runs/6v6_incremental_nfs/seed0
     choices:
+      experiment: 6v6_incremental_nfs
       algo: nfs
       hydra/env: default
       hydra/callbacks: null

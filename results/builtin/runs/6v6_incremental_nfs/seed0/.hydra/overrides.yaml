@@ -1,6 +1,4 @@
-- scenario=6v6
-- algo=nfs
+- experiment=6v6_incremental_nfs
 - seed=0
-- games=50000
 - opponent=builtin
-- init=results/builtin/runs/3v3_nfs/seed0
+- runs=results/builtin/runs

@@ -13,6 +13,7 @@ algo:
   nfs_epochs: 1
   init_scale: 1.0
   output_init_scale: 0.0
+  precision: float64
 agent:
   max_units: 6
   grid_cells: 9
@@ -26,13 +27,17 @@ agent:
   kill_reward: 60.0
   win_reward: 60.0
   loss_reward: -60.0
+  timeout_reward: -60.0
   reward_scale: 0.016666666666666666
   temperature_units: raw
   dead_reward: mean_living
+  end_reward: living
 seed: 4
 games: 50000
 opponent: builtin
-init: runs/3v3_nfs/seed4
+init: ${runs}/3v3_nfs/seed${seed}
 time_limit: 2400
+latency: 2
 checkpoint_every: 1000
 progress: true
+runs: results/builtin/runs

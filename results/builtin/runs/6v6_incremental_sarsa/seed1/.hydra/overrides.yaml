@@ -1,6 +1,4 @@
-- scenario=6v6
-- algo=sarsa
+- experiment=6v6_incremental_sarsa
 - seed=1
-- games=50000
 - opponent=builtin
-- init=results/builtin/runs/3v3_sarsa/seed1
+- runs=results/builtin/runs

@@ -1,6 +1,4 @@
-- scenario=6v6
-- algo=sarsa
+- experiment=6v6_incremental_sarsa
 - seed=2
-- games=50000
 - opponent=builtin
-- init=results/builtin/runs/3v3_sarsa/seed2
+- runs=results/builtin/runs

@@ -1,5 +1,4 @@
-- scenario=6v6
-- algo=nfs
+- experiment=6v6_nfs
 - seed=2
-- games=50000
 - opponent=builtin
+- runs=results/builtin/runs

@@ -1,5 +1,4 @@
-- scenario=6v6
-- algo=sarsa
+- experiment=6v6_sarsa
 - seed=3
-- games=50000
 - opponent=builtin
+- runs=results/builtin/runs
