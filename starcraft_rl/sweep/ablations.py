@@ -97,7 +97,7 @@ VARIANTS: tuple[Variant, ...] = (
             "NFS window 50, action limit 48 frames, timeout reward -60, latency 2, builtin chases, "
             "zero output layer)", ()),
     Variant("end_reward_all", "end-of-game reward to every unit that decided, dead or alive (the "
-            "published runs' rule), not only the living", ("agent.end_reward=all",)),
+            "earlier rule), not only the living", ("agent.end_reward=all",)),
     Variant("reward_scale_1", "rewards unscaled (reward_scale 1, a kill is worth 60) instead of 1/60",
             ("agent.reward_scale=1.0",)),
     Variant("temperature_scaled", "eq. 4's temperature divides Q as the networks hold it (scaled), not "
