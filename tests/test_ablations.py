@@ -206,6 +206,8 @@ def test_the_machinery_runs_skips_finished_runs_and_refuses_another_games_count(
     md = (tmp_path / "out" / "table.md").read_text()
     assert "| 6v6_nfs | nfs_window_200 | 2 |" in md and "| 3v3_sarsa | default | 2 |" in md
     assert (tmp_path / "out" / "ablations.png").exists()
+    # the sittings log beside the table, a copy of the runs root's
+    assert (tmp_path / "out" / "sweep.json").read_bytes() == (runs / "sweep.json").read_bytes()
     assert ab.main(argv, trainer=FAKE_TRAINER, variants=today()) == 0
     assert "all 6 runs have finished" in capsys.readouterr().out
     assert ab.main(["--games", "50", *argv[2:]], trainer=FAKE_TRAINER, variants=today()) == 2

@@ -72,6 +72,8 @@ RESULTS = Path("results")
 DEFAULT = "default"
 """the name of the baseline: today's defaults, no override"""
 FIGURE = "ablations.png"
+SITTINGS = "sweep.json"
+"""the runs root's sittings log (sweep/sittings.py), copied beside the table"""
 _NAME = re.compile(r"^[a-z0-9_]+$")
 
 
@@ -415,14 +417,15 @@ def _wall_time(runs_root: Path) -> float | None:
     import json
 
     try:
-        return float(json.loads((Path(runs_root) / "sweep.json").read_text())["wall_time_s"])
+        return float(json.loads((Path(runs_root) / SITTINGS).read_text())["wall_time_s"])
     except (OSError, ValueError, KeyError, TypeError):
         return None
 
 
 def write_outputs(p: Plan, out: Path) -> tuple[list[Row], list[str]]:
-    """table.md, table.csv, runs.csv and the figure of the plan's finished runs, into ``out`` (made in a
-    temporary folder there and moved into place, so a failure leaves the old files)."""
+    """table.md, table.csv, runs.csv and the figure of the plan's finished runs, and a copy of the runs'
+    sittings log (``<runs>/sweep.json``: when, how long, on what machine; if there is one), into ``out``
+    (made in a temporary folder there and moved into place, so a failure leaves the old files)."""
     results, missing = collect(p)
     rows = table_rows(p.cells, results)
     out.mkdir(parents=True, exist_ok=True)
@@ -432,7 +435,12 @@ def write_outputs(p: Plan, out: Path) -> tuple[list[Row], list[str]]:
         write_table_csv(rows, staging / "table.csv")
         write_table_md(rows, staging / "table.md", p.games, p.seeds, missing, _wall_time(p.runs_root))
         write_figure(rows, staging / FIGURE)
-        for name in ("runs.csv", "table.csv", "table.md", FIGURE):
+        names = ["runs.csv", "table.csv", "table.md", FIGURE]
+        sittings = Path(p.runs_root) / SITTINGS
+        if sittings.is_file():
+            shutil.copyfile(sittings, staging / SITTINGS)
+            names.append(SITTINGS)
+        for name in names:
             os.replace(staging / name, out / name)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
