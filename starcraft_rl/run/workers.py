@@ -64,7 +64,6 @@ def map_ordered(
                 if on_result is not None:
                     on_result(results[-1])
         except BaseException:
-            for future in futures:
-                future.cancel()
+            pool.shutdown(cancel_futures=True)  # the tasks not yet started; the running ones end
             raise
     return results
