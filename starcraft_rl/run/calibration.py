@@ -99,8 +99,7 @@ def format_table(rows: list[dict], games: int, run_seed: int) -> str:
         "sim/scenarios.py), and their players ordered every few frames through BWAPI's command latency "
         f"(ours: every frame, {DuelConfig().latency} frames late, sim/latency.py, as BWAPI's single-player "
         "latency; `builtin`, the engine's own AI, at once); their `wc` and `nok_nc` (TorchCraft examples) "
-        "differ in details "
-        "the scripts' docstrings name; and their figures are quoted, not re-measured."),
+        "differ in details the scripts' docstrings name; and their figures are quoted, not re-measured."),
         "",
     ]
     return "\n".join(lines)
