@@ -1,6 +1,7 @@
 # make test        create .venv if missing, install the project (pinned deps), run the fast tests
 # make test-slow   every test, the slow ones too
 # make bench       simulator (and other) benchmarks, one core
+# make bench-ab    this checkout's speed against another commit's, interleaved in one sitting (BASE= ROUNDS=)
 # make lint        ruff (pinned in pyproject.toml's dev extra)
 # make reproduce-table2   the paper's experiments and Table II (GAMES= SEEDS= WORKERS= OUT= OPPONENT= REPLACE=1)
 # make calibration  every scripted player against builtin, a markdown table (GAMES= WORKERS= OUT=)
@@ -12,7 +13,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 PYTEST_ARGS ?=
 
-.PHONY: install test test-slow bench lint
+.PHONY: install test test-slow bench bench-ab lint
 
 install: $(STAMP)
 
@@ -32,6 +33,10 @@ test-slow: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) -m benchmarks.run $(BENCH)
+
+# without BASE=, the commit before the speed work (benchmarks/ab.py: BEFORE_SPEED_WORK); ROUNDS= default 3
+bench-ab: $(STAMP)
+	$(PY) -m benchmarks.ab $(if $(BASE),--base $(BASE)) $(if $(ROUNDS),--rounds $(ROUNDS))
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check starcraft_rl tests benchmarks

@@ -1,4 +1,5 @@
-"""Run every benchmark module's ``main()``: ``python -m benchmarks.run [NAME ...]`` (default: all).
+"""Run every benchmark module's ``main()``: ``python -m benchmarks.run [NAME ...]`` (default: all
+but the opt-in ones, ``OPT_IN``, which run only when named).
 
 Benchmarks are the modules of this folder (all but this one), run in name order, one at a time,
 each on one core. A benchmark that fails is reported at the end and makes the exit status 1; the
@@ -20,6 +21,10 @@ for _name in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUM
     os.environ[_name] = "1"
 
 
+OPT_IN = ("ab",)
+"""benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes"""
+
+
 def benchmark_names() -> list[str]:
     here = Path(__file__).resolve().parent
     return sorted(m.name for m in pkgutil.iter_modules([str(here)]) if m.name not in ("run", "__init__"))
@@ -39,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     pin_to_one_core()
     failed = []
-    for name in argv or names:
+    for name in argv or [n for n in names if n not in OPT_IN]:
         print(f"== benchmarks.{name}", flush=True)
         start = time.perf_counter()
         try:

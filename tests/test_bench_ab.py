@@ -1,0 +1,46 @@
+"""benchmarks/ab.py: the same-sitting comparison with another commit (on tiny budgets, with this
+checkout as both sides, so nothing is checked out or compiled anew)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+from benchmarks import ab
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def test_compare_same_tree_plays_the_same_games():
+    lines = []
+    rows = ab.compare(REPO, REPO, ["3v3-sarsa", "duel"], ["float64"], games=20, rounds=1, duel_games=200,
+                      report=lines.append)
+    assert [(r["item"], r["precision"]) for r in rows] == [("3v3-sarsa", "float64"), ("duel", "-")]
+    for r in rows:
+        # two fresh processes on the same code and seed: the same games.csv / duel results
+        assert r["same_games"], r
+        assert r["base"] > 0 and r["head"] > 0 and abs(r["ratio"] - r["head"] / r["base"]) < 1e-12
+    assert len(lines) == 2 and "yes" in lines[0]
+
+
+def test_bad_base_is_one_line_and_exit_2():
+    p = subprocess.run([sys.executable, "-m", "benchmarks.ab", "--base", "no-such-commit-xyz"], cwd=REPO,
+                       check=False, capture_output=True, text=True)
+    assert p.returncode == 2
+    assert p.stderr.strip().splitlines() == [
+        f"error: --base 'no-such-commit-xyz' is not a commit of this repository ({REPO})"]
+    assert "Traceback" not in p.stderr
+
+
+def test_bad_item_is_one_line_and_exit_2():
+    p = subprocess.run([sys.executable, "-m", "benchmarks.ab", "--items", "9v9-sarsa"], cwd=REPO,
+                       check=False, capture_output=True, text=True)
+    assert p.returncode == 2
+    assert p.stderr.strip() == f"error: --items '9v9-sarsa' is not one of {', '.join(ab.ITEMS)}"
+
+
+def test_ab_is_opt_in_under_benchmarks_run():
+    from benchmarks import run
+
+    assert "ab" in run.benchmark_names() and "ab" in run.OPT_IN
