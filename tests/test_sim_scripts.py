@@ -47,6 +47,7 @@ from starcraft_rl.sim.scripts import (
     focus_fire,
     kiter,
     legacy_builtin,
+    living_centroid,
     no_overkill,
     random_player,
     script_index,
@@ -350,3 +351,13 @@ def test_a_script_against_itself_from_mirrored_starts_is_even(script):
     half = z * 0.5 / np.sqrt(decided)
     assert decided > games / 2, f"{script}: {games - decided} draws of {games}"
     assert abs(wins / decided - 0.5) <= half, f"{script}: blue won {wins} of {decided} decided games"
+
+
+def test_living_centroid_is_the_mean_of_the_living_in_row_order():
+    u = place_units([(10.0, 20.0), (40.5, 60.0), (100.0, 7.0)], [(300.0, 200.0), (330.0, 260.0)], TABLE)
+    u[1, ALIVE] = 0.0
+    # summed in row order, then divided: the scripts' own arithmetic
+    assert living_centroid(u, BLUE) == ((10.0 + 100.0) / 2, (20.0 + 7.0) / 2, 2)
+    assert living_centroid(u, RED) == ((300.0 + 330.0) / 2, (200.0 + 260.0) / 2, 2)
+    u[3:, ALIVE] = 0.0
+    assert living_centroid(u, RED) == (0.0, 0.0, 0)

@@ -14,6 +14,7 @@ import math
 
 from starcraft_rl.sim.battle import (
     ALIVE,
+    BLUE,
     BULLET_TARGET,
     COOLDOWN,
     HIT_BY,
@@ -27,6 +28,7 @@ from starcraft_rl.sim.battle import (
     ORDER_X,
     ORDER_Y,
     RECEIVED,
+    RED,
     TEAM,
     TYPE,
     X,
@@ -132,11 +134,9 @@ def closest_enemies(u, i: int, reach, dist):
     return best_in, best
 
 
-@kernel
-def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
-    """Every unit shoots the same enemy: the one with the fewest hit points among those that any of
-    our units can reach (in weapon range now), ties broken by centre distance to our centroid, then
-    by row. With no enemy in reach, every unit walks toward (attacks) the enemy closest to itself."""
+@inline_kernel
+def living_centroid(u, team: int):
+    """(mean x, mean y, count) of ``team``'s living units, summed in row order; (0, 0, 0) if none."""
     cx, cy, n = 0.0, 0.0, 0
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
@@ -144,9 +144,18 @@ def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             cy += u[i, Y]
             n += 1
     if n == 0:
+        return 0.0, 0.0, 0
+    return cx / n, cy / n, n
+
+
+@kernel
+def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+    """Every unit shoots the same enemy: the one with the fewest hit points among those that any of
+    our units can reach (in weapon range now), ties broken by centre distance to our centroid, then
+    by row. With no enemy in reach, every unit walks toward (attacks) the enemy closest to itself."""
+    cx, cy, n = living_centroid(u, team)
+    if n == 0:
         return
-    cx /= n
-    cy /= n
     best, best_hp, best_d = -1, 1e18, 1e18
     for j in range(u.shape[0]):
         if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or u[j, HP] > best_hp:
@@ -308,16 +317,9 @@ def legacy_builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             if t >= 0 and u[t, ALIVE] == 1.0 and reach[f, t] == 1.0:
                 continue
             mem[f, MEM_TARGET] = a
-    cx, cy, m = 0.0, 0.0, 0
-    for j in range(n):
-        if u[j, ALIVE] == 1.0 and u[j, TEAM] != team:
-            cx += u[j, X]
-            cy += u[j, Y]
-            m += 1
+    cx, cy, m = living_centroid(u, RED if team == BLUE else BLUE)  # the enemies'
     if m == 0:
         return
-    cx /= m
-    cy /= m
     k = -1  # index within the team: staggers the rescans the same way for both sides
     for i in range(n):
         if u[i, TEAM] != team:
@@ -410,16 +412,11 @@ def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None
     """``builtin`` (``chase``) and ``builtin_nochase``: see builtin's docstring."""
     n = u.shape[0]
     if frame == 0:  # the attack-move point, given once at the start (as a map trigger would)
-        cx, cy, m = 0.0, 0.0, 0
-        for j in range(n):
-            if u[j, ALIVE] == 1.0 and u[j, TEAM] != team:
-                cx += u[j, X]
-                cy += u[j, Y]
-                m += 1
+        cx, cy, m = living_centroid(u, RED if team == BLUE else BLUE)  # the enemies'
         for i in range(n):
             if u[i, TEAM] == team and m > 0:
-                mem[i, MEM_GOAL_X] = cx / m
-                mem[i, MEM_GOAL_Y] = cy / m
+                mem[i, MEM_GOAL_X] = cx
+                mem[i, MEM_GOAL_Y] = cy
     # update_units: re-staggering of every unit's order_process_timer. Ours: counted over the team's
     # own living units in row order; the engine counts over its one list of both players' units, an
     # order that would give one side the later order frames (mirrored starts would not be even)
@@ -652,16 +649,9 @@ def weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     condition. TorchCraft measures the tie's distance with its own ``utils.distance`` and does not
     reset it when a weaker enemy turns up, and its players give orders every 9 frames; we use the
     engine's centre ``xy_length`` and order every frame.) Pure."""
-    cx, cy, n = 0.0, 0.0, 0
-    for i in range(u.shape[0]):
-        if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
-            cx += u[i, X]
-            cy += u[i, Y]
-            n += 1
+    cx, cy, n = living_centroid(u, team)
     if n == 0:
         return
-    cx /= n
-    cy /= n
     best, best_hp, best_d = -1, 1e18, 1e18
     for j in range(u.shape[0]):
         if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or u[j, HP] > best_hp:
