@@ -65,6 +65,36 @@ decisions 470, update 190. In float64 the hidden layers run at the rate of this 
 fused multiply-adds and, in a run, of its L2 cache (a 6v6 decision reads 90 KB of weights);
 ``algo.precision=float32`` halves the bytes, fuses the multiply-adds and takes a rational tanh
 (other numbers, though the first 2,000 games of every run above came out the same).
+
+Measured on 2026-12-18 (the machine then an AMD EPYC at 2.0 GHz), for whoever looks for the next
+exact gain; each with its command or the code it would change, same sitting, interleaved:
+
+- the row kernel runs at 4.0 G multiply-adds a second on rows in L1 (``peak_mac_rate``), about two
+  multiply-adds a cycle, and at 3.1-3.2 on rows drawn at random from
+  the two 671 x 50 hidden layers (537 KB, beyond this core's 512 KB L2). Padding rows to 56
+  columns does not raise the useful rate (``peak_mac_rate(hidden=56)``: 4.4-4.5 counting 56, so
+  4.0 counting the 50 that matter);
+- prefetching the row four inputs ahead (``llvm.prefetch``) raised the random-row rate to 3.7 but
+  made no difference to training (``make bench-ab`` style, HEAD against the prefetching kernels,
+  best of 3: 0.97x, 0.98x, 1.06x, 0.93x for 3v3 Sarsa, 3v3 NFS, 6v6 Sarsa, 6v6 NFS, within the
+  noise): the rows a run
+  reads are mostly in cache;
+- computing every attacker's turn first, then the branchy rest of ``fire_weapons`` (to overlap
+  the square roots and divisions), played the same frames and was slower (620-631 vs 576-583 ns a
+  frame, a harness's copy of the state and full cache refresh included, on the positions of
+  random against attack_closest);
+- a 3v3 Sarsa game spends about 19 us a game outside the compiled calls (the Python of
+  ``Trainer.play_one``), about 12 us dispatching ``play_agent_game`` (numba types its three
+  named tuples in Python), and a checkpoint costs 8-11 ms (two per 2,000 games): together about
+  40 us, 8 % of a game at 2,000 games a second;
+- each extra call of the opponent's script a frame cost about 17 us a game, 3 % of a 3v3 Sarsa game (two
+  runs each, noisy), so skipping it in frames where nothing it reads changed (as the scripted loop
+  does) would save less than that.
+
+So in float64 the learners' three passes over the sparse rows (3 nnz H a transition, 2 nnz H a
+decision) run near this core's rate for separate multiplies and adds; the remaining exact gains
+are a few percent each, and a factor of two needs the fused single-precision arithmetic of
+``algo.precision=float32``.
 """
 
 from __future__ import annotations
