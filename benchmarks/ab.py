@@ -52,6 +52,8 @@ has = {"latency": "latency" in {f.name for f in dataclasses.fields(TrainConfig)}
        "end_reward": "end_reward" in {f.name for f in dataclasses.fields(AgentConfig)},
        "precision": "precision" in {f.name for f in dataclasses.fields(LearnerConfig)}}
 if spec["what"] == "probe":
+    import starcraft_rl
+    has["package"] = os.path.dirname(os.path.abspath(starcraft_rl.__file__))
     print(json.dumps(has))
     sys.exit(0)
 if spec["what"] == "duel":
@@ -130,8 +132,12 @@ def resolve_commit(commit: str, repo: Path) -> str:
 def compare(base_tree: Path, head_tree: Path, items, precisions, games: int, rounds: int, duel_games: int,
             report=print) -> list[dict]:
     """Interleaved rounds of every item on both trees; one row per item and precision."""
-    has_base = measure(base_tree, {"what": "probe"})
-    old_rules = not has_base["latency"]
+    probes = {}
+    for tree in (base_tree, head_tree):  # each tree's processes must run that tree's code
+        probes[tree] = measure(tree, {"what": "probe"})
+        if not Path(probes[tree]["package"]).resolve().is_relative_to(Path(tree).resolve()):
+            raise BenchError(f"processes on {tree} import starcraft_rl from {probes[tree]['package']}, not from that tree")
+    old_rules = not probes[base_tree]["latency"]
     rows = []
     for item in items:
         if item == "duel":
