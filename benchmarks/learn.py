@@ -87,6 +87,9 @@ exact gain; each with its command or the code it would change, same sitting, int
   ``Trainer.play_one``), about 12 us dispatching ``play_agent_game`` (numba types its three
   named tuples in Python), and a checkpoint costs 8-11 ms (two per 2,000 games): together about
   40 us, 8 % of a game at 2,000 games a second;
+- compiling the kernels with numba's ``error_model="numpy"`` (no zero test before each division;
+  the same results wherever nothing divides by zero): 1.03x on the random duel and on 3v3 Sarsa,
+  within the noise;
 - each extra call of the opponent's script a frame cost about 17 us a game, 3 % of a 3v3 Sarsa game (two
   runs each, noisy), so skipping it in frames where nothing it reads changed (as the scripted loop
   does) would save less than that.
