@@ -32,6 +32,9 @@ import sys
 import tempfile
 from pathlib import Path
 
+from starcraft_rl.compile_cache import FOLDER_PREFIX
+from starcraft_rl.run.workers import THREAD_VARIABLES
+
 BEFORE_SPEED_WORK = "e0a6c9f"
 """the code just before the speed work (learner kernels, float32, the random shortcut): the base
 the speed figures of the README and benchmarks/learn.py compare with"""
@@ -100,9 +103,14 @@ class BenchError(Exception):
 
 
 def _env(tree: Path) -> dict:
+    """The environment of a measurement on ``tree``: its code first on the path, one thread per pool,
+    and numba's cache as a fresh shell would choose it (a per-version folder that importing this
+    package set here would hold another tree's code, or send a base without that mechanism there)."""
     env = dict(os.environ, PYTHONPATH=str(tree))
-    for name in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUMBA_NUM_THREADS"):
+    for name in THREAD_VARIABLES:
         env[name] = "1"
+    if Path(env.get("NUMBA_CACHE_DIR", "")).name.startswith(FOLDER_PREFIX):
+        del env["NUMBA_CACHE_DIR"]
     return env
 
 

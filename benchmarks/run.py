@@ -16,9 +16,11 @@ import time
 import traceback
 from pathlib import Path
 
+from starcraft_rl.run.workers import pin_threads
+
 # one core, one thread per pool: set before numpy, numba or torch are imported by a benchmark
-for _name in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUMBA_NUM_THREADS"):
-    os.environ[_name] = "1"
+# (importing the package and its workers module imports none of them)
+pin_threads()
 
 
 OPT_IN = ("ab",)
