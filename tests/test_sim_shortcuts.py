@@ -21,13 +21,21 @@ from starcraft_rl.sim.battle import (
     ORDER_STOP,
     RED,
     TEAM,
+    TYPE,
     X,
     Y,
     empty_events,
     place_units,
 )
 from starcraft_rl.sim.game import play_scripted_games
-from starcraft_rl.sim.geometry import drop_dead_from_geometry, refresh_geometry, update_geometry
+from starcraft_rl.sim.geometry import (
+    boxes_overlap,
+    centre_distance,
+    drop_dead_from_geometry,
+    in_weapon_range,
+    refresh_geometry,
+    update_geometry,
+)
 from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
 from starcraft_rl.sim.rules import (
     CH_ALIVE,
@@ -245,6 +253,45 @@ def test_refreshing_the_geometry_for_the_movers_equals_measuring_every_pair():
         np.testing.assert_array_equal(dist, d2)
     same_team = u[:, TEAM][:, None] == u[:, TEAM][None, :]
     assert not reach[same_team].any() and not dist[same_team].any()  # allies are not measured
+
+
+def test_geometry_and_collisions_of_mixed_unit_types_follow_each_pairs_own_boxes(monkeypatch):
+    # the loops take the box and range numbers once when every unit is of one type (all battles
+    # today are of marines); a table of two types takes the other path, held here to the
+    # per-pair definitions (in_weapon_range, centre_distance, boxes_overlap)
+    big = dict(UNIT_TYPES["marine"], box_left=15.0, box_up=12.0, box_right=14.0, box_down=16.0, weapon_range=160.0)
+    monkeypatch.setitem(UNIT_TYPES, "big", big)
+    table = unit_table(["marine", "big"])
+    rng = np.random.default_rng(1)
+    n = 10
+    for trial in range(40):
+        u = place_units([(0.0, 0.0)] * 5, [(0.0, 0.0)] * 5, table)
+        # on a lattice 45 px apart (boxes at most 30 px wide), jittered, shuffled: no overlap at the start
+        cells = rng.permutation(40)[:n]
+        u[:, X] = 40.0 + 45.0 * (cells % 8) + rng.uniform(-5, 5, n)
+        u[:, Y] = 40.0 + 45.0 * (cells // 8) + rng.uniform(-5, 5, n)
+        u[:, TYPE] = rng.integers(0, 2, n) if trial % 4 else 1.0  # every fourth: all of type 1
+        u[rng.integers(0, n), ALIVE] = 0.0
+        reach, dist = np.zeros((n, n)), np.zeros((n, n))
+        update_geometry(u, table, reach, dist)
+        for i in range(n):
+            for j in range(n):
+                if u[i, TEAM] == u[j, TEAM]:
+                    continue
+                ti, tj = int(u[i, TYPE]), int(u[j, TYPE])
+                assert dist[i, j] == centre_distance(u[i, X], u[i, Y], u[j, X], u[j, Y])
+                alive = u[i, ALIVE] == 1.0 and u[j, ALIVE] == 1.0
+                assert reach[i, j] == float(alive and in_weapon_range(u[i, X], u[i, Y], u[j, X], u[j, Y], table, ti, tj))
+        # every unit walks toward the arena's centre: no two living boxes ever overlap
+        for i in range(n):
+            move(u, i, 250.0, 200.0)
+        ev = empty_events(n)
+        state = new_state(trial, 0, SIM_STREAM)
+        for _ in range(60):
+            tick(u, ev, table, reach, dist, 500.0, 400.0, state)
+            living = [i for i in range(n) if u[i, ALIVE] == 1.0]
+            for i, j in itertools.combinations(living, 2):
+                assert not boxes_overlap(u[i, X], u[i, Y], u[j, X], u[j, Y], table, int(u[i, TYPE]), int(u[j, TYPE]))
 
 
 def test_is_pure_names_the_pure_scripts():

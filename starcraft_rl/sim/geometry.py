@@ -66,24 +66,63 @@ def centre_distance(ax: float, ay: float, bx: float, by: float) -> int:
 
 
 @inline_kernel
-def boxes_overlap(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int) -> bool:
-    """Whether two bounding boxes share a pixel (the collision test of the movement rule)."""
+def box_sums(table, ta: int, tb: int):
+    """``boxes_overlap``'s four limits for a box of type ta and one of type tb: a's right + b's
+    left + 1, a's left + b's right + 1, a's down + b's up + 1, a's up + b's down + 1."""
+    return (table[ta, BOX_RIGHT] + table[tb, BOX_LEFT] + 1.0, table[ta, BOX_LEFT] + table[tb, BOX_RIGHT] + 1.0,
+            table[ta, BOX_DOWN] + table[tb, BOX_UP] + 1.0, table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0)
+
+
+@inline_kernel
+def boxes_overlap_at(ax: float, ay: float, bx: float, by: float, s) -> bool:
+    """``boxes_overlap`` with its limits ``s`` (``box_sums``) computed beforehand."""
     dx = bx - ax
     dy = by - ay
     # b right of a overlaps if dx < a's right + b's left + 1, b left of a if -dx < a's left +
     # b's right + 1; the test for the other side always holds (box extents are >= 0), so both
     # sides are tested at once: one well-predicted branch (most units are far apart) per axis.
-    if (dx >= table[ta, BOX_RIGHT] + table[tb, BOX_LEFT] + 1.0) | (-dx >= table[ta, BOX_LEFT] + table[tb, BOX_RIGHT] + 1.0):
+    if (dx >= s[0]) | (-dx >= s[1]):
         return False
-    return (dy < table[ta, BOX_DOWN] + table[tb, BOX_UP] + 1.0) & (-dy < table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0)
+    return (dy < s[2]) & (-dy < s[3])
+
+
+@inline_kernel
+def boxes_overlap(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int) -> bool:
+    """Whether two bounding boxes share a pixel (the collision test of the movement rule)."""
+    return boxes_overlap_at(ax, ay, bx, by, box_sums(table, ta, tb))
 
 
 MASK_ROWS = 63  # rows that fit in the int64 bit mask of movers (refresh_geometry)
 
 
 @inline_kernel
-def _measure_pair(u, table, reach, dist, i: int, j: int) -> None:
-    """``dist`` and ``reach`` both ways for units i and j of opposing teams (see update_geometry)."""
+def pair_constants(table, ti: int, tj: int):
+    """The whole-pixel numbers ``_measure_pair`` needs for a unit of type ti and one of type tj:
+    box_gap's four sums (a's right + b's left + 1, a's left + b's right + 1, a's down + b's up + 1,
+    a's up + b's down + 1) and both weapon ranges. Box extents are whole pixels (units.unit_table
+    checks), so these sums of integers are what box_gap computes."""
+    return (int(table[ti, BOX_RIGHT]) + int(table[tj, BOX_LEFT]) + 1,
+            int(table[ti, BOX_LEFT]) + int(table[tj, BOX_RIGHT]) + 1,
+            int(table[ti, BOX_DOWN]) + int(table[tj, BOX_UP]) + 1,
+            int(table[ti, BOX_UP]) + int(table[tj, BOX_DOWN]) + 1,
+            int(table[ti, WEAPON_RANGE]), int(table[tj, WEAPON_RANGE]))
+
+
+@inline_kernel
+def one_type(u) -> int:
+    """The unit type of every row if they are all of one type (the usual all-marine battle), else
+    -1: the loops below then take ``pair_constants`` once instead of for every pair."""
+    t = u[0, TYPE]
+    for k in range(1, u.shape[0]):
+        if u[k, TYPE] != t:
+            return -1
+    return int(t)
+
+
+@inline_kernel
+def _measure_pair(u, reach, dist, i: int, j: int, c) -> None:
+    """``dist`` and ``reach`` both ways for units i and j of opposing teams (see update_geometry),
+    with ``c`` their ``pair_constants``."""
     dx = int(u[j, X] - u[i, X])  # truncation toward zero: whole pixels of difference
     dy = int(u[j, Y] - u[i, Y])
     d = float(xy_length(dx, dy))
@@ -93,17 +132,20 @@ def _measure_pair(u, table, reach, dist, i: int, j: int) -> None:
         reach[i, j] = 0.0
         reach[j, i] = 0.0
         return
-    ti = int(u[i, TYPE])
-    tj = int(u[j, TYPE])
-    # box_gap both ways round; box extents are whole pixels (units.unit_table checks), so the
-    # sums of box_gap are sums of integers
-    gx = max(dx - int(table[ti, BOX_RIGHT]) - int(table[tj, BOX_LEFT]) - 1,
-             -dx - int(table[ti, BOX_LEFT]) - int(table[tj, BOX_RIGHT]) - 1, 0)
-    gy = max(dy - int(table[ti, BOX_DOWN]) - int(table[tj, BOX_UP]) - 1,
-             -dy - int(table[ti, BOX_UP]) - int(table[tj, BOX_DOWN]) - 1, 0)
+    # box_gap both ways round
+    gx = max(dx - c[0], -dx - c[1], 0)
+    gy = max(dy - c[2], -dy - c[3], 0)
     gap = xy_length(gx, gy)
-    reach[i, j] = 1.0 if gap <= int(table[ti, WEAPON_RANGE]) else 0.0
-    reach[j, i] = 1.0 if gap <= int(table[tj, WEAPON_RANGE]) else 0.0
+    reach[i, j] = 1.0 if gap <= c[4] else 0.0
+    reach[j, i] = 1.0 if gap <= c[5] else 0.0
+
+
+@inline_kernel
+def _constants(u, table, i: int, j: int, t: int, c):
+    """``pair_constants`` of rows i and j: ``c`` when every row is of type ``t`` (t >= 0)."""
+    if t >= 0:
+        return c
+    return pair_constants(table, int(u[i, TYPE]), int(u[j, TYPE]))
 
 
 @inline_kernel
@@ -117,6 +159,8 @@ def update_geometry(u, table, reach, dist) -> None:
     is measured twice.
     """
     n = u.shape[0]
+    t = one_type(u)
+    c = pair_constants(table, max(t, 0), max(t, 0))
     for i in range(n):
         reach[i, i] = 0.0
         dist[i, i] = 0.0
@@ -127,7 +171,7 @@ def update_geometry(u, table, reach, dist) -> None:
                 dist[i, j] = 0.0
                 dist[j, i] = 0.0
             else:
-                _measure_pair(u, table, reach, dist, i, j)
+                _measure_pair(u, reach, dist, i, j, _constants(u, table, i, j, t, c))
 
 
 @inline_kernel
@@ -136,11 +180,13 @@ def refresh_geometry(u, table, reach, dist, movers: int) -> None:
     measuring every pair is cheaper): only their pairs change. Pairs of two movers are measured
     once. The same numbers as update_geometry."""
     n = u.shape[0]
+    t = one_type(u)
+    c = pair_constants(table, max(t, 0), max(t, 0))
     if movers < 0:  # every opposing pair (entries of allies stay 0, as update_geometry left them)
         for i in range(n):
             for j in range(i + 1, n):
                 if u[j, TEAM] != u[i, TEAM]:
-                    _measure_pair(u, table, reach, dist, i, j)
+                    _measure_pair(u, reach, dist, i, j, _constants(u, table, i, j, t, c))
         return
     for i in range(min(n, MASK_ROWS)):
         if (movers >> i) & 1 == 0:
@@ -148,7 +194,7 @@ def refresh_geometry(u, table, reach, dist, movers: int) -> None:
         for j in range(n):
             if j == i or u[j, TEAM] == u[i, TEAM] or (j < i and (movers >> j) & 1 == 1):
                 continue
-            _measure_pair(u, table, reach, dist, i, j)
+            _measure_pair(u, reach, dist, i, j, _constants(u, table, i, j, t, c))
 
 
 @inline_kernel

@@ -55,8 +55,11 @@ from starcraft_rl.sim.battle import (
 )
 from starcraft_rl.sim.geometry import (
     MASK_ROWS,
+    box_sums,
     boxes_overlap,
+    boxes_overlap_at,
     drop_dead_from_geometry,
+    one_type,
     refresh_geometry,
     turn_toward,
 )
@@ -245,10 +248,16 @@ def fire_weapons(u, ev, table, reach, rng) -> int:
 
 
 @inline_kernel
-def _free_at(u, i: int, x: float, y: float, table, t: int) -> bool:
+def _free_at(u, i: int, x: float, y: float, table, t: int, one: int, s) -> bool:
+    """No other living unit's box overlaps unit i's (type t) at (x, y); ``s``: the box_sums of
+    two units of type ``one`` when every row is of that type (one >= 0)."""
     for k in range(u.shape[0]):
-        if k != i and u[k, ALIVE] == 1.0 and boxes_overlap(x, y, u[k, X], u[k, Y], table, t, int(u[k, TYPE])):
-            return False
+        if k != i and u[k, ALIVE] == 1.0:
+            if one >= 0:
+                if boxes_overlap_at(x, y, u[k, X], u[k, Y], s):
+                    return False
+            elif boxes_overlap(x, y, u[k, X], u[k, Y], table, t, int(u[k, TYPE])):
+                return False
     return True
 
 
@@ -271,6 +280,8 @@ def move_units(u, table, width: float, height: float):
     changed = 0
     movers = 0
     n_moved = 0
+    one = one_type(u)
+    s = box_sums(table, max(one, 0), max(one, 0))
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, LOCK] > 0.0:
             continue
@@ -303,10 +314,10 @@ def move_units(u, table, width: float, height: float):
             ny = u[i, Y] + speed * hy
         nx = min(max(nx, table[t, BOX_LEFT]), width - 1.0 - table[t, BOX_RIGHT])
         ny = min(max(ny, table[t, BOX_UP]), height - 1.0 - table[t, BOX_DOWN])
-        if not _free_at(u, i, nx, ny, table, t):
-            if _free_at(u, i, nx, u[i, Y], table, t):
+        if not _free_at(u, i, nx, ny, table, t, one, s):
+            if _free_at(u, i, nx, u[i, Y], table, t, one, s):
                 ny = u[i, Y]
-            elif _free_at(u, i, u[i, X], ny, table, t):
+            elif _free_at(u, i, u[i, X], ny, table, t, one, s):
                 nx = u[i, X]
             else:
                 continue
