@@ -94,6 +94,21 @@ exact gain; each with its command or the code it would change, same sitting, int
   runs each, noisy), so skipping it in frames where nothing it reads changed (as the scripted loop
   does) would save less than that.
 
+Measured on 2026-12-20 with cycle counters (``llvm.readcyclecounter`` around the steps of
+``play_frame``, ``advance``, ``tick`` and ``score_candidates``, in a scratch copy of the code), a 3v3
+online Sarsa run in float32, its first 2,000 games at latency 0 (303 frames, 45 decisions a game):
+
+- per frame: the tick about 670 cycles (movement 250 for 3.3 movers, the geometry refresh 220,
+  weapons 58, bullets 36, timers and events 48), the opponent's script (focus_fire) 195, the
+  agent's per-frame steps (actions finished, the short-term memory reward, dead units) about 85;
+- per decision about 5,300 cycles: sensing 1,700-1,800 (its reach grids 660, their normalisation
+  360 before it was vectorised, the rest the unit grids, cell centres and clearing), finding the
+  non-zeros 540, the two hidden layers 920-960, the evade network's output 240-265, the three
+  attack candidates 720-760, and choosing, storing and starting the action the rest;
+- of the game: the tick 36 %, the decisions 41-42 %, the opponent's script 11 %, the Sarsa update
+  about 10 %; what ``play_one`` does in Python around the compiled calls is 1 % (a loop of whole
+  games in one compiled call was as fast, within the noise).
+
 So in float64 the learners' three passes over the sparse rows (3 nnz H a transition, 2 nnz H a
 decision) run near this core's rate for separate multiplies and adds; the remaining exact gains
 are a few percent each, and a factor of two needs the fused single-precision arithmetic of

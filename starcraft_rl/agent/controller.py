@@ -55,7 +55,8 @@ from starcraft_rl.agent.params import AgentParams
 from starcraft_rl.agent.reward import dead_unit_reward, end_reward_due, frame_reward, stmr_step
 from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.learn.exploration import choose
-from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, output_from_pre
+from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre
+from starcraft_rl.learn.tanh import tanh_into
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
 from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, R_OUTCOME, R_TIMEOUT, RED
@@ -119,8 +120,8 @@ class Scratch(NamedTuple):
     probs: np.ndarray  # (n_units + 1,) exploration probabilities
     cand: np.ndarray  # (n_units + 1,) candidate k's target row (-1 evade)
     h0: np.ndarray  # (hidden,) the attack network's hidden pre-activation of the shared input
-    pre: np.ndarray  # (hidden,)
-    hb: np.ndarray  # (hidden,)
+    pre: np.ndarray  # (n_units + 1, hidden) candidate k's hidden pre-activation
+    hb: np.ndarray  # (n_units + 1, hidden) its activations
     cidx: np.ndarray  # (CANDIDATE_ENTRIES,) a candidate's own entries
     cval: np.ndarray
     order_buf: np.ndarray  # (n_units,) sensing scratch
@@ -181,7 +182,8 @@ def new_scratch(input_size: int, hidden: int, n_units: int, w1) -> Scratch:
     algo.precision)."""
     return Scratch(np.zeros(input_size), np.zeros(input_size, dtype=np.int64), np.zeros(input_size),
                    np.zeros(n_units + 1), np.zeros(n_units + 1), np.zeros(n_units + 1, dtype=np.int64),
-                   np.zeros(hidden, w1.dtype), np.zeros(hidden, w1.dtype), np.zeros(hidden, w1.dtype),
+                   np.zeros(hidden, w1.dtype), np.zeros((n_units + 1, hidden), w1.dtype),
+                   np.zeros((n_units + 1, hidden), w1.dtype),
                    np.zeros(CANDIDATE_ENTRIES, dtype=np.int64), np.zeros(CANDIDATE_ENTRIES),
                    np.zeros(n_units, dtype=np.int64), np.zeros(n_units))
 
@@ -192,17 +194,16 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
     """Q of every candidate of blue unit i: s.q[0] evade (s.cand[0] = -1), s.q[k] attack s.cand[k].
 
     Senses the candidate-independent input once (its non-zeros go to s.nz_idx/nz_val), runs the
-    evade network on it, and the attack network's hidden layer once; each enemy then adds only its
-    few candidate entries. Returns (number of candidates, number of shared non-zeros).
+    evade network's hidden layer on it, and the attack network's hidden layer once; each enemy
+    then adds only its few candidate entries. The outputs come last, all together
+    (``candidate_outputs``). Returns (number of candidates, number of shared non-zeros).
     """
     n = u.shape[0]
-    x, nz_idx, nz_val, q, cand, h0, pre, hb, cidx, cval = (s.x, s.nz_idx, s.nz_val, s.q, s.cand, s.h0, s.pre,
-                                                           s.hb, s.cidx, s.cval)
+    x, nz_idx, nz_val, cand, h0, pre, cidx, cval = (s.x, s.nz_idx, s.nz_val, s.cand, s.h0, s.pre, s.cidx, s.cval)
     w1 = w.w1
     sense_shared(u, i, table, ap, n_b, n - n_b, x, s.order_buf, s.dist_buf)
     nnz = nonzeros(x, nz_idx, nz_val)
-    hidden_pre(w1, w.b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre)
-    q[0] = output_from_pre(w.w2, w.b2, EVADE_NET, pre, hb)
+    hidden_pre(w1, w.b1, EVADE_NET, nz_idx, nz_val, 0, nnz, pre[0])
     cand[0] = -1
     hidden_pre(w1, w.b1, ATTACK_NET, nz_idx, nz_val, 0, nnz, h0)
     nc = 1
@@ -210,11 +211,42 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
         if u[j, ALIVE] == 0.0:
             continue
         m = candidate_features(u, i, j, prev_target, table, ap, n_b, diag, cidx, cval)
-        accumulate_rows(pre, h0, w1, ATTACK_NET, cidx, cval, 0, m)
-        q[nc] = output_from_pre(w.w2, w.b2, ATTACK_NET, pre, hb)
+        accumulate_rows(pre[nc], h0, w1, ATTACK_NET, cidx, cval, 0, m)
         cand[nc] = j
         nc += 1
+    candidate_outputs(w.w2, w.b2, pre, s.hb, nc, s.q)
     return nc, nnz
+
+
+@kernel
+def candidate_outputs(w2, b2, pre, hb, nc: int, q) -> None:
+    """q[k] = output_from_pre of candidate k's pre-activation ``pre[k]`` (k < nc; candidate 0 the
+    evade network's, the others the attack network's), activations into ``hb[k]``.
+
+    Each Q is the same sum in the same order as output_from_pre (b2, then + w2[j] * h[j] for j =
+    0, 1, ...), so the same bits; the sums of four candidates advance together, so that the
+    processor overlaps their additions instead of waiting on each sum in turn."""
+    for k in range(nc):
+        tanh_into(pre[k], hb[k])
+    hdim = pre.shape[1]
+    for k0 in range(0, nc, 4):
+        # rows of candidates past nc repeat the last one; their sums are not kept
+        k1, k2, k3 = min(k0 + 1, nc - 1), min(k0 + 2, nc - 1), min(k0 + 3, nc - 1)
+        n0 = EVADE_NET if k0 == 0 else ATTACK_NET
+        a0, a1, a2, a3 = b2[n0], b2[ATTACK_NET], b2[ATTACK_NET], b2[ATTACK_NET]
+        for j in range(hdim):
+            wa = w2[ATTACK_NET, j]
+            a0 += w2[n0, j] * hb[k0, j]
+            a1 += wa * hb[k1, j]
+            a2 += wa * hb[k2, j]
+            a3 += wa * hb[k3, j]
+        q[k0] = a0
+        if k0 + 1 < nc:
+            q[k0 + 1] = a1
+        if k0 + 2 < nc:
+            q[k0 + 2] = a2
+        if k0 + 3 < nc:
+            q[k0 + 3] = a3
 
 
 # --- the frame steps --------------------------------------------------------------------------------

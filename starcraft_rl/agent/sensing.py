@@ -120,11 +120,12 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
             dy = cy[c] - yk
             # x + 0.0 == x (x >= 0): a cell out of reach is left as it was
             x[off + c] += 0.0 if dx * dx + dy * dy > rr else add
+    # danger in hit points of unit i (at most 1), support per ally at the start. Written without the
+    # test for cells out of reach: those hold +0.0, and +0.0 / a positive number is +0.0, the value
+    # the test kept, so the loop vectorises (its divisions eight at a time) with the same bits
     for c in range(g2):
-        if x[G_DANGER * g2 + c] > 0.0:
-            x[G_DANGER * g2 + c] = min(1.0, x[G_DANGER * g2 + c] / hp_i)
-        if x[G_SUPPORT * g2 + c] > 0.0:
-            x[G_SUPPORT * g2 + c] = x[G_SUPPORT * g2 + c] / n_ally0
+        x[G_DANGER * g2 + c] = min(1.0, x[G_DANGER * g2 + c] / hp_i)
+        x[G_SUPPORT * g2 + c] = x[G_SUPPORT * g2 + c] / n_ally0
     for c in range(g2):
         cx[c] = 0.0
         cy[c] = 0.0
