@@ -5,11 +5,18 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from starcraft_rl.agent.controller import candidate_outputs, make_setup, play_agent_game
+from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import AgentConfig
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN
-from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, init_weights, output_from_pre
+from starcraft_rl.learn.qnet import (
+    ATTACK_NET,
+    EVADE_NET,
+    Weights,
+    init_weights,
+    output_from_pre,
+    outputs_together,
+)
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.sim.battle import ALIVE, N_RESULTS, R_FRAMES, R_OUTCOME, R_TIMEOUT
 from starcraft_rl.sim.game import new_record
@@ -105,9 +112,9 @@ def test_a_timeout_pays_timeout_reward_and_a_dead_unit_no_end_reward():
 
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
-def test_the_candidates_outputs_together_are_each_networks_output_bit_for_bit(dtype):
-    # candidate_outputs advances four sums at once; each must still be output_from_pre's sum,
-    # for any number of candidates (groups of four, and the rows past the last one)
+def test_outputs_together_are_each_networks_output_bit_for_bit(dtype):
+    # outputs_together advances four sums at once; each must still be output_from_pre's sum, for
+    # any number of rows (groups of four, and the rows past the last one) and any mix of networks
     rng = np.random.default_rng(3)
     h = 50
     w2 = rng.normal(size=(2, h)).astype(dtype)
@@ -116,10 +123,11 @@ def test_the_candidates_outputs_together_are_each_networks_output_bit_for_bit(dt
         pre = rng.normal(size=(nc + 2, h)).astype(dtype)
         hb = np.zeros_like(pre)
         q = np.full(nc + 2, 7.0)
-        candidate_outputs(w2, b2, pre, hb, nc, q)
+        nets = rng.integers(0, 2, nc + 2) if nc % 2 else np.array([EVADE_NET] + [ATTACK_NET] * (nc + 1))
+        outputs_together(w2, b2, nets, pre, hb, nc, q)
         for k in range(nc):
             one = np.zeros(h, dtype)
-            expected = output_from_pre(w2, b2, EVADE_NET if k == 0 else ATTACK_NET, pre[k], one)
+            expected = output_from_pre(w2, b2, nets[k], pre[k], one)
             assert q[k] == expected
             np.testing.assert_array_equal(hb[k], one)
         assert (q[nc:] == 7.0).all()  # nothing written past the candidates

@@ -16,13 +16,13 @@ from starcraft_rl.config import AgentConfig, LearnerConfig, TrainConfig
 from starcraft_rl.learn.exploration import boltzmann, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import init_weights, q_value, sgd_step, to_torch
-from starcraft_rl.learn.sarsa import sarsa_update
+from starcraft_rl.learn.sarsa import sarsa_target, sarsa_update
 from starcraft_rl.learn.tanh import tanh_into
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, drop_games_before, new_store
 from starcraft_rl.learn.vector import accumulate_rows, nonzeros, step_rows
 from starcraft_rl.run import checkpoint
 from starcraft_rl.run.train import Trainer, train
-from starcraft_rl.sim.rng import new_state
+from starcraft_rl.sim.rng import new_state, randint
 
 
 def _weights(d=40, h=6, seed=3):
@@ -102,6 +102,56 @@ def _chain_store():
 
 def _q(w, inp):
     return q_value(*w, 0, np.array([inp]), np.array([1.0]), 0, 1, np.zeros(6), np.zeros(6))
+
+
+def _random_store(rng, n=37, d=40):
+    """n transitions of random sparse inputs of both networks, in chains of random length (the
+    last of each terminal), as games leave them."""
+    T, R, P_idx, P_val, cnt = new_store(n, n * 12)
+    p = 0
+    for k in range(n):
+        nnz = int(rng.integers(1, 12))
+        T[k, T_NET], T[k, T_START], T[k, T_NNZ], T[k, T_GAME] = int(rng.integers(0, 2)), p, nnz, 0
+        T[k, T_NEXT] = int(rng.integers(1, 4)) if k + 3 < n and rng.random() < 0.8 else 0
+        R[k] = rng.normal()
+        P_idx[p:p + nnz] = np.sort(rng.choice(d, nnz, replace=False))
+        P_val[p:p + nnz] = rng.uniform(0.1, 1.0, nnz)
+        p += nnz
+    cnt[:] = (n, p)
+    return T, R, P_idx, P_val, cnt
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_the_learners_are_their_definitions_step_for_step_bit_for_bit(dtype):
+    # sarsa_update and nfs_fit run the target's and the steps' forward passes side by side; each
+    # must stay, bit for bit, sarsa_target then sgd_step, one transition after another
+    rng = np.random.default_rng(11)
+    T, R, P_idx, P_val, _ = _random_store(rng)
+    n = T.shape[0]
+    w = [a.astype(dtype) for a in _weights(d=40, h=6)]
+    mine, ref = [a.copy() for a in w], [a.copy() for a in w]
+    pre, h = np.zeros(6, dtype), np.zeros(6, dtype)
+    sarsa_update(*mine, T, R, P_idx, P_val, 0, n, 0.5, 0.05, pre, h)
+    for k in range(n):
+        target = sarsa_target(*ref, T, R, P_idx, P_val, k, 0.5, pre, h)
+        sgd_step(*ref, T[k, T_NET], P_idx, P_val, T[k, T_START], T[k, T_NNZ], target, 0.05, pre, h)
+    for a, b in zip(mine, ref):
+        np.testing.assert_array_equal(a, b)
+    # Algorithm 1 as nfs.py states it: targets with the pass's network, then a shuffled epoch
+    mine, ref = [a.copy() for a in w], [a.copy() for a in w]
+    nfs_fit(*mine, T, R, P_idx, P_val, n, 0.5, 0.05, 3, 2, new_state(4, 0, 3), pre, h)
+    state = new_state(4, 0, 3)
+    order = np.arange(n)
+    for _ in range(3):
+        targets = [sarsa_target(*ref, T, R, P_idx, P_val, k, 0.5, pre, h) for k in range(n)]
+        for _ in range(2):
+            for k in range(n - 1, 0, -1):
+                j = randint(state, k + 1)
+                order[k], order[j] = order[j], order[k]
+            for k in order:
+                sgd_step(*ref, T[k, T_NET], P_idx, P_val, T[k, T_START], T[k, T_NNZ], targets[k], 0.05, pre, h)
+    for a, b in zip(mine, ref):
+        np.testing.assert_array_equal(a, b)
 
 
 def test_online_sarsa_converges_to_known_q_values():

@@ -55,8 +55,7 @@ from starcraft_rl.agent.params import AgentParams
 from starcraft_rl.agent.reward import dead_unit_reward, end_reward_due, frame_reward, stmr_step
 from starcraft_rl.agent.sensing import candidate_features, sense_shared
 from starcraft_rl.learn.exploration import choose
-from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre
-from starcraft_rl.learn.tanh import tanh_into
+from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, outputs_together
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
 from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, R_OUTCOME, R_TIMEOUT, RED
@@ -119,6 +118,7 @@ class Scratch(NamedTuple):
     q: np.ndarray  # (n_units + 1,) Q of each candidate
     probs: np.ndarray  # (n_units + 1,) exploration probabilities
     cand: np.ndarray  # (n_units + 1,) candidate k's target row (-1 evade)
+    nets: np.ndarray  # (n_units + 1,) candidate k's network: EVADE_NET for 0, ATTACK_NET for the others
     h0: np.ndarray  # (hidden,) the attack network's hidden pre-activation of the shared input
     pre: np.ndarray  # (n_units + 1, hidden) candidate k's hidden pre-activation
     hb: np.ndarray  # (n_units + 1, hidden) its activations
@@ -180,9 +180,11 @@ def start_agents(ag) -> None:
 def new_scratch(input_size: int, hidden: int, n_units: int, w1) -> Scratch:
     """Buffers for scoring a decision; the hidden layer's in the networks' precision (``w1.dtype``,
     algo.precision)."""
+    nets = np.full(n_units + 1, ATTACK_NET, dtype=np.int64)
+    nets[0] = EVADE_NET
     return Scratch(np.zeros(input_size), np.zeros(input_size, dtype=np.int64), np.zeros(input_size),
                    np.zeros(n_units + 1), np.zeros(n_units + 1), np.zeros(n_units + 1, dtype=np.int64),
-                   np.zeros(hidden, w1.dtype), np.zeros((n_units + 1, hidden), w1.dtype),
+                   nets, np.zeros(hidden, w1.dtype), np.zeros((n_units + 1, hidden), w1.dtype),
                    np.zeros((n_units + 1, hidden), w1.dtype),
                    np.zeros(CANDIDATE_ENTRIES, dtype=np.int64), np.zeros(CANDIDATE_ENTRIES),
                    np.zeros(n_units, dtype=np.int64), np.zeros(n_units))
@@ -196,7 +198,7 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
     Senses the candidate-independent input once (its non-zeros go to s.nz_idx/nz_val), runs the
     evade network's hidden layer on it, and the attack network's hidden layer once; each enemy
     then adds only its few candidate entries. The outputs come last, all together
-    (``candidate_outputs``). Returns (number of candidates, number of shared non-zeros).
+    (qnet.outputs_together). Returns (number of candidates, number of shared non-zeros).
     """
     n = u.shape[0]
     x, nz_idx, nz_val, cand, h0, pre, cidx, cval = (s.x, s.nz_idx, s.nz_val, s.cand, s.h0, s.pre, s.cidx, s.cval)
@@ -214,39 +216,8 @@ def score_candidates(u, i: int, table, ap, n_b: int, diag: float, prev_target: i
         accumulate_rows(pre[nc], h0, w1, ATTACK_NET, cidx, cval, 0, m)
         cand[nc] = j
         nc += 1
-    candidate_outputs(w.w2, w.b2, pre, s.hb, nc, s.q)
+    outputs_together(w.w2, w.b2, s.nets, pre, s.hb, nc, s.q)
     return nc, nnz
-
-
-@kernel
-def candidate_outputs(w2, b2, pre, hb, nc: int, q) -> None:
-    """q[k] = output_from_pre of candidate k's pre-activation ``pre[k]`` (k < nc; candidate 0 the
-    evade network's, the others the attack network's), activations into ``hb[k]``.
-
-    Each Q is the same sum in the same order as output_from_pre (b2, then + w2[j] * h[j] for j =
-    0, 1, ...), so the same bits; the sums of four candidates advance together, so that the
-    processor overlaps their additions instead of waiting on each sum in turn."""
-    for k in range(nc):
-        tanh_into(pre[k], hb[k])
-    hdim = pre.shape[1]
-    for k0 in range(0, nc, 4):
-        # rows of candidates past nc repeat the last one; their sums are not kept
-        k1, k2, k3 = min(k0 + 1, nc - 1), min(k0 + 2, nc - 1), min(k0 + 3, nc - 1)
-        n0 = EVADE_NET if k0 == 0 else ATTACK_NET
-        a0, a1, a2, a3 = b2[n0], b2[ATTACK_NET], b2[ATTACK_NET], b2[ATTACK_NET]
-        for j in range(hdim):
-            wa = w2[ATTACK_NET, j]
-            a0 += w2[n0, j] * hb[k0, j]
-            a1 += wa * hb[k1, j]
-            a2 += wa * hb[k2, j]
-            a3 += wa * hb[k3, j]
-        q[k0] = a0
-        if k0 + 1 < nc:
-            q[k0 + 1] = a1
-        if k0 + 2 < nc:
-            q[k0 + 2] = a2
-        if k0 + 3 < nc:
-            q[k0 + 3] = a3
 
 
 # --- the frame steps --------------------------------------------------------------------------------

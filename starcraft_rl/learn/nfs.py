@@ -17,9 +17,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from starcraft_rl.learn.qnet import sgd_step
-from starcraft_rl.learn.sarsa import sarsa_target
-from starcraft_rl.learn.transitions import T_NET, T_NNZ, T_START
+from starcraft_rl.learn.qnet import hidden_pre, outputs_together, sgd_step
+from starcraft_rl.learn.transitions import T_NET, T_NEXT, T_NNZ, T_START
 from starcraft_rl.sim.rng import randint
 
 
@@ -28,10 +27,32 @@ def nfs_fit(w1, b1, w2, b2, T, R, P_idx, P_val, n: int, gamma: float, lr: float,
     """Algorithm 1 over transitions 0..n-1; returns the mean squared error of the last epoch."""
     targets = np.zeros(n)
     order = np.arange(n)
+    hdim = pre.shape[0]
+    pre4 = np.zeros((4, hdim), pre.dtype)
+    h4 = np.zeros((4, hdim), h.dtype)
+    nets = np.zeros(4, dtype=np.int64)
+    rows = np.zeros(4, dtype=np.int64)
+    q4 = np.zeros(4)
     mse = 0.0
     for _ in range(passes):
-        for k in range(n):
-            targets[k] = sarsa_target(w1, b1, w2, b2, T, R, P_idx, P_val, k, gamma, pre, h)
+        # the targets, four next states' Q side by side (qnet.outputs_together: the same sums as
+        # sarsa_target's, one by one)
+        k = 0
+        while k < n:
+            c = 0
+            while k < n and c < 4:
+                targets[k] = R[k]
+                nxt = T[k, T_NEXT]
+                if nxt != 0:
+                    m = k + nxt
+                    rows[c] = k
+                    nets[c] = T[m, T_NET]
+                    hidden_pre(w1, b1, nets[c], P_idx, P_val, T[m, T_START], T[m, T_NNZ], pre4[c])
+                    c += 1
+                k += 1
+            outputs_together(w2, b2, nets, pre4, h4, c, q4)
+            for r in range(c):
+                targets[rows[r]] = R[rows[r]] + gamma * q4[r]
         for _ in range(epochs):
             for k in range(n - 1, 0, -1):  # Fisher-Yates shuffle
                 s = randint(rng, k + 1)

@@ -54,6 +54,34 @@ def q_value(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, pre, h) ->
 
 
 @kernel
+def outputs_together(w2, b2, nets, pre, h, n: int, q) -> None:
+    """q[k] = output_from_pre(w2, b2, nets[k], pre[k], h[k]) for k < n: the activations into
+    ``h[k]``, and each Q the same sum in the same order (b2, then + w2[j] * h[j] for j = 0, 1, ...),
+    so the same bits; but the sums of four rows advance together, so that the processor overlaps
+    their additions instead of waiting on each sum in turn (50 dependent additions a sum)."""
+    for k in range(n):
+        tanh_into(pre[k], h[k])
+    hdim = pre.shape[1]
+    for k0 in range(0, n, 4):
+        # rows past n repeat the last one; their sums are not kept
+        k1, k2, k3 = min(k0 + 1, n - 1), min(k0 + 2, n - 1), min(k0 + 3, n - 1)
+        n0, n1, n2, n3 = nets[k0], nets[k1], nets[k2], nets[k3]
+        a0, a1, a2, a3 = b2[n0], b2[n1], b2[n2], b2[n3]
+        for j in range(hdim):
+            a0 += w2[n0, j] * h[k0, j]
+            a1 += w2[n1, j] * h[k1, j]
+            a2 += w2[n2, j] * h[k2, j]
+            a3 += w2[n3, j] * h[k3, j]
+        q[k0] = a0
+        if k0 + 1 < n:
+            q[k0 + 1] = a1
+        if k0 + 2 < n:
+            q[k0 + 2] = a2
+        if k0 + 3 < n:
+            q[k0 + 3] = a3
+
+
+@kernel
 def sgd_step(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, target: float, lr: float, pre, h) -> float:
     """One gradient step on 0.5 (Q(x) - target)^2 for a sparse input; returns Q before the step.
 
@@ -61,6 +89,15 @@ def sgd_step(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, target: f
     gradient of Q, scaled by the TD error.
     """
     q = q_value(w1, b1, w2, b2, net, idx, val, start, nnz, pre, h)
+    step_after_forward(w1, b1, w2, b2, net, idx, val, start, nnz, target, lr, q, pre, h)
+    return q
+
+
+@kernel
+def step_after_forward(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, target: float, lr: float, q,
+                       pre, h) -> None:
+    """sgd_step's step, once its forward pass is done: ``q`` its Q, ``h`` its activations; ``pre``
+    is overwritten (the hidden deltas)."""
     err = q - target
     hdim = h.shape[0]
     # delta of the hidden pre-activations (uses w2 before its update)
@@ -72,7 +109,6 @@ def sgd_step(w1, b1, w2, b2, net: int, idx, val, start: int, nnz: int, target: f
     for j in range(hdim):
         b1[net, j] -= lr * pre[j]
     step_rows(w1, net, idx, val, start, nnz, lr, pre)  # w1[idx_k] -= (lr val_k) pre
-    return q
 
 
 def init_weights(input_size: int, hidden: int, seed: int, scale: float = 1.0, output_scale: float = 0.0):
