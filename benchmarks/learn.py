@@ -31,7 +31,7 @@ the same 2,000 (whose games.csv rows come out identical):
 us per game, first 2,000   3v3 Sarsa  3v3 NFS    6v6 Sarsa  6v6 NFS
 =========================  =========  =========  =========  =========
 before issue 12            662        1202       1921       3334
-float64 (exact, default)   381        670        1088       1904
+float64 (exact)            381        670        1088       1904
   speed-up                 1.74x      1.80x      1.77x      1.75x
 float32                    295        475        890        1302
   speed-up                 2.23x      2.70x      2.14x      2.65x

@@ -11,3 +11,5 @@ scenario: 6v6
 games: 50000   # Sec. IV-A: 50,000 to 60,000 games a run
 opponent: focus_fire
 init: ${runs}/3v3_nfs/seed${seed}   # its final networks (Sec. III-F)
+algo:
+  precision: float64   # the published runs' (results/); scrl train's default is float32 (README: Speed)

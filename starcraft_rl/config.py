@@ -353,9 +353,11 @@ class LearnerConfig:
     output_init_scale: float = 0.0
     """output weights start uniform in +-output_init_scale/sqrt(hidden); 0 (ours) starts every Q at 0,
     so early games explore all actions evenly rather than the random network's whims"""
-    precision: str = "float64"
-    """the networks' arithmetic (ours): ``float64`` (exact: the published runs) or ``float32`` (weights,
-    activations and updates in single precision with fused multiply-adds: faster, other numbers)"""
+    precision: str = "float32"
+    """the networks' arithmetic (ours): ``float32`` (weights, activations and updates in single
+    precision with fused multiply-adds, each rounded once, so the same numbers on every machine; the
+    faster) or ``float64`` (separate multiplies and adds in double precision: the published runs,
+    whose experiments/ files pin it until the next republish)"""
 
     def check(self, prefix: str = "algo.") -> None:
         from starcraft_rl.learn import LEARNERS

@@ -56,6 +56,22 @@ def test_experiment_values_are_valid(path, experiments):
         assert sum(parse_sides(start.scenario)) < sum(parse_sides(exp.scenario))  # from the smaller scenario
 
 
+def test_the_experiments_play_the_published_runs_precision_and_scrl_train_the_faster_one(experiments):
+    # results/ was trained in float64; until the next republish the experiments (the sweep, the
+    # ablations, scrl train experiment=...) keep it, and a plain scrl train takes float32
+    published = {f.parent.parent.name for f in (EXPERIMENTS.parent / "results" / "runs").glob("*/seed0/identity.json")}
+    assert published == PAPER_SIX
+    for name in PAPER_SIX:
+        assert experiments[name].config.algo.precision == "float64"
+        ident = (EXPERIMENTS.parent / "results" / "runs" / name / "seed0" / "identity.json").read_text()
+        assert '"precision": "float64"' in ident
+    assert config.TrainConfig().algo.precision == "float32"
+    cfg, _ = composed(["algo=nfs", "scenario=3v3"])
+    assert cfg["algo"]["precision"] == "float32"
+    cfg, _ = composed(["experiment=3v3_nfs", "algo.precision=float32"])
+    assert cfg["algo"]["precision"] == "float32"  # the command line still decides
+
+
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)
 def test_the_header_is_hydras_then_the_command_that_runs_it(path):
     first, second = path.read_text().splitlines()[:2]

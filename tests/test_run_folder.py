@@ -112,10 +112,24 @@ def test_the_lock_is_reentrant_within_a_process_and_gone_after(tmp_path):
         ({"algo": LearnerConfig(name="nfs", nfs_every=10, nfs_window=30)}, "algo.nfs_window=30"),
         ({"agent": AgentConfig(stmr_decay=0.5)}, "agent.stmr_decay=0.5"),
         ({"time_limit": 1200}, "time_limit=1200"),
+        ({"algo": LearnerConfig(name="nfs", nfs_every=10, nfs_window=20, precision="float64")},
+         "algo.precision='float64'"),
     ],
 )
 def test_resuming_with_another_identity_is_refused_naming_the_keys(unfinished, tmp_path, change, named):
     refused(copy(unfinished, tmp_path), cfg(**change), "holds another run \\(identity.json\\): .*" + named.replace("(", r"\(").replace(")", r"\)"))
+
+
+def test_a_folder_that_does_not_record_its_precision_was_trained_in_float64(unfinished, tmp_path):
+    # algo.precision came after the first folders, and float32 became the default after that:
+    # a folder silent on it is a float64 run, resumed only as one
+    run = copy(unfinished, tmp_path)
+    ident = json.loads((run / "identity.json").read_text())
+    assert ident["algo"].pop("precision") == "float32"
+    (run / "identity.json").write_text(json.dumps(ident))
+    refused(run, cfg(), r"algo.precision='float32' \(the folder's: 'float64'\)")
+    assert folder.own_rules(run) == ["algo.precision=float64"]
+    assert folder.own_rules(unfinished) == []  # a folder that records it needs no such override
 
 
 def test_init_is_part_of_the_identity(finished, unfinished, tmp_path):

@@ -8,11 +8,11 @@ emit the LLVM IR directly: the H accumulators (or H deltas) stay in vector regis
 (8 doubles or 16 floats: a zmm register with AVX-512, two ymm with AVX2) for the whole pass over
 the inputs.
 
-float64 (the default, ``algo.precision=float64``) is exact: every lane does the same IEEE
+float64 (``algo.precision=float64``, the published runs') is exact: every lane does the same IEEE
 operations in the same order as the scalar loop (``b[j]``, then ``+ w[idx_0, j] * val_0``,
 ``+ w[idx_1, j] * val_1``, ... one multiply then one add each, no fused multiply-add: the IR
 carries no fast-math flags), so the results are the same bits. float32 arrays
-(``algo.precision=float32``) take fused multiply-adds instead (one rounding per step: not the
+(``algo.precision=float32``, the default) take fused multiply-adds instead (one rounding per step: not the
 float64 numbers anyway). When H is not a multiple of the vector width, the accumulation's last
 vector ends at H and overlaps the one before it; the overlapping lanes compute the same values
 twice, so storing both is harmless. The update cannot overlap (a lane would be stepped twice): its

@@ -72,6 +72,9 @@ FORMAT_1_RULES = {"agent": {"end_reward": "all", "timeout_reward": -60.0}, "late
 """The rules a folder written before identity format 2 was made under, where it does not record them:
 every unit that decided got the end reward, no command latency (format 2 made ``living`` and a
 latency of 2 frames the defaults, and recorded the latency)."""
+PRECISION_UNRECORDED = "float64"
+"""The networks' arithmetic of a folder whose identity does not record ``algo.precision``: the only
+one before that setting existed (float32 became the default after it)."""
 FORMAT_1_OPPONENTS = {"builtin": "legacy_builtin"}
 """Format 2 rewrote ``builtin`` after OpenBW; a folder written before played the first version,
 which lives on as ``legacy_builtin``."""
@@ -235,11 +238,14 @@ def _with_defaults(recorded: dict, fmt: int = IDENTITY_FORMAT) -> dict:
             recorded["opponent"] = FORMAT_1_OPPONENTS[recorded["opponent"]]
         out["latency"] = FORMAT_1_RULES["latency"]
         out["agent"] = {**out["agent"], **FORMAT_1_RULES["agent"]}
+    silent = not isinstance(recorded.get("algo"), dict) or "precision" not in recorded["algo"]
     for key, value in recorded.items():
         if isinstance(value, dict) and isinstance(out.get(key), dict):
             out[key] = {**out[key], **value}
         else:
             out[key] = value
+    if silent and isinstance(out.get("algo"), dict):
+        out["algo"] = {**out["algo"], "precision": PRECISION_UNRECORDED}
     return out
 
 
@@ -283,10 +289,25 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
     return None, ""
 
 
+def _records_precision(run_dir: Path, source: str) -> bool:
+    """Whether the file a folder's identity came from records ``algo.precision``."""
+    path = Path(run_dir) / (IDENTITY_FILE if source == IDENTITY_FILE else ".hydra/config.yaml")
+    if source == IDENTITY_FILE:
+        data = json.loads(path.read_text())
+    elif source == ".hydra/config.yaml":
+        import yaml
+
+        data = yaml.safe_load(path.read_text())
+    else:
+        return False
+    return isinstance(data.get("algo"), dict) and "precision" in data["algo"]
+
+
 def own_rules(run_dir: Path) -> list[str]:
     """The overrides that make ``scrl train`` play a folder's games by the rules it was made under,
     added to its recorded command (.hydra/overrides.yaml): none for format 2, FORMAT_1_RULES and
-    FORMAT_1_OPPONENTS for a folder written before."""
+    FORMAT_1_OPPONENTS for a folder written before; and ``algo.precision=float64``
+    (PRECISION_UNRECORDED) for a folder that does not record its precision."""
     recorded, source = recorded_identity(run_dir)
     if recorded is None:
         return []
@@ -295,12 +316,14 @@ def own_rules(run_dir: Path) -> list[str]:
         fmt = json.loads((Path(run_dir) / IDENTITY_FILE).read_text())["format"]
     elif source:
         fmt = 1
-    if fmt >= 2:
-        return []
-    out = [f"agent.{key}={value}" for key, value in FORMAT_1_RULES["agent"].items()]
-    out.append(f"latency={FORMAT_1_RULES['latency']}")
-    if recorded.get("opponent") in FORMAT_1_OPPONENTS.values():
-        out.append(f"opponent={recorded['opponent']}")
+    out = []
+    if fmt < 2:
+        out = [f"agent.{key}={value}" for key, value in FORMAT_1_RULES["agent"].items()]
+        out.append(f"latency={FORMAT_1_RULES['latency']}")
+        if recorded.get("opponent") in FORMAT_1_OPPONENTS.values():
+            out.append(f"opponent={recorded['opponent']}")
+    if not _records_precision(run_dir, source):
+        out.append(f"algo.precision={PRECISION_UNRECORDED}")
     return out
 
 
