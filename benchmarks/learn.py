@@ -109,6 +109,14 @@ online Sarsa run in float32, its first 2,000 games at latency 0 (303 frames, 45 
   about 10 %; what ``play_one`` does in Python around the compiled calls is 1 % (a loop of whole
   games in one compiled call was as fast, within the noise).
 
+Each output's sum (b2 + w2 . tanh, 50 additions in a fixed order) waited on its own additions,
+output after output; ``qnet.outputs_together`` now advances four of them at once (the same sums).
+After it, the same day and run: a decision about 4,300 cycles (from 5,300), the tick about 640
+cycles a frame (movement 235, geometry 200), so the tick and the decisions are 38 % of the game
+each and the script 11 %. Skipping the opponent's pure script in frames where nothing it reads
+changed (as the scripted loop does) would apply to 5 % of a 3v3 agent game's frames and 1 % of a
+6v6 one's (counted the same way): not worth its code.
+
 So in float64 the learners' three passes over the sparse rows (3 nnz H a transition, 2 nnz H a
 decision) run near this core's rate for separate multiplies and adds; the remaining exact gains
 are a few percent each, and a factor of two needs the fused single-precision arithmetic of
