@@ -285,9 +285,12 @@ def _store_decision(setup, b, ag, store, dec, i: int, j: int, nnz: int) -> None:
                                setup.diag, s.cidx, s.cval)
     t = cnt[0]
     p0 = cnt[1]
+    # copied through views indexed by the loop's counter (P_idx[p0 + e] would test every index
+    # for a negative value, and the copy would not vectorise)
+    pi, pv = P_idx[p0 : p0 + nnz], P_val[p0 : p0 + nnz]
     for e in range(nnz):
-        P_idx[p0 + e] = s.nz_idx[e]
-        P_val[p0 + e] = s.nz_val[e]
+        pi[e] = s.nz_idx[e]
+        pv[e] = s.nz_val[e]
     for e in range(m):
         P_idx[p0 + nnz + e] = s.cidx[e]
         P_val[p0 + nnz + e] = s.cval[e]

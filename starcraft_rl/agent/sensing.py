@@ -100,10 +100,16 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
     cy = x[G_ALLY_POS * g2 : G_ALLY_POS * g2 + g2]
     for row in range(g):
         right = (row - g / 2.0 + 0.5) * cs
+        cxr, cyr = cx[row * g : row * g + g], cy[row * g : row * g + g]  # (views: see below)
         for col in range(g):
             fwd = (col - g / 2.0 + 0.5) * cs
-            cx[row * g + col] = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
-            cy[row * g + col] = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
+            cxr[col] = u[i, X] + fwd * u[i, HX] - right * u[i, HY]
+            cyr[col] = u[i, Y] + fwd * u[i, HY] + right * u[i, HX]
+    # the two reach grids as views of x, indexed by the loop's own counter: an index such as
+    # x[off + c] makes numba add a negative-index test to every access, and the loop no longer
+    # vectorises (4x slower, measured)
+    danger = x[G_DANGER * g2 : G_DANGER * g2 + g2]
+    support = x[G_SUPPORT * g2 : G_SUPPORT * g2 + g2]
     for k in range(n):
         if u[k, ALIVE] == 0.0 or k == i:
             continue
@@ -112,20 +118,20 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
         rr = r * r
         xk, yk = u[k, X], u[k, Y]
         if u[k, TEAM] != team:
-            off, add = G_DANGER * g2, table[tk, DAMAGE]
+            grid, add = danger, table[tk, DAMAGE]
         else:
-            off, add = G_SUPPORT * g2, 1.0
+            grid, add = support, 1.0
         for c in range(g2):
             dx = cx[c] - xk
             dy = cy[c] - yk
             # x + 0.0 == x (x >= 0): a cell out of reach is left as it was
-            x[off + c] += 0.0 if dx * dx + dy * dy > rr else add
+            grid[c] += 0.0 if dx * dx + dy * dy > rr else add
     # danger in hit points of unit i (at most 1), support per ally at the start. Written without the
     # test for cells out of reach: those hold +0.0, and +0.0 / a positive number is +0.0, the value
     # the test kept, so the loop vectorises (its divisions eight at a time) with the same bits
     for c in range(g2):
-        x[G_DANGER * g2 + c] = min(1.0, x[G_DANGER * g2 + c] / hp_i)
-        x[G_SUPPORT * g2 + c] = x[G_SUPPORT * g2 + c] / n_ally0
+        danger[c] = min(1.0, danger[c] / hp_i)
+        support[c] = support[c] / n_ally0
     for c in range(g2):
         cx[c] = 0.0
         cy[c] = 0.0
