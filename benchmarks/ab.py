@@ -83,8 +83,10 @@ if spec["old_rules"]:
     if has["end_reward"]:
         kw["agent"] = AgentConfig(end_reward="all")
 algo = {"name": spec["algo"]}
-if spec["precision"] != "float64":
+if has["precision"]:  # always named: the default changed (float32 since 2026-12-20)
     algo["precision"] = spec["precision"]
+elif spec["precision"] != "float64":
+    sys.exit(f"this version has no algo.precision: it computes in float64 only, not {spec['precision']}")
 def cfg(n):
     return TrainConfig(scenario=spec["scenario"], algo=LearnerConfig(**algo), games=n, progress=False,
                        checkpoint_every=min(1000, n), **kw)
@@ -94,7 +96,8 @@ with tempfile.TemporaryDirectory() as d:
     train(cfg(spec["games"]), Path(d) / "run")
     cpu = time.process_time() - c0
     digest = hashlib.sha256((Path(d) / "run" / "games.csv").read_bytes()).hexdigest()
-print(json.dumps({"games_per_second": spec["games"] / cpu, "digest": digest}))
+print(json.dumps({"games_per_second": spec["games"] / cpu, "digest": digest,
+                  "precision": getattr(cfg(1).algo, "precision", "float64")}))
 '''
 
 
@@ -137,6 +140,13 @@ def resolve_commit(commit: str, repo: Path) -> str:
     return p.stdout.strip()
 
 
+def _ran_in(result: dict, precision: str, tree: Path) -> None:
+    """A training measurement reports the precision its run computed in: it must be the one asked
+    for (a version whose default differs would otherwise measure its default under another name)."""
+    if "precision" in result and result["precision"] != precision:
+        raise BenchError(f"{tree}: a run asked for {precision} computed in {result['precision']}")
+
+
 def compare(base_tree: Path, head_tree: Path, items, precisions, games: int, rounds: int, duel_games: int,
             report=print) -> list[dict]:
     """Interleaved rounds of every item on both trees; one row per item and precision."""
@@ -157,10 +167,12 @@ def compare(base_tree: Path, head_tree: Path, items, precisions, games: int, rou
         best: dict = {}
         for _ in range(rounds):
             base = measure(base_tree, {**variants[0][1], "precision": "float64"})
+            _ran_in(base, "float64", base_tree)
             best["base"] = max(best.get("base", 0.0), base["games_per_second"])
             best["base_digest"] = base["digest"]
             for precision, spec in variants:
                 head = measure(head_tree, spec)
+                _ran_in(head, precision, head_tree)
                 best[precision] = max(best.get(precision, 0.0), head["games_per_second"])
                 best[precision + "_digest"] = head["digest"]
         for precision, _ in variants:

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from benchmarks import ab
 
 REPO = Path(__file__).resolve().parent.parent
@@ -22,6 +24,16 @@ def test_compare_same_tree_plays_the_same_games():
         assert r["same_games"], r
         assert r["base"] > 0 and r["head"] > 0 and abs(r["ratio"] - r["head"] / r["base"]) < 1e-12
     assert len(lines) == 2 and "yes" in lines[0]
+
+
+@pytest.mark.parametrize("precision", ["float64", "float32"])
+def test_a_training_measurement_runs_in_the_precision_it_names(precision):
+    # the default precision is float32 now: a float64 row must still compute in float64
+    spec = {"what": "train", "scenario": "3v3", "algo": "sarsa", "games": 5, "precision": precision,
+            "old_rules": False}
+    assert ab.measure(REPO, spec)["precision"] == precision
+    with pytest.raises(ab.BenchError, match="asked for float64 computed in float32"):
+        ab._ran_in({"precision": "float32"}, "float64", REPO)
 
 
 def test_bad_base_is_one_line_and_exit_2():
