@@ -8,6 +8,21 @@ nothing they read changed, quiet frames are played at once); a second table give
 apply to) on both sides, and ``random`` against ``attack_closest`` with and without the
 shortcuts, so the shortcuts' share is plain. The compile happens before any clock starts.
 ``python -m benchmarks.sim [SECONDS]``.
+
+Where the duel's time goes (``scrl duel scenario=3v3 blue=random red=attack_closest``, issue 12's
+target 35,000 games a second, not met): measured on 2026-12-20 with cycle counters
+(``llvm.readcyclecounter``) around the steps of sim/game.py's loop and of ``rules.tick``, in a
+scratch copy of the code, 20,000 games at ``latency=2`` (151 frames a game, 117 of them played by
+``tick``, the others in 13 quiet jumps): the tick 64 % of a game (about 700 cycles a tick with two
+units moving: movement 220, the geometry refresh 150, weapons 115, timers and clearing the events
+90, bullets 55), attack_closest with its command latency 20 % (104 calls a game, every frame
+someone moved), random 10 % (28 calls; 13 at ``latency=0``, as each delivered command wakes it),
+the steps between (deliveries, the quiet-tick test and jumps) 6 %. No one item is near the
+factor 1.75 that was missing; what is left is a tick's many small steps. Inlining ``tick``, the
+latency functions and ``random_next_decision`` into the loop (numba ``inline="always"``) played
+the same games 1.04x faster (median of 20 paired rounds, each between 0.87x and 1.36x), and
+inlining the scripts the duel calls as well 1.13x (0.82x to 1.55x), but made the scripted loop's
+first compile 20 % longer (108 -> 129 s on this machine that day), so neither was kept.
 """
 from __future__ import annotations
 
