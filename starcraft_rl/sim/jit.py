@@ -18,8 +18,9 @@ package (starcraft_rl/compile_cache.py): ``~/.cache/starcraft_rl/numba/starcraft
 (``$XDG_CACHE_HOME/starcraft_rl/numba/...`` if set; a subfolder of ``NUMBA_CACHE_DIR`` if the user
 set one). numba alone would check only each function's own file, so a caller compiled in one module
 would keep the old code of an edited function of another (numba issue 1833); keyed by the whole
-package, an edit anywhere means a fresh compile (about 10-20 s for the scripted loop), and no cache
-is ever stale. Folders of old versions are pruned (unused for 14 days, or beyond the 8 most recent).
+package, an edit anywhere means a fresh compile (about two minutes for ``scrl duel`` on the 2-core
+development machine), and no cache is ever stale. Folders of old versions are pruned (unused for
+14 days, or beyond the 8 most recent).
 """
 
 from __future__ import annotations
