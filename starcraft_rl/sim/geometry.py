@@ -66,30 +66,23 @@ def centre_distance(ax: float, ay: float, bx: float, by: float) -> int:
 
 
 @inline_kernel
-def box_sums(table, ta: int, tb: int):
-    """``boxes_overlap``'s four limits for a box of type ta and one of type tb: a's right + b's
-    left + 1, a's left + b's right + 1, a's down + b's up + 1, a's up + b's down + 1."""
-    return (table[ta, BOX_RIGHT] + table[tb, BOX_LEFT] + 1.0, table[ta, BOX_LEFT] + table[tb, BOX_RIGHT] + 1.0,
-            table[ta, BOX_DOWN] + table[tb, BOX_UP] + 1.0, table[ta, BOX_UP] + table[tb, BOX_DOWN] + 1.0)
-
-
-@inline_kernel
-def boxes_overlap_at(ax: float, ay: float, bx: float, by: float, s) -> bool:
-    """``boxes_overlap`` with its limits ``s`` (``box_sums``) computed beforehand."""
+def boxes_overlap_at(ax: float, ay: float, bx: float, by: float, c) -> bool:
+    """``boxes_overlap`` with its limits taken from ``c``, the two types' ``pair_constants``."""
     dx = bx - ax
     dy = by - ay
     # b right of a overlaps if dx < a's right + b's left + 1, b left of a if -dx < a's left +
     # b's right + 1; the test for the other side always holds (box extents are >= 0), so both
     # sides are tested at once: one well-predicted branch (most units are far apart) per axis.
-    if (dx >= s[0]) | (-dx >= s[1]):
+    # (The limits are whole numbers, so comparing with them is comparing with the table's sums.)
+    if (dx >= c[0]) | (-dx >= c[1]):
         return False
-    return (dy < s[2]) & (-dy < s[3])
+    return (dy < c[2]) & (-dy < c[3])
 
 
 @inline_kernel
 def boxes_overlap(ax: float, ay: float, bx: float, by: float, table, ta: int, tb: int) -> bool:
     """Whether two bounding boxes share a pixel (the collision test of the movement rule)."""
-    return boxes_overlap_at(ax, ay, bx, by, box_sums(table, ta, tb))
+    return boxes_overlap_at(ax, ay, bx, by, pair_constants(table, ta, tb))
 
 
 MASK_ROWS = 63  # rows that fit in the int64 bit mask of movers (refresh_geometry)
@@ -97,10 +90,11 @@ MASK_ROWS = 63  # rows that fit in the int64 bit mask of movers (refresh_geometr
 
 @inline_kernel
 def pair_constants(table, ti: int, tj: int):
-    """The whole-pixel numbers ``_measure_pair`` needs for a unit of type ti and one of type tj:
-    box_gap's four sums (a's right + b's left + 1, a's left + b's right + 1, a's down + b's up + 1,
-    a's up + b's down + 1) and both weapon ranges. Box extents are whole pixels (units.unit_table
-    checks), so these sums of integers are what box_gap computes."""
+    """The whole-pixel numbers that the geometry (``_measure_pair``) and the collision test
+    (``boxes_overlap_at``) need for a unit of type ti and one of type tj: the four sums of their
+    box extents (a's right + b's left + 1, a's left + b's right + 1, a's down + b's up + 1, a's up +
+    b's down + 1) and both weapon ranges. Box extents are whole pixels (units.unit_table checks),
+    so these sums of integers are what box_gap computes."""
     return (int(table[ti, BOX_RIGHT]) + int(table[tj, BOX_LEFT]) + 1,
             int(table[ti, BOX_LEFT]) + int(table[tj, BOX_RIGHT]) + 1,
             int(table[ti, BOX_DOWN]) + int(table[tj, BOX_UP]) + 1,
@@ -117,6 +111,15 @@ def one_type(u) -> int:
         if u[k, TYPE] != t:
             return -1
     return int(t)
+
+
+@inline_kernel
+def type_constants(u, table):
+    """(``one_type(u)``, the ``pair_constants`` of two units of that type): what ``pair_of``
+    takes, found once for a whole loop over pairs (with mixed types, the constants of type 0,
+    unused)."""
+    t = one_type(u)
+    return t, pair_constants(table, max(t, 0), max(t, 0))
 
 
 @inline_kernel
@@ -141,8 +144,9 @@ def _measure_pair(u, reach, dist, i: int, j: int, c) -> None:
 
 
 @inline_kernel
-def _constants(u, table, i: int, j: int, t: int, c):
-    """``pair_constants`` of rows i and j: ``c`` when every row is of type ``t`` (t >= 0)."""
+def pair_of(u, table, i: int, j: int, t: int, c):
+    """``pair_constants`` of rows i and j, given ``type_constants(u, table)`` as (t, c): ``c`` when
+    every row is of type ``t`` (t >= 0)."""
     if t >= 0:
         return c
     return pair_constants(table, int(u[i, TYPE]), int(u[j, TYPE]))
@@ -159,8 +163,7 @@ def update_geometry(u, table, reach, dist) -> None:
     is measured twice.
     """
     n = u.shape[0]
-    t = one_type(u)
-    c = pair_constants(table, max(t, 0), max(t, 0))
+    t, c = type_constants(u, table)
     for i in range(n):
         reach[i, i] = 0.0
         dist[i, i] = 0.0
@@ -171,7 +174,7 @@ def update_geometry(u, table, reach, dist) -> None:
                 dist[i, j] = 0.0
                 dist[j, i] = 0.0
             else:
-                _measure_pair(u, reach, dist, i, j, _constants(u, table, i, j, t, c))
+                _measure_pair(u, reach, dist, i, j, pair_of(u, table, i, j, t, c))
 
 
 @inline_kernel
@@ -179,14 +182,20 @@ def refresh_geometry(u, table, reach, dist, movers: int) -> None:
     """The cache after the units in bit mask ``movers`` moved (-1: any may have, or so many that
     measuring every pair is cheaper): only their pairs change. Pairs of two movers are measured
     once. The same numbers as update_geometry."""
+    t, c = type_constants(u, table)
+    refresh_pairs(u, table, reach, dist, movers, t, c)
+
+
+@inline_kernel
+def refresh_pairs(u, table, reach, dist, movers: int, t: int, c) -> None:
+    """``refresh_geometry`` given ``type_constants(u, table)`` as (t, c) (a tick finds them once
+    for its movement and its refresh)."""
     n = u.shape[0]
-    t = one_type(u)
-    c = pair_constants(table, max(t, 0), max(t, 0))
     if movers < 0:  # every opposing pair (entries of allies stay 0, as update_geometry left them)
         for i in range(n):
             for j in range(i + 1, n):
                 if u[j, TEAM] != u[i, TEAM]:
-                    _measure_pair(u, reach, dist, i, j, _constants(u, table, i, j, t, c))
+                    _measure_pair(u, reach, dist, i, j, pair_of(u, table, i, j, t, c))
         return
     for i in range(min(n, MASK_ROWS)):
         if (movers >> i) & 1 == 0:
@@ -194,7 +203,7 @@ def refresh_geometry(u, table, reach, dist, movers: int) -> None:
         for j in range(n):
             if j == i or u[j, TEAM] == u[i, TEAM] or (j < i and (movers >> j) & 1 == 1):
                 continue
-            _measure_pair(u, reach, dist, i, j, _constants(u, table, i, j, t, c))
+            _measure_pair(u, reach, dist, i, j, pair_of(u, table, i, j, t, c))
 
 
 @inline_kernel

@@ -55,13 +55,12 @@ from starcraft_rl.sim.battle import (
 )
 from starcraft_rl.sim.geometry import (
     MASK_ROWS,
-    box_sums,
-    boxes_overlap,
     boxes_overlap_at,
     drop_dead_from_geometry,
-    one_type,
-    refresh_geometry,
+    pair_of,
+    refresh_pairs,
     turn_toward,
+    type_constants,
 )
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import next_u64
@@ -248,21 +247,16 @@ def fire_weapons(u, ev, table, reach, rng) -> int:
 
 
 @inline_kernel
-def _free_at(u, i: int, x: float, y: float, table, t: int, one: int, s) -> bool:
-    """No other living unit's box overlaps unit i's (type t) at (x, y); ``s``: the box_sums of
-    two units of type ``one`` when every row is of that type (one >= 0)."""
+def _free_at(u, i: int, x: float, y: float, table, one: int, c) -> bool:
+    """No other living unit's box overlaps unit i's at (x, y); (one, c): ``type_constants``."""
     for k in range(u.shape[0]):
-        if k != i and u[k, ALIVE] == 1.0:
-            if one >= 0:
-                if boxes_overlap_at(x, y, u[k, X], u[k, Y], s):
-                    return False
-            elif boxes_overlap(x, y, u[k, X], u[k, Y], table, t, int(u[k, TYPE])):
-                return False
+        if k != i and u[k, ALIVE] == 1.0 and boxes_overlap_at(x, y, u[k, X], u[k, Y], pair_of(u, table, i, k, one, c)):
+            return False
     return True
 
 
 @inline_kernel
-def move_units(u, table, width: float, height: float):
+def move_units(u, table, width: float, height: float, one: int, c):
     """Units that are not standing to shoot turn toward their goal and walk.
 
     A unit turns at most ``turn_rate`` a frame and stands while its heading is ``move_angle`` or more
@@ -274,14 +268,12 @@ def move_units(u, table, width: float, height: float):
     then along y alone, and otherwise not taken. So units never overlap, but a crowd can jam where
     the engine would have pushed units aside.
 
-    Returns (what changed, the rows that moved as a bit mask (-1 if a row >= MASK_ROWS moved),
-    how many moved).
+    (one, c): ``type_constants(u, table)``. Returns (what changed, the rows that moved as a bit mask
+    (-1 if a row >= MASK_ROWS moved), how many moved).
     """
     changed = 0
     movers = 0
     n_moved = 0
-    one = one_type(u)
-    s = box_sums(table, max(one, 0), max(one, 0))
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, LOCK] > 0.0:
             continue
@@ -314,10 +306,10 @@ def move_units(u, table, width: float, height: float):
             ny = u[i, Y] + speed * hy
         nx = min(max(nx, table[t, BOX_LEFT]), width - 1.0 - table[t, BOX_RIGHT])
         ny = min(max(ny, table[t, BOX_UP]), height - 1.0 - table[t, BOX_DOWN])
-        if not _free_at(u, i, nx, ny, table, t, one, s):
-            if _free_at(u, i, nx, u[i, Y], table, t, one, s):
+        if not _free_at(u, i, nx, ny, table, one, c):
+            if _free_at(u, i, nx, u[i, Y], table, one, c):
                 ny = u[i, Y]
-            elif _free_at(u, i, u[i, X], ny, table, t, one, s):
+            elif _free_at(u, i, u[i, X], ny, table, one, c):
                 nx = u[i, X]
             else:
                 continue
@@ -495,10 +487,11 @@ def tick(u, ev, table, reach, dist, width: float, height: float, rng) -> int:
     cool_down(u)
     changed = land_bullets(u, ev, table)
     changed |= fire_weapons(u, ev, table, reach, rng)
-    moved, movers, n_moved = move_units(u, table, width, height)
+    one, c = type_constants(u, table)  # once for the movement and the refresh
+    moved, movers, n_moved = move_units(u, table, width, height, one, c)
     changed |= moved
     if changed & CH_POS:
-        refresh_geometry(u, table, reach, dist, movers if 2 * n_moved < u.shape[0] else -1)
+        refresh_pairs(u, table, reach, dist, movers if 2 * n_moved < u.shape[0] else -1, one, c)
     if changed & CH_ALIVE:
         drop_dead_from_geometry(u, ev, reach)
     return changed
