@@ -17,8 +17,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from starcraft_rl.learn.qnet import hidden_pre, outputs_together, sgd_step
-from starcraft_rl.learn.transitions import T_NET, T_NEXT, T_NNZ, T_START
+from starcraft_rl.learn.qnet import outputs_together, sgd_step
+from starcraft_rl.learn.sarsa import next_state_pre, target_of
+from starcraft_rl.learn.transitions import T_NET, T_NNZ, T_START
 from starcraft_rl.sim.rng import randint
 
 
@@ -41,18 +42,17 @@ def nfs_fit(w1, b1, w2, b2, T, R, P_idx, P_val, n: int, gamma: float, lr: float,
         while k < n:
             c = 0
             while k < n and c < 4:
-                targets[k] = R[k]
-                nxt = T[k, T_NEXT]
-                if nxt != 0:
-                    m = k + nxt
+                net = next_state_pre(w1, b1, T, P_idx, P_val, k, pre4[c])
+                if net < 0:
+                    targets[k] = target_of(R, k, gamma, net, 0.0)  # terminal: r_k
+                else:
                     rows[c] = k
-                    nets[c] = T[m, T_NET]
-                    hidden_pre(w1, b1, nets[c], P_idx, P_val, T[m, T_START], T[m, T_NNZ], pre4[c])
+                    nets[c] = net
                     c += 1
                 k += 1
             outputs_together(w2, b2, nets, pre4, h4, c, q4)
             for r in range(c):
-                targets[rows[r]] = R[rows[r]] + gamma * q4[r]
+                targets[rows[r]] = target_of(R, rows[r], gamma, nets[r], q4[r])
         for _ in range(epochs):
             for k in range(n - 1, 0, -1):  # Fisher-Yates shuffle
                 s = randint(rng, k + 1)

@@ -14,19 +14,37 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from starcraft_rl.learn.qnet import hidden_pre, outputs_together, q_value, step_after_forward
+from starcraft_rl.learn.qnet import hidden_pre, output_from_pre, outputs_together, step_after_forward
 from starcraft_rl.learn.transitions import T_NET, T_NEXT, T_NNZ, T_START
-from starcraft_rl.sim.jit import kernel
+from starcraft_rl.sim.jit import inline_kernel, kernel
+
+
+@inline_kernel
+def next_state_pre(w1, b1, T, P_idx, P_val, k: int, pre) -> int:
+    """The network of transition k's next decision (s_{t+1}, a_{t+1}), its hidden pre-activation
+    written to ``pre``; -1, and nothing written, if k is terminal."""
+    nxt = T[k, T_NEXT]
+    if nxt == 0:
+        return -1
+    m = k + nxt
+    hidden_pre(w1, b1, T[m, T_NET], P_idx, P_val, T[m, T_START], T[m, T_NNZ], pre)
+    return T[m, T_NET]
+
+
+@inline_kernel
+def target_of(R, k: int, gamma: float, next_net: int, next_q: float) -> float:
+    """Eq. 3's target of transition k: r_k + gamma Q(s_{t+1}, a_{t+1}), or r_k alone if it is
+    terminal (``next_net`` -1, as next_state_pre returns)."""
+    return R[k] if next_net < 0 else R[k] + gamma * next_q
 
 
 @kernel
 def sarsa_target(w1, b1, w2, b2, T, R, P_idx, P_val, k: int, gamma: float, pre, h) -> float:
-    """r_k + gamma Q(s', a') for transition k (r_k alone if terminal)."""
-    nxt = T[k, T_NEXT]
-    if nxt == 0:
-        return R[k]
-    m = k + nxt
-    return R[k] + gamma * q_value(w1, b1, w2, b2, T[m, T_NET], P_idx, P_val, T[m, T_START], T[m, T_NNZ], pre, h)
+    """r_k + gamma Q(s', a') for transition k (r_k alone if terminal), one forward pass: the
+    definition the learners' side-by-side passes are held to (tests/test_learn.py)."""
+    net = next_state_pre(w1, b1, T, P_idx, P_val, k, pre)
+    q = output_from_pre(w2, b2, net, pre, h) if net >= 0 else 0.0
+    return target_of(R, k, gamma, net, q)
 
 
 @njit(cache=True)
@@ -45,15 +63,10 @@ def sarsa_update(w1, b1, w2, b2, T, R, P_idx, P_val, first: int, last: int, gamm
     for k in range(first, last):
         nets[0] = T[k, T_NET]
         hidden_pre(w1, b1, nets[0], P_idx, P_val, T[k, T_START], T[k, T_NNZ], pre2[0])
-        nxt = T[k, T_NEXT]
-        n = 1
-        if nxt != 0:
-            m = k + nxt
-            nets[1] = T[m, T_NET]
-            hidden_pre(w1, b1, nets[1], P_idx, P_val, T[m, T_START], T[m, T_NNZ], pre2[1])
-            n = 2
-        outputs_together(w2, b2, nets, pre2, h2, n, qs)
-        target = R[k] if nxt == 0 else R[k] + gamma * qs[1]
+        nxt = next_state_pre(w1, b1, T, P_idx, P_val, k, pre2[1])
+        nets[1] = max(nxt, 0)  # (not read when k is terminal: one output then)
+        outputs_together(w2, b2, nets, pre2, h2, 2 if nxt >= 0 else 1, qs)
+        target = target_of(R, k, gamma, nxt, qs[1])
         q = qs[0]
         step_after_forward(w1, b1, w2, b2, nets[0], P_idx, P_val, T[k, T_START], T[k, T_NNZ], target, lr, q,
                            pre2[0], h2[0])
