@@ -72,9 +72,10 @@ FORMAT_1_RULES = {"agent": {"end_reward": "all", "timeout_reward": -60.0}, "late
 """The rules a folder written before identity format 2 was made under, where it does not record them:
 every unit that decided got the end reward, no command latency (format 2 made ``living`` and a
 latency of 2 frames the defaults, and recorded the latency)."""
-PRECISION_UNRECORDED = "float64"
-"""The networks' arithmetic of a folder whose identity does not record ``algo.precision``: the only
-one before that setting existed (float32 became the default after it)."""
+UNRECORDED_SETTINGS = {"algo": {"precision": "float64"}}
+"""Settings that came after some folders were written and whose default changed later, with the
+value a folder silent on them was made with (in any format): ``algo.precision``, float64 the only
+arithmetic before it existed (float32 became the default after it)."""
 FORMAT_1_OPPONENTS = {"builtin": "legacy_builtin"}
 """Format 2 rewrote ``builtin`` after OpenBW; a folder written before played the first version,
 which lives on as ``legacy_builtin``."""
@@ -227,32 +228,36 @@ def identity(cfg: TrainConfig, run_dir: Path) -> dict:
     return {"format": IDENTITY_FORMAT, **ident, "games": cfg.games}
 
 
-def _with_defaults(recorded: dict, fmt: int = IDENTITY_FORMAT) -> dict:
-    # a setting added after the folder was written had its default then (a new setting's default
-    # keeps the old behaviour), so it is compared with that; format 2 changed defaults, so a folder
-    # of an earlier format takes FORMAT_1_RULES where it is silent, and FORMAT_1_OPPONENTS
-    out = {key: value for key, value in dataclasses.asdict(TrainConfig()).items() if key in IDENTITY_KEYS}
-    if fmt < 2:
-        recorded = {**recorded}
-        if recorded.get("opponent") in FORMAT_1_OPPONENTS:
-            recorded["opponent"] = FORMAT_1_OPPONENTS[recorded["opponent"]]
-        out["latency"] = FORMAT_1_RULES["latency"]
-        out["agent"] = {**out["agent"], **FORMAT_1_RULES["agent"]}
-    silent = not isinstance(recorded.get("algo"), dict) or "precision" not in recorded["algo"]
-    for key, value in recorded.items():
+def _merged(base: dict, over: dict) -> dict:
+    """``base`` with the values of ``over``, one level deep (a section such as ``algo`` is merged
+    key by key)."""
+    out = dict(base)
+    for key, value in over.items():
         if isinstance(value, dict) and isinstance(out.get(key), dict):
             out[key] = {**out[key], **value}
         else:
             out[key] = value
-    if silent and isinstance(out.get("algo"), dict):
-        out["algo"] = {**out["algo"], "precision": PRECISION_UNRECORDED}
     return out
 
 
-def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
-    """(identity, where it came from) of a folder: identity.json; for a folder written before it,
-    its .hydra/config.yaml or summary.json (only when it holds games: a .hydra/ alone is Hydra's
-    copy of the command now starting). (None, "") for a new folder."""
+def _with_defaults(recorded: dict, fmt: int = IDENTITY_FORMAT) -> dict:
+    # a setting added after the folder was written had its default then (a new setting's default
+    # keeps the old behaviour), so it is compared with that: today's default, or UNRECORDED_SETTINGS
+    # where the default changed since; format 2 changed defaults, so a folder of an earlier format
+    # takes FORMAT_1_RULES where it is silent, and FORMAT_1_OPPONENTS
+    out = {key: value for key, value in dataclasses.asdict(TrainConfig()).items() if key in IDENTITY_KEYS}
+    out = _merged(out, UNRECORDED_SETTINGS)
+    if fmt < 2:
+        recorded = {**recorded}
+        if recorded.get("opponent") in FORMAT_1_OPPONENTS:
+            recorded["opponent"] = FORMAT_1_OPPONENTS[recorded["opponent"]]
+        out = _merged(out, FORMAT_1_RULES)
+    return _merged(out, recorded)
+
+
+def _read_identity(run_dir: Path) -> tuple[dict | None, str, dict, int]:
+    """recorded_identity's (identity, source), and what the file itself says (without the defaults)
+    and its format (1 for a folder from before identity.json)."""
     run_dir = Path(run_dir)
     path = run_dir / IDENTITY_FILE
     if path.exists():
@@ -261,9 +266,10 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
             assert isinstance(data, dict) and data.get("format") in (1, IDENTITY_FORMAT)
         except (OSError, ValueError, AssertionError):
             raise RunFolderError(f"'{path}' is damaged; nothing was changed") from None
-        return _with_defaults({k: v for k, v in data.items() if k != "format"}, data["format"]), IDENTITY_FILE
+        raw = {k: v for k, v in data.items() if k != "format"}
+        return _with_defaults(raw, data["format"]), IDENTITY_FILE, raw, data["format"]
     if not (games_file(run_dir).exists() or (run_dir / "summary.json").exists()):
-        return None, ""
+        return None, "", {}, IDENTITY_FORMAT
     hydra = run_dir / ".hydra" / "config.yaml"
     if hydra.exists():
         import yaml
@@ -275,7 +281,7 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
             raise RunFolderError(f"'{hydra}' is damaged; nothing was changed") from None
         ident = {key: data[key] for key in (*IDENTITY_KEYS, "games") if key in data}
         ident["init"] = legacy_init(ident.get("init"))
-        return _with_defaults(ident, 1), ".hydra/config.yaml"
+        return _with_defaults(ident, 1), ".hydra/config.yaml", ident, 1
     summary = read_summary(run_dir)
     if summary is not None:
         ident = {key: summary[key] for key in ("scenario", "seed", "opponent", "init") if key in summary}
@@ -285,45 +291,35 @@ def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
             ident["algo"] = {"name": summary["algo"]}
         if ident.get("opponent") in FORMAT_1_OPPONENTS:
             ident["opponent"] = FORMAT_1_OPPONENTS[ident["opponent"]]
-        return ident, "summary.json"
-    return None, ""
+        return ident, "summary.json", ident, 1
+    return None, "", {}, IDENTITY_FORMAT
 
 
-def _records_precision(run_dir: Path, source: str) -> bool:
-    """Whether the file a folder's identity came from records ``algo.precision``."""
-    path = Path(run_dir) / (IDENTITY_FILE if source == IDENTITY_FILE else ".hydra/config.yaml")
-    if source == IDENTITY_FILE:
-        data = json.loads(path.read_text())
-    elif source == ".hydra/config.yaml":
-        import yaml
-
-        data = yaml.safe_load(path.read_text())
-    else:
-        return False
-    return isinstance(data.get("algo"), dict) and "precision" in data["algo"]
+def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
+    """(identity, where it came from) of a folder: identity.json; for a folder written before it,
+    its .hydra/config.yaml or summary.json (only when it holds games: a .hydra/ alone is Hydra's
+    copy of the command now starting). (None, "") for a new folder."""
+    recorded, source, _, _ = _read_identity(run_dir)
+    return recorded, source
 
 
 def own_rules(run_dir: Path) -> list[str]:
     """The overrides that make ``scrl train`` play a folder's games by the rules it was made under,
     added to its recorded command (.hydra/overrides.yaml): none for format 2, FORMAT_1_RULES and
-    FORMAT_1_OPPONENTS for a folder written before; and ``algo.precision=float64``
-    (PRECISION_UNRECORDED) for a folder that does not record its precision."""
-    recorded, source = recorded_identity(run_dir)
+    FORMAT_1_OPPONENTS for a folder written before; and UNRECORDED_SETTINGS
+    (``algo.precision=float64``) where the folder does not record them."""
+    recorded, _, raw, fmt = _read_identity(run_dir)
     if recorded is None:
         return []
-    fmt = IDENTITY_FORMAT
-    if source == IDENTITY_FILE:
-        fmt = json.loads((Path(run_dir) / IDENTITY_FILE).read_text())["format"]
-    elif source:
-        fmt = 1
     out = []
     if fmt < 2:
         out = [f"agent.{key}={value}" for key, value in FORMAT_1_RULES["agent"].items()]
         out.append(f"latency={FORMAT_1_RULES['latency']}")
         if recorded.get("opponent") in FORMAT_1_OPPONENTS.values():
             out.append(f"opponent={recorded['opponent']}")
-    if not _records_precision(run_dir, source):
-        out.append(f"algo.precision={PRECISION_UNRECORDED}")
+    for section, settings in UNRECORDED_SETTINGS.items():
+        given = raw.get(section) if isinstance(raw.get(section), dict) else {}
+        out += [f"{section}.{key}={value}" for key, value in settings.items() if key not in given]
     return out
 
 
