@@ -23,6 +23,29 @@ latency functions and ``random_next_decision`` into the loop (numba ``inline="al
 the same games 1.04x faster (median of 20 paired rounds, each between 0.87x and 1.36x), and
 inlining the scripts the duel calls as well 1.13x (0.82x to 1.55x), but made the scripted loop's
 first compile 20 % longer (108 -> 129 s on this machine that day), so neither was kept.
+
+On 2026-12-21, the same counters and a scratch copy again. Timed on 4,000 states taken from real
+games, one call each: a tick about 640 cycles, 500 when each state was repeated 200 times so that
+its branches were learnt, so mispredicted branches cost about a fifth of it. attack_closest cost
+140 cycles a call (run_script calls it, and each call passes seven arrays of nine machine words),
+a team's view and commit of its commands 70, a delivery 36 even with nothing due. Three changes were kept. They play the same games (every scripted pair
+at 3v3 and 6v6, latency 0 and 2, with and without shortcuts; the games.csv and final weights of
+200-game runs of both learners, scenarios and precisions):
+- ``deliver_commands`` returns at once before the first frame a command is due, which the
+  commands now keep (``Commands.due``); ``next_delivery`` reads it.
+- The small scripts are inlined into ``run_script``.
+- ``cool_down`` is written as selects.
+In paired rounds of 20,000 duel games, each change in turn played them faster (median ratio at
+latency 2 / latency 0): the delivery 1.05x / 1.04x, the inlined scripts 1.05x / 1.09x, the selects
+1.02x / 1.04x. The first compile of ``scrl duel`` took no longer (162 s, 172 s before, both
+compiling at once). Inlining the commands' view and commit as well gave 0.98x, so it was not kept.
+``make bench-ab BASE=049dc4b`` measures all three against the code before them.
+
+The remaining idea was a shortcut over walking frames: play k ticks at once while no pair can
+collide, come into or leave weapon range, or change attack_closest's choice of target. It would
+not help here. Over 5,000 games, a conservative bound on k was 0 in 76.5 of a game's 89 walking
+ticks and 4 or more in only 2.3. In 51 of them two units are already touching (the collision
+bound alone is 0): marines walk in a crowd.
 """
 from __future__ import annotations
 

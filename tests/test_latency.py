@@ -14,20 +14,23 @@ from starcraft_rl.learn.exploration import POLICY_BOLTZMANN
 from starcraft_rl.learn.qnet import Weights, init_weights
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.sim.battle import (
+    ALIVE,
     BLUE,
     N_RESULTS,
     ORDER,
     ORDER_MOVE,
     ORDER_STOP,
     ORDER_X,
+    RED,
     X,
     empty_events,
     place_units,
 )
-from starcraft_rl.sim.game import play_scripted_games
+from starcraft_rl.sim.game import new_battle, play_scripted_games, start_game
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.latency import (
     MAX_LATENCY,
+    NEVER,
     commit_commands,
     deliver_commands,
     new_commands,
@@ -35,9 +38,9 @@ from starcraft_rl.sim.latency import (
     view_commands,
 )
 from starcraft_rl.sim.rng import SIM_STREAM, new_state
-from starcraft_rl.sim.rules import CH_ORDER, tick
-from starcraft_rl.sim.scenarios import make_scenario, scenario_array
-from starcraft_rl.sim.scripts import move, script_index
+from starcraft_rl.sim.rules import CH_ALIVE, CH_ORDER, tick
+from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_WIDTH, make_scenario, scenario_array
+from starcraft_rl.sim.scripts import move, run_script, script_index
 from starcraft_rl.sim.units import unit_table
 
 TABLE = unit_table()
@@ -103,6 +106,44 @@ def test_commands_queue_one_a_frame_and_a_dead_units_are_dropped():
     u[0, 5] = 0.0  # ALIVE: the unit died
     deliver_commands(u, c, 4)
     assert c.count[0] == 0 and u[0, ORDER_X] == 300.0
+
+
+def _first_due(c):
+    """next_delivery by its definition: the earliest head of any unit's queue (NEVER if none)."""
+    heads = [int(c.queue[i, 0, 0]) for i in range(c.count.shape[0]) if c.count[i] > 0]
+    return min(heads) if heads else NEVER
+
+
+def test_the_kept_first_due_frame_is_the_earliest_command_in_flight():
+    """commit_commands and deliver_commands keep the frame of the first command due (the loops
+    skip delivering before it and jump quiet frames up to it): after every step of random games
+    with latency 3, it is the earliest head of the queues, dead units' included, and delivering
+    early changes nothing."""
+    sc = scenario_array(make_scenario("3v3"))
+    scripts = (script_index("random"), script_index("kiter"))
+    checked = 0
+    for game in range(3):
+        b = new_battle(6, 3)
+        start_game(7, game, sc, TABLE, b)
+        for frame in range(400):
+            for team, mem, rng in ((BLUE, b.mem_b, b.rng_b), (RED, b.mem_r, b.rng_r)):
+                view_commands(b.u, b.cmd, team)
+                run_script(scripts[team], b.u, b.ev, team, TABLE, b.reach, b.dist, mem, rng, frame)
+                commit_commands(b.u, b.cmd, team, frame)
+                assert next_delivery(b.cmd) == _first_due(b.cmd)
+            if frame < next_delivery(b.cmd):
+                before = (b.u.copy(), b.cmd.count.copy())
+                assert deliver_commands(b.u, b.cmd, frame) == 0
+                np.testing.assert_array_equal(b.u, before[0])
+                np.testing.assert_array_equal(b.cmd.count, before[1])
+            else:
+                deliver_commands(b.u, b.cmd, frame)
+                checked += 1
+            assert next_delivery(b.cmd) == _first_due(b.cmd)
+            changed = tick(b.u, b.ev, TABLE, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
+            if changed & CH_ALIVE and (b.u[:3, ALIVE].sum() == 0 or b.u[3:, ALIVE].sum() == 0):
+                break
+    assert checked > 20
 
 
 PAIRS = [("focus_fire", "focus_fire"), ("attack_closest", "random"), ("random", "attack_weakest"),

@@ -72,12 +72,14 @@ class Commands(NamedTuple):
     saved: np.ndarray  # (n_units, 4) a viewing team's effective order fields (ORDER..ORDER_Y)
     viewing: np.ndarray  # bool (2,) a team's controller is running on the view (view_commands)
     latency: np.ndarray  # int64 (1,) frames
+    due: np.ndarray  # int64 (1,) the first frame at which a queued command is due (NEVER: none queued)
 
 
 @njit(cache=True)
 def new_commands(n_units: int, latency: int) -> Commands:
     c = Commands(np.zeros((n_units, MAX_LATENCY + 1, N_CMD)), np.zeros(n_units, dtype=np.int64),
-                 np.zeros((n_units, 4)), np.zeros(2, dtype=np.bool_), np.zeros(1, dtype=np.int64))
+                 np.zeros((n_units, 4)), np.zeros(2, dtype=np.bool_), np.zeros(1, dtype=np.int64),
+                 np.full(1, NEVER, dtype=np.int64))
     c.latency[0] = latency
     return c
 
@@ -89,6 +91,7 @@ def reset_commands(c) -> None:
         c.count[i] = 0
     c.viewing[0] = False
     c.viewing[1] = False
+    c.due[0] = NEVER
 
 
 @inline_kernel
@@ -158,15 +161,27 @@ def commit_commands(u, c, team: int, frame: int) -> None:
                 for k in range(4):
                     c.queue[i, n, CMD_ORDER + k] = u[i, ORDER + k]
                 c.count[i] = n + 1
+                c.due[0] = min(c.due[0], due)
         for k in range(4):
             u[i, ORDER + k] = c.saved[i, k]
 
 
-@kernel
+@inline_kernel
 def deliver_commands(u, c, frame: int) -> int:
     """Before the tick of ``frame``: every command due by then becomes its unit's order (a dead
-    unit's are dropped). Returns CH_ORDER if an order changed, else 0."""
+    unit's are dropped). Returns CH_ORDER if an order changed, else 0. Before the first frame at
+    which a command is due (``c.due``), there is nothing to do, and it returns at once (most
+    frames: the scripts repeat their orders, which are no commands)."""
+    if frame < c.due[0]:
+        return 0
+    return _deliver(u, c, frame)
+
+
+@kernel
+def _deliver(u, c, frame: int) -> int:
+    """deliver_commands, when a command is due: deliver, then find the next due frame."""
     changed = 0
+    due = NEVER
     for i in range(u.shape[0]):
         n = c.count[i]
         if n == 0:
@@ -185,14 +200,14 @@ def deliver_commands(u, c, frame: int) -> int:
                 for k in range(N_CMD):
                     c.queue[i, r, k] = c.queue[i, r + m, k]
             c.count[i] = n - m
+        if c.count[i] > 0:
+            due = min(due, int(c.queue[i, 0, CMD_DUE]))
+    c.due[0] = due
     return changed
 
 
-@kernel
+@inline_kernel
 def next_delivery(c) -> int:
-    """The first frame at which a command in flight is due (NEVER if none)."""
-    due = NEVER
-    for i in range(c.count.shape[0]):
-        if c.count[i] > 0:
-            due = min(due, int(c.queue[i, 0, CMD_DUE]))
-    return due
+    """The first frame at which a command in flight is due (NEVER if none; a dead unit's, not yet
+    dropped, count too: deliver_commands drops them then)."""
+    return c.due[0]

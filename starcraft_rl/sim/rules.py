@@ -105,11 +105,11 @@ def clear_events(ev) -> None:
 @inline_kernel
 def cool_down(u) -> None:
     """Weapon cooldown and the movement lock after a shot count down one frame."""
-    for i in range(u.shape[0]):
-        if u[i, COOLDOWN] > 0.0:
-            u[i, COOLDOWN] -= 1.0
-        if u[i, LOCK] > 0.0:
-            u[i, LOCK] -= 1.0
+    for i in range(u.shape[0]):  # written as selects, which compile without a branch to mispredict
+        c = u[i, COOLDOWN]
+        u[i, COOLDOWN] = c - 1.0 if c > 0.0 else c
+        lock = u[i, LOCK]
+        u[i, LOCK] = lock - 1.0 if lock > 0.0 else lock
 
 
 @inline_kernel

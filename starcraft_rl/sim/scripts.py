@@ -148,7 +148,7 @@ def living_centroid(u, team: int):
     return cx / n, cy / n, n
 
 
-@kernel
+@inline_kernel
 def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Every unit shoots the same enemy: the one with the fewest hit points among those that any of
     our units can reach (in weapon range now), ties broken by centre distance to our centroid, then
@@ -181,7 +181,7 @@ def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
                 attack(u, i, j)
 
 
-@kernel
+@inline_kernel
 def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Each unit attacks the closest enemy in weapon range (centre distance); with none in range,
     it walks toward (attacks) the closest enemy."""
@@ -195,7 +195,7 @@ def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             attack(u, i, j)
 
 
-@kernel
+@inline_kernel
 def attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Each unit attacks the enemy in weapon range with the fewest hit points (ties: closest, then
     row); with none in range, it walks toward (attacks) the closest enemy. No coordination."""
@@ -215,7 +215,7 @@ def attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             attack(u, i, best)
 
 
-@kernel
+@inline_kernel
 def kiter(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Each unit shoots the closest enemy in range when its weapon is ready (or a shot is under way);
     during every cooldown it backs away from the closest enemy, ``KITE_STEP`` px along the line
@@ -236,7 +236,7 @@ def kiter(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
         move(u, i, u[i, X] + KITE_STEP * dx / d, u[i, Y] + KITE_STEP * dy / d)
 
 
-@kernel
+@inline_kernel
 def random_player(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Every ``RANDOM_INTERVAL`` frames (offset by row), each unit picks uniformly among: attack each
     living enemy, or move to a uniform random point within ``RANDOM_MOVE`` px. A unit whose target
@@ -640,7 +640,7 @@ def no_overkill(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
                 attack(u, i, j)
 
 
-@kernel
+@inline_kernel
 def weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Weakest-closest (TorchCraft ``wc``, ``get_weakest_and_closest`` in
     examples/lua/targeting_heuristics.lua; Usunier et al. 2016): every unit attacks the same enemy,
@@ -668,7 +668,13 @@ def weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
 
 @kernel
 def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) -> None:
-    """Dispatch to a script by its index in ``SCRIPTS``."""
+    """Dispatch to a script by its index in ``SCRIPTS``.
+
+    The small scripts are inlined here (``inline_kernel``); the engine's AI and no_overkill are
+    called. A call passes each of its seven arrays as nine machine words, and the loops call a
+    pure script in every frame in which someone moved (attack_closest: 104 times in a 3v3 game
+    against random). Inlined, the random duel played the same games 1.05-1.09x faster (median of
+    paired rounds, 2026-12-21), and the first compile took no longer."""
     if script == FOCUS_FIRE:
         focus_fire(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == BUILTIN:
