@@ -23,8 +23,9 @@ from starcraft_rl.run.workers import pin_threads
 pin_threads()
 
 
-OPT_IN = ("ab",)
-"""benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes"""
+OPT_IN = ("ab", "walking")
+"""benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes;
+``walking`` measures a bound on a shortcut, not a speed"""
 
 
 def benchmark_names() -> list[str]:

@@ -43,9 +43,10 @@ compiling at once). Inlining the commands' view and commit as well gave 0.98x, s
 
 The remaining idea was a shortcut over walking frames: play k ticks at once while no pair can
 collide, come into or leave weapon range, or change attack_closest's choice of target. It would
-not help here. Over 5,000 games, a conservative bound on k was 0 in 76.5 of a game's 89 walking
-ticks and 4 or more in only 2.3. In 51 of them two units are already touching (the collision
-bound alone is 0): marines walk in a crowd.
+not help here. ``python -m benchmarks.run walking`` takes a generous bound on k before every
+walking tick of 5,000 games. The bound was 0 in 77.0 of a game's 89.2 walking ticks, and 4 or more
+in only 2.2. In 51.7 of them two units are within a tick's step of touching, so the collision
+bound alone is 0: marines walk in a crowd.
 """
 from __future__ import annotations
 

@@ -1,0 +1,149 @@
+"""Could a shortcut over walking frames speed up the random duel? How many ticks it could jump.
+
+``python -m benchmarks.run walking`` (opt-in: it measures a bound, not a speed; GAMES games).
+
+The loop's exact shortcuts (sim/game.py) skip frames in which nobody moves. In issue 12's duel
+(3v3, ``random`` against ``attack_closest``, ``latency=2``) someone moves in most ticks. A
+shortcut over walking frames would play k ticks at once. It could do that only while nothing a
+tick decides can change within those k ticks. This module plays the duel's games with the
+package's own functions. Before each tick in which someone walks, it takes an upper bound on such
+a window k. Each constraint gives its own bound, and k is the smallest of them. A marine moves at
+most ``speed`` = 4 px a tick, so two units close in by at most 8 px a tick on each axis.
+
+- Collision: for every pair with a walker, the gap between their boxes (max(|dx| - 17,
+  |dy| - 20) px for two marines, ``geometry.pair_constants``) must stay above 0. So
+  k <= (gap - 1) // 8.
+- Weapon range: for every opposing pair with a walker, the box distance must not cross the 128 px
+  range. The distance is taken as Euclidean with 10 % slack for the engine's ``xy_length``, and
+  3 px for the truncation to whole pixels. So k <= (|gap - 128| * 0.9 - 3) // 8.
+- attack_closest's choice: for each red unit, the gap between its closest and second-closest
+  enemy (``dist``) must stay above 0. Both distances can change by 8 px a tick. So
+  k <= ((d2 - d1) * 0.9 - 6) // 16.
+
+These bounds are generous: a real shortcut would also stop at bullets, cooldowns, deliveries
+and random's decisions. So the histogram this module prints is the most such a shortcut could
+ever jump. It prints, per game, how many walking ticks have a bound of 0, 1, 2, 3 and 4 or more,
+for each constraint and for all three together.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from starcraft_rl.sim.battle import (
+    ALIVE,
+    BLUE,
+    IN_RANGE,
+    LOCK,
+    ORDER,
+    ORDER_ATTACK,
+    ORDER_MOVE,
+    RED,
+    TEAM,
+    X,
+    Y,
+)
+from starcraft_rl.sim.game import new_battle, start_game
+from starcraft_rl.sim.latency import commit_commands, deliver_commands, view_commands
+from starcraft_rl.sim.rules import CH_ALIVE, CH_POS, count_alive, tick
+from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, make_scenario, scenario_array
+from starcraft_rl.sim.scripts import run_script, script_index
+from starcraft_rl.sim.units import SPEED, WEAPON_RANGE, unit_table
+
+GAMES = 5000
+BUCKETS = 5  # bounds 0, 1, 2, 3 and 4 or more
+CONSTRAINTS = ("all three", "collision", "weapon range", "attack_closest's choice")
+
+
+@njit(cache=True)
+def _bounds(u, dist, speed: float, weapon_range: float):
+    """(all, collision, weapon range, choice): upper bounds on the ticks a walking shortcut could jump."""
+    n = u.shape[0]
+    step = 2.0 * speed  # two units close in by at most this much a tick, on each axis
+    walker = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        order = u[i, ORDER]
+        walker[i] = (
+            u[i, ALIVE] == 1.0
+            and u[i, LOCK] == 0.0
+            and (order == ORDER_MOVE or (order == ORDER_ATTACK and u[i, IN_RANGE] == 0.0))
+        )
+    kc = kr = ka = 1 << 30
+    for i in range(n):
+        if u[i, ALIVE] == 0.0:
+            continue
+        for j in range(i + 1, n):
+            if u[j, ALIVE] == 0.0 or not (walker[i] or walker[j]):
+                continue
+            gap = max(abs(u[i, X] - u[j, X]) - 17.0, abs(u[i, Y] - u[j, Y]) - 20.0)
+            kc = min(kc, int((gap - 1.0) // step))
+            if u[i, TEAM] != u[j, TEAM]:
+                gx = max(abs(int(u[j, X] - u[i, X])) - 17, 0)
+                gy = max(abs(int(u[j, Y] - u[i, Y])) - 19, 0)
+                g = np.sqrt(gx * gx + gy * gy)
+                kr = min(kr, int((abs(g - weapon_range) * 0.9 - 3.0) // step))
+    for i in range(n):
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != RED:
+            continue
+        d1 = d2 = 1e18
+        for j in range(n):
+            if u[j, ALIVE] == 0.0 or u[j, TEAM] == RED:
+                continue
+            if dist[i, j] < d1:
+                d1, d2 = dist[i, j], d1
+            elif dist[i, j] < d2:
+                d2 = dist[i, j]
+        if d2 < 1e18:
+            ka = min(ka, int(((d2 - d1) * 0.9 - 6.0) // (2.0 * step)))
+    kc, kr, ka = max(kc, 0), max(kr, 0), max(ka, 0)
+    return min(kc, kr, ka), kc, kr, ka
+
+
+@njit(cache=True)
+def _histogram(seed: int, games: int, sc, table, blue: int, red: int, latency: int, hist) -> None:
+    """Play ``games`` games, every frame in full (the shortcuts change no result, and they never
+    skip a walking tick), adding each walking tick's bounds, from the state it starts from, to
+    ``hist`` (BUCKETS, 4)."""
+    n = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
+    b = new_battle(n, latency)
+    before, dist_before = np.zeros_like(b.u), np.zeros_like(b.dist)
+    for g in range(games):
+        start_game(seed, g, sc, table, b)
+        for frame in range(2400):
+            for team in (BLUE, RED):
+                if latency > 0:
+                    view_commands(b.u, b.cmd, team)
+                if team == BLUE:
+                    run_script(blue, b.u, b.ev, BLUE, table, b.reach, b.dist, b.mem_b, b.rng_b, frame)
+                else:
+                    run_script(red, b.u, b.ev, RED, table, b.reach, b.dist, b.mem_r, b.rng_r, frame)
+                if latency > 0:
+                    commit_commands(b.u, b.cmd, team, frame)
+            if latency > 0:
+                deliver_commands(b.u, b.cmd, frame)
+            before[:] = b.u
+            dist_before[:] = b.dist
+            changed = tick(b.u, b.ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
+            if changed & CH_POS:
+                ks = _bounds(before, dist_before, table[0, SPEED], table[0, WEAPON_RANGE])
+                for c in range(4):
+                    hist[min(ks[c], BUCKETS - 1), c] += 1
+            if changed & CH_ALIVE and (count_alive(b.u, BLUE) == 0 or count_alive(b.u, RED) == 0):
+                break
+
+
+def main(games: int = GAMES) -> None:
+    sc, table = scenario_array(make_scenario("3v3")), unit_table()
+    hist = np.zeros((BUCKETS, 4), dtype=np.int64)
+    _histogram(0, games, sc, table, script_index("random"), script_index("attack_closest"), 2, hist)
+    walking = hist[:, 0].sum() / games
+    print(f"3v3 random (blue) vs attack_closest (red), latency 2, seed 0, {games} games: "
+          f"{walking:.1f} walking ticks a game")
+    print("walking ticks a game whose bound on a jump is 0, 1, 2, 3, >= 4 ticks:")
+    for c, name in enumerate(CONSTRAINTS):
+        print(f"  {name:24s}" + "".join(f"{hist[k, c] / games:8.2f}" for k in range(BUCKETS)))
+
+
+if __name__ == "__main__":
+    main()
