@@ -27,7 +27,8 @@ first compile 20 % longer (108 -> 129 s on this machine that day), so neither wa
 On 2026-12-21, the same counters and a scratch copy again. Timed on 4,000 states taken from real
 games, one call each: a tick about 640 cycles, 500 when each state was repeated 200 times so that
 its branches were learnt, so mispredicted branches cost about a fifth of it. attack_closest cost
-140 cycles a call (run_script calls it, and each call passes seven arrays of nine machine words),
+140 cycles a call (run_script calls it, and each call passes seven arrays, each as seven to nine
+machine words),
 a team's view and commit of its commands 70, a delivery 36 even with nothing due. Three changes were kept. They play the same games (every scripted pair
 at 3v3 and 6v6, latency 0 and 2, with and without shortcuts; the games.csv and final weights of
 200-game runs of both learners, scenarios and precisions):
@@ -43,10 +44,11 @@ compiling at once). Inlining the commands' view and commit as well gave 0.98x, s
 
 The remaining idea was a shortcut over walking frames: play k ticks at once while no pair can
 collide, come into or leave weapon range, or change attack_closest's choice of target. It would
-not help here. ``python -m benchmarks.run walking`` takes a generous bound on k before every
-walking tick of 5,000 games. The bound was 0 in 77.0 of a game's 89.2 walking ticks, and 4 or more
-in only 2.2. In 51.7 of them two units are within a tick's step of touching, so the collision
-bound alone is 0: marines walk in a crowd.
+not help here. ``python -m benchmarks.run walking`` estimates the k that simple proofs allow
+before every walking tick of 5,000 games (its docstring says how, and where the estimate is
+generous or strict). The window was 0 in 76.0 of a game's 89.2 walking ticks, and 4 or more in
+only 3.2. In 49.5 of them two units are within a tick's step of touching, so the collision test
+alone allows 0: marines walk in a crowd.
 """
 from __future__ import annotations
 

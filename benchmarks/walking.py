@@ -4,26 +4,29 @@
 
 The loop's exact shortcuts (sim/game.py) skip frames in which nobody moves. In issue 12's duel
 (3v3, ``random`` against ``attack_closest``, ``latency=2``) someone moves in most ticks. A
-shortcut over walking frames would play k ticks at once. It could do that only while nothing a
-tick decides can change within those k ticks. This module plays the duel's games with the
-package's own functions. Before each tick in which someone walks, it takes an upper bound on such
-a window k. Each constraint gives its own bound, and k is the smallest of them. A marine moves at
-most ``speed`` = 4 px a tick, so two units close in by at most 8 px a tick on each axis.
+shortcut over walking frames would play k ticks at once. It could do that only while it can
+prove that nothing a tick decides changes within those k ticks. This module plays the duel's
+games with the package's own functions. Before each tick in which someone walks, it estimates
+the k that the simplest such proofs allow. Each constraint gives its own k, and the window is the
+smallest of them. A marine moves at most ``speed`` = 4 px a tick on each axis, so a pair closes in
+by at most 4 px a tick per walker in it.
 
 - Collision: for every pair with a walker, the gap between their boxes (max(|dx| - 17,
   |dy| - 20) px for two marines, ``geometry.pair_constants``) must stay above 0. So
-  k <= (gap - 1) // 8.
+  k <= (gap - 1) // (4 x walkers in the pair).
 - Weapon range: for every opposing pair with a walker, the box distance must not cross the 128 px
   range. The distance is taken as Euclidean with 10 % slack for the engine's ``xy_length``, and
-  3 px for the truncation to whole pixels. So k <= (|gap - 128| * 0.9 - 3) // 8.
+  3 px for the truncation to whole pixels. So k <= (|gap - 128| * 0.9 - 3) // (4 x walkers).
 - attack_closest's choice: for each red unit, the gap between its closest and second-closest
-  enemy (``dist``) must stay above 0. Both distances can change by 8 px a tick. So
+  enemy (``dist``) must stay above 0. Each distance can change by up to 8 px a tick. So
   k <= ((d2 - d1) * 0.9 - 6) // 16.
 
-These bounds are generous: a real shortcut would also stop at bullets, cooldowns, deliveries
-and random's decisions. So the histogram this module prints is the most such a shortcut could
-ever jump. It prints, per game, how many walking ticks have a bound of 0, 1, 2, 3 and 4 or more,
-for each constraint and for all three together.
+This is an estimate, not a bound either way. It is generous where it counts as walkers only the
+units walking now: a unit whose lock ends, or whose target leaves range, would walk too. It also
+ignores bullets, cooldowns, deliveries and random's decisions, where a shortcut would stop as
+well. It is strict where it ignores headings: two friends walking side by side count as closing
+in. It prints, per game, how many walking ticks get 0, 1, 2, 3 and 4 or more ticks, for each
+constraint and for all three together.
 """
 
 from __future__ import annotations
@@ -58,9 +61,9 @@ CONSTRAINTS = ("all three", "collision", "weapon range", "attack_closest's choic
 
 @njit(cache=True)
 def _bounds(u, dist, speed: float, weapon_range: float):
-    """(all, collision, weapon range, choice): upper bounds on the ticks a walking shortcut could jump."""
+    """(all, collision, weapon range, choice): the ticks a walking shortcut could prove free of
+    each change (the module docstring)."""
     n = u.shape[0]
-    step = 2.0 * speed  # two units close in by at most this much a tick, on each axis
     walker = np.zeros(n, dtype=np.bool_)
     for i in range(n):
         order = u[i, ORDER]
@@ -76,11 +79,12 @@ def _bounds(u, dist, speed: float, weapon_range: float):
         for j in range(i + 1, n):
             if u[j, ALIVE] == 0.0 or not (walker[i] or walker[j]):
                 continue
+            step = speed * (int(walker[i]) + int(walker[j]))  # how fast the pair can close in, per axis
             gap = max(abs(u[i, X] - u[j, X]) - 17.0, abs(u[i, Y] - u[j, Y]) - 20.0)
             kc = min(kc, int((gap - 1.0) // step))
             if u[i, TEAM] != u[j, TEAM]:
                 gx = max(abs(int(u[j, X] - u[i, X])) - 17, 0)
-                gy = max(abs(int(u[j, Y] - u[i, Y])) - 19, 0)
+                gy = max(abs(int(u[j, Y] - u[i, Y])) - 20, 0)
                 g = np.sqrt(gx * gx + gy * gy)
                 kr = min(kr, int((abs(g - weapon_range) * 0.9 - 3.0) // step))
     for i in range(n):
@@ -95,7 +99,7 @@ def _bounds(u, dist, speed: float, weapon_range: float):
             elif dist[i, j] < d2:
                 d2 = dist[i, j]
         if d2 < 1e18:
-            ka = min(ka, int(((d2 - d1) * 0.9 - 6.0) // (2.0 * step)))
+            ka = min(ka, int(((d2 - d1) * 0.9 - 6.0) // (4.0 * speed)))
     kc, kr, ka = max(kc, 0), max(kr, 0), max(ka, 0)
     return min(kc, kr, ka), kc, kr, ka
 
@@ -140,7 +144,7 @@ def main(games: int = GAMES) -> None:
     walking = hist[:, 0].sum() / games
     print(f"3v3 random (blue) vs attack_closest (red), latency 2, seed 0, {games} games: "
           f"{walking:.1f} walking ticks a game")
-    print("walking ticks a game whose bound on a jump is 0, 1, 2, 3, >= 4 ticks:")
+    print("walking ticks a game whose estimated window is 0, 1, 2, 3, >= 4 ticks:")
     for c, name in enumerate(CONSTRAINTS):
         print(f"  {name:24s}" + "".join(f"{hist[k, c] / games:8.2f}" for k in range(BUCKETS)))
 

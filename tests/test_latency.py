@@ -31,6 +31,7 @@ from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.latency import (
     MAX_LATENCY,
     NEVER,
+    _deliver,
     commit_commands,
     deliver_commands,
     new_commands,
@@ -117,11 +118,11 @@ def _first_due(c):
 def test_the_kept_first_due_frame_is_the_earliest_command_in_flight():
     """commit_commands and deliver_commands keep the frame of the first command due (the loops
     skip delivering before it and jump quiet frames up to it): after every step of random games
-    with latency 3, it is the earliest head of the queues, dead units' included, and delivering
-    early changes nothing."""
+    with latency 3, it is the earliest head of the queues, dead units' included; and the full
+    delivery, run before that frame, changes no order and only drops dead units' queues."""
     sc = scenario_array(make_scenario("3v3"))
     scripts = (script_index("random"), script_index("kiter"))
-    checked = 0
+    checked = early = 0
     for game in range(3):
         b = new_battle(6, 3)
         start_game(7, game, sc, TABLE, b)
@@ -132,10 +133,11 @@ def test_the_kept_first_due_frame_is_the_earliest_command_in_flight():
                 commit_commands(b.u, b.cmd, team, frame)
                 assert next_delivery(b.cmd) == _first_due(b.cmd)
             if frame < next_delivery(b.cmd):
-                before = (b.u.copy(), b.cmd.count.copy())
-                assert deliver_commands(b.u, b.cmd, frame) == 0
-                np.testing.assert_array_equal(b.u, before[0])
-                np.testing.assert_array_equal(b.cmd.count, before[1])
+                u0, count0 = b.u.copy(), b.cmd.count.copy()
+                assert _deliver(b.u, b.cmd, frame) == 0  # what deliver_commands skips
+                np.testing.assert_array_equal(b.u, u0)
+                np.testing.assert_array_equal(b.cmd.count, np.where(b.u[:, ALIVE] == 1.0, count0, 0))
+                early += 1
             else:
                 deliver_commands(b.u, b.cmd, frame)
                 checked += 1
@@ -143,7 +145,7 @@ def test_the_kept_first_due_frame_is_the_earliest_command_in_flight():
             changed = tick(b.u, b.ev, TABLE, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
             if changed & CH_ALIVE and (b.u[:3, ALIVE].sum() == 0 or b.u[3:, ALIVE].sum() == 0):
                 break
-    assert checked > 20
+    assert checked > 20 and early > 20
 
 
 PAIRS = [("focus_fire", "focus_fire"), ("attack_closest", "random"), ("random", "attack_weakest"),
