@@ -28,10 +28,10 @@ On 2026-12-21, the same counters and a scratch copy again. Timed on 4,000 states
 games, one call each: a tick about 640 cycles, 500 when each state was repeated 200 times so that
 its branches were learnt, so mispredicted branches cost about a fifth of it. attack_closest cost
 140 cycles a call (run_script calls it, and each call passes seven arrays, each as seven to nine
-machine words),
-a team's view and commit of its commands 70, a delivery 36 even with nothing due. Three changes were kept. They play the same games (every scripted pair
-at 3v3 and 6v6, latency 0 and 2, with and without shortcuts; the games.csv and final weights of
-200-game runs of both learners, scenarios and precisions):
+machine words), a team's view and commit of its commands 70, a delivery 36 even with nothing due.
+Three changes were kept. They play the same games (every scripted pair at 3v3 and 6v6, latency 0
+and 2, with and without shortcuts; the games.csv and final weights of 200-game runs of both
+learners, scenarios and precisions):
 - ``deliver_commands`` returns at once before the first frame a command is due, which the
   commands now keep (``Commands.due``); ``next_delivery`` reads it.
 - The small scripts are inlined into ``run_script``.
@@ -44,11 +44,8 @@ compiling at once). Inlining the commands' view and commit as well gave 0.98x, s
 
 The remaining idea was a shortcut over walking frames: play k ticks at once while no pair can
 collide, come into or leave weapon range, or change attack_closest's choice of target. It would
-not help here. ``python -m benchmarks.run walking`` estimates the k that simple proofs allow
-before every walking tick of 5,000 games (its docstring says how, and where the estimate is
-generous or strict). The window was 0 in 76.0 of a game's 89.2 walking ticks, and 4 or more in
-only 3.2. In 49.5 of them two units are within a tick's step of touching, so the collision test
-alone allows 0: marines walk in a crowd.
+not help here: ``python -m benchmarks.run walking`` estimates that window before every walking
+tick (its docstring says how; the README quotes its figures), and marines walk in a crowd.
 """
 from __future__ import annotations
 

@@ -39,28 +39,32 @@ from starcraft_rl.sim.battle import (
     BLUE,
     IN_RANGE,
     LOCK,
+    N_RESULTS,
     ORDER,
     ORDER_ATTACK,
     ORDER_MOVE,
     RED,
     TEAM,
+    TYPE,
     X,
     Y,
 )
-from starcraft_rl.sim.game import new_battle, start_game
-from starcraft_rl.sim.latency import commit_commands, deliver_commands, view_commands
-from starcraft_rl.sim.rules import CH_ALIVE, CH_POS, count_alive, tick
+from starcraft_rl.sim.game import game_over, new_battle, script_turn, start_game
+from starcraft_rl.sim.geometry import box_gap, pair_constants
+from starcraft_rl.sim.latency import deliver_commands
+from starcraft_rl.sim.rules import CH_POS, tick
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, make_scenario, scenario_array
-from starcraft_rl.sim.scripts import run_script, script_index
-from starcraft_rl.sim.units import SPEED, WEAPON_RANGE, unit_table
+from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.units import SPEED, unit_table
 
 GAMES = 5000
+TIME_LIMIT = 2400  # frames, as scrl duel's default
 BUCKETS = 5  # bounds 0, 1, 2, 3 and 4 or more
 CONSTRAINTS = ("all three", "collision", "weapon range", "attack_closest's choice")
 
 
 @njit(cache=True)
-def _bounds(u, dist, speed: float, weapon_range: float):
+def _bounds(u, dist, table):
     """(all, collision, weapon range, choice): the ticks a walking shortcut could prove free of
     each change (the module docstring)."""
     n = u.shape[0]
@@ -73,20 +77,27 @@ def _bounds(u, dist, speed: float, weapon_range: float):
             and (order == ORDER_MOVE or (order == ORDER_ATTACK and u[i, IN_RANGE] == 0.0))
         )
     kc = kr = ka = 1 << 30
+    fastest = 0.0
     for i in range(n):
+        fastest = max(fastest, table[int(u[i, TYPE]), SPEED])
         if u[i, ALIVE] == 0.0:
             continue
+        ti = int(u[i, TYPE])
         for j in range(i + 1, n):
             if u[j, ALIVE] == 0.0 or not (walker[i] or walker[j]):
                 continue
-            step = speed * (int(walker[i]) + int(walker[j]))  # how fast the pair can close in, per axis
-            gap = max(abs(u[i, X] - u[j, X]) - 17.0, abs(u[i, Y] - u[j, Y]) - 20.0)
+            tj = int(u[j, TYPE])
+            # how fast the pair can close in, per axis
+            step = table[ti, SPEED] * int(walker[i]) + table[tj, SPEED] * int(walker[j])
+            c = pair_constants(table, ti, tj)
+            dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+            gap = max(dx - c[0], -dx - c[1], dy - c[2], -dy - c[3])  # boxes_overlap_at's margins
             kc = min(kc, int((gap - 1.0) // step))
             if u[i, TEAM] != u[j, TEAM]:
-                gx = max(abs(int(u[j, X] - u[i, X])) - 17, 0)
-                gy = max(abs(int(u[j, Y] - u[i, Y])) - 20, 0)
+                gx, gy = box_gap(u[i, X], u[i, Y], u[j, X], u[j, Y], table, ti, tj)
                 g = np.sqrt(gx * gx + gy * gy)
-                kr = min(kr, int((abs(g - weapon_range) * 0.9 - 3.0) // step))
+                for weapon_range in (c[4], c[5]):  # i's at j, j's at i
+                    kr = min(kr, int((abs(g - weapon_range) * 0.9 - 3.0) // step))
     for i in range(n):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != RED:
             continue
@@ -98,8 +109,8 @@ def _bounds(u, dist, speed: float, weapon_range: float):
                 d1, d2 = dist[i, j], d1
             elif dist[i, j] < d2:
                 d2 = dist[i, j]
-        if d2 < 1e18:
-            ka = min(ka, int(((d2 - d1) * 0.9 - 6.0) // (4.0 * speed)))
+        if d2 < 1e18:  # each distance changes by up to 2 x fastest a tick
+            ka = min(ka, int(((d2 - d1) * 0.9 - 6.0) // (4.0 * fastest)))
     kc, kr, ka = max(kc, 0), max(kr, 0), max(ka, 0)
     return min(kc, kr, ka), kc, kr, ka
 
@@ -109,31 +120,26 @@ def _histogram(seed: int, games: int, sc, table, blue: int, red: int, latency: i
     """Play ``games`` games, every frame in full (the shortcuts change no result, and they never
     skip a walking tick), adding each walking tick's bounds, from the state it starts from, to
     ``hist`` (BUCKETS, 4)."""
-    n = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
-    b = new_battle(n, latency)
+    b = new_battle(int(sc[SC_N_BLUE]) + int(sc[SC_N_RED]), latency)
     before, dist_before = np.zeros_like(b.u), np.zeros_like(b.dist)
+    result = np.zeros(N_RESULTS)
     for g in range(games):
         start_game(seed, g, sc, table, b)
-        for frame in range(2400):
-            for team in (BLUE, RED):
-                if latency > 0:
-                    view_commands(b.u, b.cmd, team)
-                if team == BLUE:
-                    run_script(blue, b.u, b.ev, BLUE, table, b.reach, b.dist, b.mem_b, b.rng_b, frame)
-                else:
-                    run_script(red, b.u, b.ev, RED, table, b.reach, b.dist, b.mem_r, b.rng_r, frame)
-                if latency > 0:
-                    commit_commands(b.u, b.cmd, team, frame)
+        frame = 0
+        while True:
+            script_turn(blue, latency > 0, b, BLUE, b.mem_b, b.rng_b, table, frame)
+            script_turn(red, latency > 0, b, RED, b.mem_r, b.rng_r, table, frame)
             if latency > 0:
                 deliver_commands(b.u, b.cmd, frame)
             before[:] = b.u
             dist_before[:] = b.dist
             changed = tick(b.u, b.ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
+            frame += 1
             if changed & CH_POS:
-                ks = _bounds(before, dist_before, table[0, SPEED], table[0, WEAPON_RANGE])
+                ks = _bounds(before, dist_before, table)
                 for c in range(4):
                     hist[min(ks[c], BUCKETS - 1), c] += 1
-            if changed & CH_ALIVE and (count_alive(b.u, BLUE) == 0 or count_alive(b.u, RED) == 0):
+            if game_over(b.u, frame, TIME_LIMIT, result):
                 break
 
 

@@ -19,7 +19,7 @@ def _bounds(blue, red, walkers):
     n = u.shape[0]
     reach, dist = np.zeros((n, n)), np.zeros((n, n))
     update_geometry(u, TABLE, reach, dist)
-    return walking._bounds(u, dist, 4.0, 128.0)
+    return walking._bounds(u, dist, TABLE)
 
 
 def test_units_touching_allow_no_jump_and_far_ones_allow_many():

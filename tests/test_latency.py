@@ -29,6 +29,7 @@ from starcraft_rl.sim.battle import (
 from starcraft_rl.sim.game import new_battle, play_scripted_games, start_game
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.latency import (
+    CMD_DUE,
     MAX_LATENCY,
     NEVER,
     _deliver,
@@ -39,7 +40,7 @@ from starcraft_rl.sim.latency import (
     view_commands,
 )
 from starcraft_rl.sim.rng import SIM_STREAM, new_state
-from starcraft_rl.sim.rules import CH_ALIVE, CH_ORDER, tick
+from starcraft_rl.sim.rules import CH_ALIVE, CH_ORDER, count_alive, tick
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_WIDTH, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import move, run_script, script_index
 from starcraft_rl.sim.units import unit_table
@@ -111,7 +112,7 @@ def test_commands_queue_one_a_frame_and_a_dead_units_are_dropped():
 
 def _first_due(c):
     """next_delivery by its definition: the earliest head of any unit's queue (NEVER if none)."""
-    heads = [int(c.queue[i, 0, 0]) for i in range(c.count.shape[0]) if c.count[i] > 0]
+    heads = [int(c.queue[i, 0, CMD_DUE]) for i in range(c.count.shape[0]) if c.count[i] > 0]
     return min(heads) if heads else NEVER
 
 
@@ -143,7 +144,7 @@ def test_the_kept_first_due_frame_is_the_earliest_command_in_flight():
                 checked += 1
             assert next_delivery(b.cmd) == _first_due(b.cmd)
             changed = tick(b.u, b.ev, TABLE, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
-            if changed & CH_ALIVE and (b.u[:3, ALIVE].sum() == 0 or b.u[3:, ALIVE].sum() == 0):
+            if changed & CH_ALIVE and (count_alive(b.u, BLUE) == 0 or count_alive(b.u, RED) == 0):
                 break
     assert checked > 20 and early > 20
 

@@ -59,12 +59,12 @@ from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, 
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
 from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, R_OUTCOME, R_TIMEOUT, RED
-from starcraft_rl.sim.game import game_over, new_battle, record_frame, start_game
+from starcraft_rl.sim.game import game_over, new_battle, record_frame, script_turn, start_game
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.latency import commit_commands, deliver_commands, view_commands
 from starcraft_rl.sim.rules import tick
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH
-from starcraft_rl.sim.scripts import attack, is_engine, run_script
+from starcraft_rl.sim.scripts import attack, is_engine
 
 # why advance() stopped
 DECISION = 0  # a unit must decide (action-completion steps)
@@ -400,12 +400,7 @@ def play_frame(setup, b, ag, R, frame: int, result) -> bool:
     lat = setup.latency > 0
     if lat:  # blue's orders of step (1) become commands (sim/latency.py)
         commit_commands(u, b.cmd, BLUE, frame)
-    lat_r = lat and not is_engine(setup.opponent)
-    if lat_r:
-        view_commands(u, b.cmd, RED)
-    run_script(setup.opponent, u, ev, RED, table, b.reach, b.dist, b.mem_r, b.rng_r, frame)
-    if lat_r:
-        commit_commands(u, b.cmd, RED, frame)
+    script_turn(setup.opponent, lat and not is_engine(setup.opponent), b, RED, b.mem_r, b.rng_r, table, frame)
     if lat:
         deliver_commands(u, b.cmd, frame)
     tick(u, ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)

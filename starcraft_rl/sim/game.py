@@ -149,6 +149,17 @@ def start_game(seed: int, game: int, sc, table, b) -> None:
 
 
 @inline_kernel
+def script_turn(script: int, lat: bool, b, team: int, mem, rng, table, frame: int) -> None:
+    """Side ``team``'s scripted player takes its turn at ``frame`` in Battle ``b``: it writes its
+    orders, which with command latency (``lat``) become commands in flight (sim/latency.py)."""
+    if lat:
+        view_commands(b.u, b.cmd, team)
+    run_script(script, b.u, b.ev, team, table, b.reach, b.dist, mem, rng, frame)
+    if lat:
+        commit_commands(b.u, b.cmd, team, frame)
+
+
+@inline_kernel
 def record_frame(rec, frame: int, b) -> None:
     """Keep frame ``frame`` of Battle ``b`` in Record ``rec`` if it has room."""
     if frame < rec.battle.shape[0]:
@@ -243,19 +254,11 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
         jumped = False
         while True:
             if not (skip_b and changed & inputs_b == 0 and frame < due_b):
-                if lat_b:
-                    view_commands(u, cmd, BLUE)
-                run_script(blue_script, u, ev, BLUE, table, reach, dist, mem_b, rng_b, frame)
-                if lat_b:
-                    commit_commands(u, cmd, BLUE, frame)
+                script_turn(blue_script, lat_b, b, BLUE, mem_b, rng_b, table, frame)
                 if blue_script == RANDOM:
                     due_b = random_next_decision(u, BLUE, mem_b)
             if not (skip_r and changed & inputs_r == 0 and frame < due_r):
-                if lat_r:
-                    view_commands(u, cmd, RED)
-                run_script(red_script, u, ev, RED, table, reach, dist, mem_r, rng_r, frame)
-                if lat_r:
-                    commit_commands(u, cmd, RED, frame)
+                script_turn(red_script, lat_r, b, RED, mem_r, rng_r, table, frame)
                 if red_script == RANDOM:
                     due_r = random_next_decision(u, RED, mem_r)
             delivered = 0

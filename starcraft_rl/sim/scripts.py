@@ -673,8 +673,7 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
     The small scripts are inlined here (``inline_kernel``); the engine's AI and no_overkill are
     called. A call passes each of its seven arrays as seven to nine machine words, and the loops
     call a pure script in every frame in which someone moved (attack_closest: 104 times in a 3v3
-    game against random). Inlined, the random duel played the same games 1.05-1.09x faster (median of
-    paired rounds, 2026-12-21), and the first compile took no longer."""
+    game against random); what inlining gained is in benchmarks/sim.py's docstring."""
     if script == FOCUS_FIRE:
         focus_fire(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == BUILTIN:
