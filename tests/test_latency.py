@@ -26,7 +26,7 @@ from starcraft_rl.sim.battle import (
     empty_events,
     place_units,
 )
-from starcraft_rl.sim.game import new_battle, play_scripted_games, start_game
+from starcraft_rl.sim.game import new_battle, play_scripted_games, script_turn, start_game
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.latency import (
     CMD_DUE,
@@ -42,7 +42,7 @@ from starcraft_rl.sim.latency import (
 from starcraft_rl.sim.rng import SIM_STREAM, new_state
 from starcraft_rl.sim.rules import CH_ALIVE, CH_ORDER, count_alive, tick
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_WIDTH, make_scenario, scenario_array
-from starcraft_rl.sim.scripts import move, run_script, script_index
+from starcraft_rl.sim.scripts import move, repeats_orders, run_script, script_index
 from starcraft_rl.sim.units import unit_table
 
 TABLE = unit_table()
@@ -147,6 +147,35 @@ def test_the_kept_first_due_frame_is_the_earliest_command_in_flight():
             if changed & CH_ALIVE and (count_alive(b.u, BLUE) == 0 or count_alive(b.u, RED) == 0):
                 break
     assert checked > 20 and early > 20
+
+
+@pytest.mark.parametrize("latency", [0, 2])
+def test_a_script_known_to_repeat_its_orders_would_change_nothing(latency):
+    """scripts.repeats_orders (the loop then skips the turn): before every turn of attack_closest
+    in games against random, whenever it says yes, the turn (view, script, commit) leaves the
+    battle and the commands as they were; whenever it says no, the turn gives a new order."""
+    sc = scenario_array(make_scenario("3v3"))
+    blue, red = script_index("random"), script_index("attack_closest")
+    said = {True: 0, False: 0}
+    for game in range(4):
+        b = new_battle(6, latency)
+        start_game(11, game, sc, TABLE, b)
+        for frame in range(400):
+            script_turn(blue, latency > 0, b, BLUE, b.mem_b, b.rng_b, TABLE, frame)
+            repeats = repeats_orders(red, b.u, RED, b.reach, b.dist, b.cmd, latency > 0)
+            before = (b.u.copy(), b.cmd.queue.copy(), b.cmd.count.copy())
+            script_turn(red, latency > 0, b, RED, b.mem_r, b.rng_r, TABLE, frame)
+            unchanged = all(np.array_equal(x, y) for x, y in zip(before, (b.u, b.cmd.queue, b.cmd.count), strict=True))
+            assert unchanged == repeats, (game, frame)
+            said[repeats] += 1
+            if latency:
+                deliver_commands(b.u, b.cmd, frame)
+            changed = tick(b.u, b.ev, TABLE, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
+            if changed & CH_ALIVE and (count_alive(b.u, BLUE) == 0 or count_alive(b.u, RED) == 0):
+                break
+    assert said[True] > 100 and said[False] > 10
+    # scripts without such a check are always called
+    assert not repeats_orders(script_index("focus_fire"), b.u, RED, b.reach, b.dist, b.cmd, latency > 0)
 
 
 PAIRS = [("focus_fire", "focus_fire"), ("attack_closest", "random"), ("random", "attack_weakest"),

@@ -8,13 +8,14 @@ writes its result row, ``battle.R_*``). What one game's simulator holds travels 
 ``Battle``; a ``Record`` receives the battle and event matrices of every frame (replays, ``inspect``).
 The learning agent's games are played by agent/controller.py over the same bundle.
 
-Two exact shortcuts make the loop fast without changing any result (tests play every pair of
+Exact shortcuts make the loop fast without changing any result (tests play every pair of
 scripts with and without them): a pure script (scripts.PURE_SCRIPTS) is not called again while
-nothing it reads has changed, nor is ``random`` between its decision frames while none of its units
-loses its order; and when both sides are pure or random, the frames in which only timers count
-down are played in one step (rules.quiet_ticks), stopping at random's next decision frame.
-``shortcuts=False`` plays every frame in full; a recording turns the second shortcut off, since it
-wants every frame.
+nothing it reads has changed, nor when it is known to repeat the orders its units show
+(scripts.repeats_orders: attack_closest), nor is ``random`` between its decision frames while
+none of its units loses its order; and when both sides are pure or random, the frames in which
+only timers count down are played in one step (rules.quiet_ticks), stopping at random's next
+decision frame and at the next delivery of a command. ``shortcuts=False`` plays every frame in
+full; a recording turns the quiet frames' shortcut off, since it wants every frame.
 """
 
 from __future__ import annotations
@@ -74,6 +75,7 @@ from starcraft_rl.sim.scripts import (
     is_engine,
     is_pure,
     random_next_decision,
+    repeats_orders,
     run_script,
 )
 
@@ -85,6 +87,12 @@ RED_INPUTS = CH_POS | CH_ALIVE | CH_ORDER | CH_HP_BLUE
 # lost its order (stopped: an order changed; its target died), and draws dice only then: between
 # these a call does nothing, so it is skipped too. (A death also sets CH_ORDER: the dead unit stops.)
 RANDOM_INPUTS = CH_ORDER | CH_ALIVE
+# A delivered command (sim/latency.py) wakes no script. A controller sees each of its units' last
+# command in flight (view_commands), or its effective order if none is in flight; a delivery
+# leaves that last command shown, still in flight or now the effective order, so no unit shows its
+# controller anything new. The enemy's effective orders do change, but no skipped script reads
+# them (scripts.PURE_SCRIPTS read no orders, random only its own units'). What the tick then
+# changes is reported by the tick (its return value).
 NEVER = 1 << 40
 
 
@@ -253,11 +261,15 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
         changed = CH_ALL
         jumped = False
         while True:
-            if not (skip_b and changed & inputs_b == 0 and frame < due_b):
+            # a side's turn, unless nothing it reads changed, or it would give every unit the
+            # order the unit already shows
+            if not (skip_b and (changed & inputs_b == 0 and frame < due_b
+                                or repeats_orders(blue_script, u, BLUE, reach, dist, cmd, lat_b))):
                 script_turn(blue_script, lat_b, b, BLUE, mem_b, rng_b, table, frame)
                 if blue_script == RANDOM:
                     due_b = random_next_decision(u, BLUE, mem_b)
-            if not (skip_r and changed & inputs_r == 0 and frame < due_r):
+            if not (skip_r and (changed & inputs_r == 0 and frame < due_r
+                                or repeats_orders(red_script, u, RED, reach, dist, cmd, lat_r))):
                 script_turn(red_script, lat_r, b, RED, mem_r, rng_r, table, frame)
                 if red_script == RANDOM:
                     due_r = random_next_decision(u, RED, mem_r)
@@ -267,7 +279,8 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
             # quiet ticks, if the last tick did not move anyone (after a move, the next tick
             # nearly always moves or turns someone, so the check would be wasted; skipping it
             # changes nothing but speed)
-            # (not in a frame that delivered a command: the scripts are called again after it)
+            # (nor in a frame that delivered a command: a new order usually sets someone turning
+            # or walking; this too changes nothing but speed)
             if jump and not jumped and changed & CH_POS == 0 and delivered == 0:
                 # (not past a random side's next decision: the scripts are called again there,
                 # nor past the next command's delivery)
@@ -283,7 +296,7 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
                         break
                     continue
             jumped = False
-            changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng) | delivered
+            changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng)
             frame += 1
             if rec is not None:
                 record_frame(rec, frame, b)

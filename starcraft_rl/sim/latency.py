@@ -167,6 +167,17 @@ def commit_commands(u, c, team: int, frame: int) -> None:
 
 
 @inline_kernel
+def shows_attack(u, c, i: int, j: int, lat: bool) -> bool:
+    """Whether unit i shows its controller an attack on j: its last command in flight if it has
+    one and lives (as view_commands shows it; ``lat``: latency > 0), else its order."""
+    if lat:
+        n = c.count[i]
+        if n > 0 and u[i, ALIVE] == 1.0:
+            return c.queue[i, n - 1, CMD_ORDER] == ORDER_ATTACK and c.queue[i, n - 1, CMD_TARGET] == j
+    return u[i, ORDER] == ORDER_ATTACK and u[i, ORDER_TARGET] == j
+
+
+@inline_kernel
 def deliver_commands(u, c, frame: int) -> int:
     """Before the tick of ``frame``: every command due by then becomes its unit's order (a dead
     unit's are dropped). Returns CH_ORDER if an order changed, else 0. Before the first frame at

@@ -36,6 +36,7 @@ from starcraft_rl.sim.battle import (
 )
 from starcraft_rl.sim.geometry import box_distance, centre_distance
 from starcraft_rl.sim.jit import inline_kernel, kernel
+from starcraft_rl.sim.latency import shows_attack
 from starcraft_rl.sim.rng import randint, uniform
 from starcraft_rl.sim.rules import hit_damage
 from starcraft_rl.sim.units import ACQUISITION_RANGE, BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SIGHT_RANGE
@@ -59,11 +60,12 @@ SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter",
 (FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM, LEGACY_BUILTIN, BUILTIN_NOCHASE, NO_OVERKILL,
  WEAKEST_CLOSEST) = range(10)
 # Scripts whose orders depend only on positions, who lives, the enemy's hit points and the
-# geometry cache (not on their own side's hit points, timers, events, the frame number, their
-# memory or dice). Called again on a battle in which none of these changed, they write the orders
+# geometry cache (not on any unit's orders, their own side's hit points, timers, events, the frame
+# number, their memory or dice). Called again on a battle in which none of these changed, they write the orders
 # they wrote last time; so a loop may skip them then, and skip frames in which only timers count
 # down (rules.quiet_ticks). A script added here must keep to this. (``random`` is not pure, but
-# between its decisions it does nothing at all, so the loop skips it too: random_next_decision.)
+# between its decisions it does nothing at all, so the loop skips it too: random_next_decision. Of
+# orders, it reads only its own units'.)
 PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST, WEAKEST_CLOSEST)
 # The engine's own unit AI: it gives no commands (it runs inside the engine), so no command latency
 # applies to it (sim/latency.py); every other script plays as a program commanding through BWAPI.
@@ -182,17 +184,41 @@ def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
 
 
 @inline_kernel
+def closest_target(u, i: int, reach, dist) -> int:
+    """attack_closest's target for unit i: the closest enemy in weapon range, else the closest
+    enemy (-1: none)."""
+    j, k = closest_enemies(u, i, reach, dist)
+    return j if j >= 0 else k
+
+
+@inline_kernel
 def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Each unit attacks the closest enemy in weapon range (centre distance); with none in range,
     it walks toward (attacks) the closest enemy."""
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
-        j, k = closest_enemies(u, i, reach, dist)
-        if j < 0:
-            j = k
+        j = closest_target(u, i, reach, dist)
         if j >= 0:
             attack(u, i, j)
+
+
+@inline_kernel
+def repeats_orders(script: int, u, team: int, reach, dist, cmd, lat: bool) -> bool:
+    """Whether a call of pure ``script`` now would give every living unit of ``team`` the order it
+    already shows (latency.shows_attack), so that the call, and the view and commit of its
+    commands around it, would change nothing and may be skipped. Known for attack_closest (each
+    unit's choice is ``closest_target``, found without writing an order); False for the others
+    (not known: call them)."""
+    if script != ATTACK_CLOSEST:
+        return False
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
+            continue
+        j = closest_target(u, i, reach, dist)
+        if j >= 0 and not shows_attack(u, cmd, i, j, lat):
+            return False
+    return True
 
 
 @inline_kernel
@@ -671,9 +697,9 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
     """Dispatch to a script by its index in ``SCRIPTS``.
 
     The small scripts are inlined here (``inline_kernel``); the engine's AI and no_overkill are
-    called. A call passes each of its seven arrays as seven to nine machine words, and the loops
-    call a pure script in every frame in which someone moved (attack_closest: 104 times in a 3v3
-    game against random); what inlining gained is in benchmarks/sim.py's docstring."""
+    called. A call passes each of its seven arrays as seven to nine machine words, and a pure
+    script's inputs change in nearly every frame in which someone moved; what inlining gained is in
+    benchmarks/sim.py's docstring."""
     if script == FOCUS_FIRE:
         focus_fire(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == BUILTIN:
