@@ -16,7 +16,7 @@ scratch copy of the code, 20,000 games at ``latency=2`` (151 frames a game, 117 
 ``tick``, the others in 13 quiet jumps): the tick 64 % of a game (about 700 cycles a tick with two
 units moving: movement 220, the geometry refresh 150, weapons 115, timers and clearing the events
 90, bullets 55), attack_closest with its command latency 20 % (104 calls a game, every frame
-someone moved), random 10 % (28 calls; 13 at ``latency=0``, as each delivered command wakes it),
+someone moved), random 10 % (28 calls; 13 at ``latency=0``, as each delivered command then woke it),
 the steps between (deliveries, the quiet-tick test and jumps) 6 %. No one item is near the
 factor 1.75 that was missing; what is left is a tick's many small steps. Inlining ``tick``, the
 latency functions and ``random_next_decision`` into the loop (numba ``inline="always"``) played
@@ -41,6 +41,21 @@ latency 2 / latency 0): the delivery 1.05x / 1.04x, the inlined scripts 1.05x / 
 1.02x / 1.04x. The first compile of ``scrl duel`` took no longer (162 s, 172 s before, both
 compiling at once). Inlining the commands' view and commit as well gave 0.98x, so it was not kept.
 ``make bench-ab BASE=049dc4b`` measures all three against the code before them.
+
+Later on 2026-12-21, counters in a scratch copy of the loop again (20,000 duel games, latency 2):
+blue's random was called 27.6 times a game (12.6 at latency 0), because every delivered command,
+red's too, woke it, though a delivery changes nothing a controller sees; and attack_closest was
+called 104 times a game, every frame someone moved, but gave a new order in only 7.8 of them.
+Two exact shortcuts followed (sim/game.py): a delivery wakes no script (random: 12.8 calls), and
+``scripts.repeats_orders`` finds attack_closest's targets without writing an order and skips the
+turn (its view, script and commit) when every unit already shows its target. In paired rounds of
+20,000 games, each against the code before it (median speed ratio at latency 2 / latency 0): the
+delivery 1.06x / 1.00x, the repeat check 1.06x / 1.09x; both against 776c787, 1.10x / 1.02x (14
+rounds). Inlining the tick, the script dispatch and the commands' view and commit into the loop
+as well gained 1.02-1.05x more, and made the loop's first compile 19 % longer (163 -> 194 s), so
+it was not kept. After them, the same counters (loop compiled without reference counting) put
+the tick at 67 % of a game, the repeat check at 13 % (about 170 cycles a check; a branch-free
+closest_enemies made it 250, so it was not kept), and everything else at 4 % or less each.
 
 The remaining idea was a shortcut over walking frames: play k ticks at once while no pair can
 collide, come into or leave weapon range, or change attack_closest's choice of target. It would
