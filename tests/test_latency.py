@@ -162,7 +162,7 @@ def test_a_script_known_to_repeat_its_orders_would_change_nothing(latency):
         start_game(11, game, sc, TABLE, b)
         for frame in range(400):
             script_turn(blue, latency > 0, b, BLUE, b.mem_b, b.rng_b, TABLE, frame)
-            repeats = repeats_orders(red, b.u, RED, b.reach, b.dist, b.cmd, latency > 0)
+            repeats = repeats_orders(red, b.u, RED, b.reach, b.dist, b.cmd)
             before = (b.u.copy(), b.cmd.queue.copy(), b.cmd.count.copy())
             script_turn(red, latency > 0, b, RED, b.mem_r, b.rng_r, TABLE, frame)
             unchanged = all(np.array_equal(x, y) for x, y in zip(before, (b.u, b.cmd.queue, b.cmd.count), strict=True))
@@ -175,7 +175,7 @@ def test_a_script_known_to_repeat_its_orders_would_change_nothing(latency):
                 break
     assert said[True] > 100 and said[False] > 10
     # scripts without such a check are always called
-    assert not repeats_orders(script_index("focus_fire"), b.u, RED, b.reach, b.dist, b.cmd, latency > 0)
+    assert not repeats_orders(script_index("focus_fire"), b.u, RED, b.reach, b.dist, b.cmd)
 
 
 PAIRS = [("focus_fire", "focus_fire"), ("attack_closest", "random"), ("random", "attack_weakest"),

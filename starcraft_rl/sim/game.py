@@ -264,12 +264,12 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
             # a side's turn, unless nothing it reads changed, or it would give every unit the
             # order the unit already shows
             if not (skip_b and (changed & inputs_b == 0 and frame < due_b
-                                or repeats_orders(blue_script, u, BLUE, reach, dist, cmd, lat_b))):
+                                or repeats_orders(blue_script, u, BLUE, reach, dist, cmd))):
                 script_turn(blue_script, lat_b, b, BLUE, mem_b, rng_b, table, frame)
                 if blue_script == RANDOM:
                     due_b = random_next_decision(u, BLUE, mem_b)
             if not (skip_r and (changed & inputs_r == 0 and frame < due_r
-                                or repeats_orders(red_script, u, RED, reach, dist, cmd, lat_r))):
+                                or repeats_orders(red_script, u, RED, reach, dist, cmd))):
                 script_turn(red_script, lat_r, b, RED, mem_r, rng_r, table, frame)
                 if red_script == RANDOM:
                     due_r = random_next_decision(u, RED, mem_r)

@@ -121,6 +121,17 @@ def _differs_from_saved(u, i: int, saved) -> bool:
     return False
 
 
+@inline_kernel
+def shown_field(u, c, i: int, col: int) -> float:
+    """Order field ``col`` (ORDER .. ORDER_Y) of unit i as its controller sees it: from its last
+    command in flight if it has one and lives, else its own (with no latency no command is ever in
+    flight)."""
+    n = c.count[i]
+    if n > 0 and u[i, ALIVE] == 1.0:
+        return c.queue[i, n - 1, CMD_ORDER + col - ORDER]
+    return u[i, col]
+
+
 @kernel
 def view_commands(u, c, team: int) -> None:
     """Before ``team``'s controller runs: its units show their last command in flight (their
@@ -133,10 +144,8 @@ def view_commands(u, c, team: int) -> None:
             continue
         for k in range(4):
             c.saved[i, k] = u[i, ORDER + k]
-        n = c.count[i]
-        if n > 0 and u[i, ALIVE] == 1.0:
-            for k in range(4):
-                u[i, ORDER + k] = c.queue[i, n - 1, CMD_ORDER + k]
+        for k in range(4):
+            u[i, ORDER + k] = shown_field(u, c, i, ORDER + k)
 
 
 @kernel
@@ -167,14 +176,9 @@ def commit_commands(u, c, team: int, frame: int) -> None:
 
 
 @inline_kernel
-def shows_attack(u, c, i: int, j: int, lat: bool) -> bool:
-    """Whether unit i shows its controller an attack on j: its last command in flight if it has
-    one and lives (as view_commands shows it; ``lat``: latency > 0), else its order."""
-    if lat:
-        n = c.count[i]
-        if n > 0 and u[i, ALIVE] == 1.0:
-            return c.queue[i, n - 1, CMD_ORDER] == ORDER_ATTACK and c.queue[i, n - 1, CMD_TARGET] == j
-    return u[i, ORDER] == ORDER_ATTACK and u[i, ORDER_TARGET] == j
+def shows_attack(u, c, i: int, j: int) -> bool:
+    """Whether unit i shows its controller (``shown_field``) an attack on j."""
+    return shown_field(u, c, i, ORDER) == ORDER_ATTACK and shown_field(u, c, i, ORDER_TARGET) == j
 
 
 @inline_kernel

@@ -61,9 +61,9 @@ SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter",
  WEAKEST_CLOSEST) = range(10)
 # Scripts whose orders depend only on positions, who lives, the enemy's hit points and the
 # geometry cache (not on any unit's orders, their own side's hit points, timers, events, the frame
-# number, their memory or dice). Called again on a battle in which none of these changed, they write the orders
-# they wrote last time; so a loop may skip them then, and skip frames in which only timers count
-# down (rules.quiet_ticks). A script added here must keep to this. (``random`` is not pure, but
+# number, their memory or dice). Called again on a battle in which none of these changed, they
+# write the orders they wrote last time; so a loop may skip them then, and skip frames in which
+# only timers count down (rules.quiet_ticks). A script added here must keep to this. (``random`` is not pure, but
 # between its decisions it does nothing at all, so the loop skips it too: random_next_decision. Of
 # orders, it reads only its own units'.)
 PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST, WEAKEST_CLOSEST)
@@ -204,7 +204,7 @@ def attack_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
 
 
 @inline_kernel
-def repeats_orders(script: int, u, team: int, reach, dist, cmd, lat: bool) -> bool:
+def repeats_orders(script: int, u, team: int, reach, dist, cmd) -> bool:
     """Whether a call of pure ``script`` now would give every living unit of ``team`` the order it
     already shows (latency.shows_attack), so that the call, and the view and commit of its
     commands around it, would change nothing and may be skipped. Known for attack_closest (each
@@ -216,7 +216,7 @@ def repeats_orders(script: int, u, team: int, reach, dist, cmd, lat: bool) -> bo
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
         j = closest_target(u, i, reach, dist)
-        if j >= 0 and not shows_attack(u, cmd, i, j, lat):
+        if j >= 0 and not shows_attack(u, cmd, i, j):
             return False
     return True
 
