@@ -23,9 +23,10 @@ from starcraft_rl.run.workers import pin_threads
 pin_threads()
 
 
-OPT_IN = ("ab", "walking")
+OPT_IN = ("ab", "tick", "walking")
 """benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes;
-``walking`` measures a bound on a shortcut, not a speed"""
+``tick`` prints cycle counts of the tick's steps, for profiling; ``walking`` measures a bound on a
+shortcut, not a speed"""
 
 
 def benchmark_names() -> list[str]:

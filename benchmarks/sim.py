@@ -61,6 +61,25 @@ The remaining idea was a shortcut over walking frames: play k ticks at once whil
 collide, come into or leave weapon range, or change attack_closest's choice of target. It would
 not help here: ``python -m benchmarks.run walking`` estimates that window before every walking
 tick (its docstring says how; the README quotes its figures), and marines walk in a crowd.
+
+Late on 2026-12-21, the loop's counters again (a scratch copy, 20,000 duel games at latency 2,
+counter overhead included): the tick 61 % of a game, the repeat check 10.5 %, random's turns
+6.7 %, attack_closest's 4.3 %, everything else 3 % or less each; the same shares within a point
+at latency 0. ``python -m benchmarks.run tick`` (benchmarks/tick.py) then timed the tick alone,
+step by step, on the states of 200 games, in game order and with each state played 20 times in a
+row (least of 5 interleaved passes): the whole tick 871 and 673 counter ticks (walking ticks 1,087
+and 861, still ones 570 and 410); in steps, movement 315 and 225, weapons 182 and 117, geometry
+189 and 165, bullets 58 and 46, timers 83 and 82. So mispredicted branches are about a fifth of
+the tick, most of them in movement and weapons, and a tick with all of them predicted would make
+a game 1.15-1.2x faster. Tried on the same states in scratch copies, each playing the same ticks,
+and not kept, as none moved the tick by more than the noise of a few percent: the battle and
+event matrices indexed as flat arrays with constant row lengths (no strides loaded); movement's
+tests for a unit that does not walk as one branch; ``clear_events`` written out column by column
+(it called memset for every row); fire_weapons with selects instead of branches for the attack
+under way (turning computed for a locked unit too, and discarded). attack_closest's repeat check
+over the enemy rows only (blue's rows counted, the team as a slice, no team test per row) took
+the check from 10.7 % to 8.3 % of a game in three alternating runs each, about 2 % of the whole,
+so it was not tried in the package either.
 """
 from __future__ import annotations
 
