@@ -83,30 +83,43 @@ def _cycles(typingctx):
     return types.uint64(), codegen
 
 
+def tick_states(n_states: int, n_units: int):
+    """Room for ``n_states`` ticks of ``n_units`` units: (u, ev, reach, dist, rng, changed), the
+    state a tick starts from and what it changed (its return value), as ``capture`` fills them
+    (and _time's results: the state a tick leaves)."""
+    return (np.zeros((n_states, n_units, N_FIELDS)), np.zeros((n_states, n_units, N_EVENTS)),
+            np.zeros((n_states, n_units, n_units)), np.zeros((n_states, n_units, n_units)),
+            np.zeros(n_states, dtype=np.uint64), np.zeros(n_states, dtype=np.int64))
+
+
 @njit(cache=True)
-def _capture(seed: int, games: int, sc, table, blue: int, red: int, latency: int, states):
-    """Play ``games`` games every frame in full, keeping each tick's starting state in ``states``
-    (u, ev, reach, dist, rng, walked) until it is full; returns how many were kept."""
-    su, sev, sreach, sdist, srng, walked = states
+def capture(seed: int, first: int, games: int, sc, table, blue: int, red: int, latency: int, states):
+    """Play games ``first``, ``first + 1``, ... (at most ``games``) of run ``seed`` every frame in
+    full, keeping each tick in ``states`` (``tick_states``), whole games only: returns (ticks kept,
+    games played), stopping before a game that would not fit. (A buffer of TIME_LIMIT + 1 ticks
+    holds any game.)"""
+    su, sev, sreach, sdist, srng, schanged = states
     b = new_battle(int(sc[SC_N_BLUE]) + int(sc[SC_N_RED]), latency)
     result = np.zeros(N_RESULTS)
     m = 0
     for g in range(games):
-        start_game(seed, g, sc, table, b)
+        start_game(seed, first + g, sc, table, b)
+        kept = m  # the ticks of the games before this one
         frame = 0
-        while m < su.shape[0]:
+        while True:
+            if m == su.shape[0]:
+                return kept, g
             script_turn(blue, latency > 0, b, BLUE, b.mem_b, b.rng_b, table, frame)
             script_turn(red, latency > 0, b, RED, b.mem_r, b.rng_r, table, frame)
             if latency > 0:
                 deliver_commands(b.u, b.cmd, frame)
             su[m], sev[m], sreach[m], sdist[m], srng[m] = b.u, b.ev, b.reach, b.dist, b.rng[0]
-            changed = tick(b.u, b.ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
-            walked[m] = changed & CH_POS != 0
+            schanged[m] = tick(b.u, b.ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
             m += 1
             frame += 1
             if game_over(b.u, frame, TIME_LIMIT, result):
                 break
-    return m
+    return m, games
 
 
 @njit(cache=True, _nrt=False)
@@ -139,10 +152,11 @@ def _tick_in_steps(u, ev, table, reach, dist, width, height, rng, cyc) -> int:
 
 @njit(cache=True)
 def _time(states, m: int, table, width, height, repeats: int, stepwise: bool, cyc, walk_cyc, out) -> None:
-    """Play the first ``m`` states' ticks on copies (each ``repeats`` times in a row, the first
-    not counted if repeats > 1), adding cycles to ``cyc`` (steps, then the whole tick), the whole
-    tick's by walking (1) or not (0) to ``walk_cyc``; the results of the last play go to ``out``."""
-    su, sev, sreach, sdist, srng, walked = states
+    """Play the first ``m`` ticks of ``states`` on copies (each ``repeats`` times in a row, the
+    first not counted if repeats > 1), adding cycles to ``cyc`` (steps, then the whole tick), the
+    whole tick's by whether someone walked in it (1) or not (0) to ``walk_cyc``; the results of
+    the last play go to ``out`` (``tick_states``)."""
+    su, sev, sreach, sdist, srng, schanged = states
     ou, oev, oreach, odist, orng, ochanged = out
     u, ev, reach, dist = np.empty_like(su[0]), np.empty_like(sev[0]), np.empty_like(sreach[0]), np.empty_like(sdist[0])
     rng = np.empty(1, dtype=np.uint64)
@@ -161,42 +175,33 @@ def _time(states, m: int, table, width, height, repeats: int, stepwise: bool, cy
                 continue  # the first play of a repeated state is not counted
             cyc[:5] += steps
             cyc[5] += t
-            walk_cyc[int(walked[k])] += t
+            walk_cyc[int(schanged[k] & CH_POS != 0)] += t
         ou[k], oev[k], oreach[k], odist[k], orng[k], ochanged[k] = u, ev, reach, dist, rng[0], changed
 
 
-def _buffers(n_states: int, n_units: int):
-    """Room for ``n_states`` tick states of ``n_units`` units: (u, ev, reach, dist, rng, walked),
-    as _capture fills them (and _time's results)."""
-    return (np.zeros((n_states, n_units, N_FIELDS)), np.zeros((n_states, n_units, N_EVENTS)),
-            np.zeros((n_states, n_units, n_units)), np.zeros((n_states, n_units, n_units)), np.zeros(n_states, dtype=np.uint64),
-            np.zeros(n_states, dtype=np.int64))
-
-
 def measure(games: int = GAMES, latency: int = 2, passes: int = PASSES) -> dict:
-    """Cycles per tick of the first MAX_STATES ticks of ``games`` duel games: for each order ("as
+    """Cycles per tick of ``games`` duel games (as many as MAX_STATES ticks hold): for each order ("as
     played", "repeated") and timing ("whole": rules.tick; "in steps"), the tick's, the walking
     and still ticks' apart, and (in steps) each step's: the least of ``passes`` passes, figure by
     figure. Raises if a play differs from rules.tick."""
     sc, table = scenario_array(make_scenario("3v3")), unit_table()
     n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
     n_states = min(MAX_STATES, games * (TIME_LIMIT + 1))
-    states = _buffers(n_states, n_units)
-    m = _capture(0, games, sc, table, script_index("random"), script_index("attack_closest"), latency, states)
-    walked = states[5][:m].astype(bool)
-    reference = _buffers(n_states, n_units)
-    _time(states, m, table, sc[SC_WIDTH], sc[SC_HEIGHT], 1, False, np.zeros(6, np.uint64), np.zeros(2, np.uint64),
-          reference)
+    states = tick_states(n_states, n_units)
+    m, games = capture(0, 0, games, sc, table, script_index("random"), script_index("attack_closest"), latency, states)
+    walked = states[5][:m] & CH_POS != 0
     configs = [(order, repeats, stepwise) for order, repeats in (("as played", 1), ("repeated", REPEATS))
                for stepwise in (False, True)]
     runs = {c: [] for c in configs}
+    reference, out = None, tick_states(n_states, n_units)
     for _ in range(passes):  # the four interleaved, so that a slow spell of the machine hits them alike
         for order, repeats, stepwise in configs:
-            cyc, walk_cyc, out = np.zeros(6, np.uint64), np.zeros(2, np.uint64), _buffers(n_states, n_units)
+            cyc, walk_cyc = np.zeros(6, np.uint64), np.zeros(2, np.uint64)
             _time(states, m, table, sc[SC_WIDTH], sc[SC_HEIGHT], repeats, stepwise, cyc, walk_cyc, out)
-            for a, b in zip(reference, out):
-                if not np.array_equal(a[:m], b[:m]):
-                    raise AssertionError("the step-by-step tick's results differ from rules.tick's")
+            if reference is None:  # the first play: rules.tick, each state once
+                reference, out = out, tick_states(n_states, n_units)
+            elif not all(np.array_equal(a[:m], b[:m]) for a, b in zip(reference, out)):
+                raise AssertionError("the step-by-step tick's results differ from rules.tick's")
             counted = max(repeats - 1, 1)  # plays of each state that count
             runs[order, repeats, stepwise].append(
                 {"tick": cyc[5] / (counted * m), "walking": walk_cyc[1] / (counted * walked.sum()),

@@ -6,7 +6,8 @@ The loop's exact shortcuts (sim/game.py) skip frames in which nobody moves. In i
 (3v3, ``random`` against ``attack_closest``, ``latency=2``) someone moves in most ticks. A
 shortcut over walking frames would play k ticks at once. It could do that only while it can
 prove that nothing a tick decides changes within those k ticks. This module plays the duel's
-games with the package's own functions. Before each tick in which someone walks, it estimates
+games every frame in full (benchmarks/tick.py's ``capture``, the package's own functions). Before
+each tick in which someone walks, it estimates
 the k that the simplest such proofs allow. Each constraint gives its own k, and the window is the
 smallest of them. A marine moves at most ``speed`` = 4 px a tick on each axis, so a pair closes in
 by at most 4 px a tick per walker in it.
@@ -34,12 +35,11 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from benchmarks.tick import MAX_STATES, capture, tick_states
 from starcraft_rl.sim.battle import (
     ALIVE,
-    BLUE,
     IN_RANGE,
     LOCK,
-    N_RESULTS,
     ORDER,
     ORDER_ATTACK,
     ORDER_MOVE,
@@ -49,16 +49,13 @@ from starcraft_rl.sim.battle import (
     X,
     Y,
 )
-from starcraft_rl.sim.game import game_over, new_battle, script_turn, start_game
 from starcraft_rl.sim.geometry import box_gap, pair_constants
-from starcraft_rl.sim.latency import deliver_commands
-from starcraft_rl.sim.rules import CH_POS, tick
-from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, make_scenario, scenario_array
+from starcraft_rl.sim.rules import CH_POS
+from starcraft_rl.sim.scenarios import SC_N_BLUE, SC_N_RED, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.units import SPEED, unit_table
 
 GAMES = 5000
-TIME_LIMIT = 2400  # frames, as scrl duel's default
 BUCKETS = 5  # bounds 0, 1, 2, 3 and 4 or more
 CONSTRAINTS = ("all three", "collision", "weapon range", "attack_closest's choice")
 
@@ -116,37 +113,28 @@ def _bounds(u, dist, table):
 
 
 @njit(cache=True)
-def _histogram(seed: int, games: int, sc, table, blue: int, red: int, latency: int, hist) -> None:
-    """Play ``games`` games, every frame in full (the shortcuts change no result, and they never
-    skip a walking tick), adding each walking tick's bounds, from the state it starts from, to
-    ``hist`` (BUCKETS, 4)."""
-    b = new_battle(int(sc[SC_N_BLUE]) + int(sc[SC_N_RED]), latency)
-    before, dist_before = np.zeros_like(b.u), np.zeros_like(b.dist)
-    result = np.zeros(N_RESULTS)
-    for g in range(games):
-        start_game(seed, g, sc, table, b)
-        frame = 0
-        while True:
-            script_turn(blue, latency > 0, b, BLUE, b.mem_b, b.rng_b, table, frame)
-            script_turn(red, latency > 0, b, RED, b.mem_r, b.rng_r, table, frame)
-            if latency > 0:
-                deliver_commands(b.u, b.cmd, frame)
-            before[:] = b.u
-            dist_before[:] = b.dist
-            changed = tick(b.u, b.ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
-            frame += 1
-            if changed & CH_POS:
-                ks = _bounds(before, dist_before, table)
-                for c in range(4):
-                    hist[min(ks[c], BUCKETS - 1), c] += 1
-            if game_over(b.u, frame, TIME_LIMIT, result):
-                break
+def _add_bounds(states, m: int, table, hist) -> None:
+    """Add the bounds of each of the first ``m`` ticks of ``states`` (benchmarks/tick.py's
+    ``tick_states``) in which someone walked, from the state it starts from, to ``hist``
+    (BUCKETS, 4)."""
+    su, _, _, sdist, _, schanged = states
+    for k in range(m):
+        if schanged[k] & CH_POS:
+            ks = _bounds(su[k], sdist[k], table)
+            for c in range(4):
+                hist[min(ks[c], BUCKETS - 1), c] += 1
 
 
 def main(games: int = GAMES) -> None:
     sc, table = scenario_array(make_scenario("3v3")), unit_table()
     hist = np.zeros((BUCKETS, 4), dtype=np.int64)
-    _histogram(0, games, sc, table, script_index("random"), script_index("attack_closest"), 2, hist)
+    states = tick_states(MAX_STATES, int(sc[SC_N_BLUE]) + int(sc[SC_N_RED]))
+    played = 0
+    while played < games:  # every frame in full (the shortcuts change no result), a buffer at a time
+        m, g = capture(0, played, games - played, sc, table, script_index("random"), script_index("attack_closest"),
+                       2, states)
+        _add_bounds(states, m, table, hist)
+        played += g
     walking = hist[:, 0].sum() / games
     print(f"3v3 random (blue) vs attack_closest (red), latency 2, seed 0, {games} games: "
           f"{walking:.1f} walking ticks a game")
