@@ -80,6 +80,12 @@ under way (turning computed for a locked unit too, and discarded). attack_closes
 over the enemy rows only (blue's rows counted, the team as a slice, no team test per row) took
 the check from 10.7 % to 8.3 % of a game in three alternating runs each, about 2 % of the whole,
 so it was not tried in the package either.
+
+On 2026-12-22 the other design, many games side by side in vector registers with every rule
+written without branches, was measured by ``python -m benchmarks.run lanes`` (benchmarks/lanes.py,
+the same games bit for bit): on this machine its tick cost more than rules.tick's per game-tick
+in two runs, 1.18-1.29x with 16 to 64 games side by side and 1.74x and 1.66x with 4, so it was
+not taken.
 """
 from __future__ import annotations
 
