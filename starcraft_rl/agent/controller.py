@@ -498,12 +498,16 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
         record_frame(rec, 0, b)
     ag = new_agents(n_b)
     dec = Decider(True, policy, tau, learn, game, weights, new_scratch(setup.ap.input_size, weights.w1.shape[2], n, weights.w1))
-    frame, why = advance(setup, b, ag, store, dec, rec, 0, 0, result)
+    # frame and interval as int64 variables, not the literal 0: numba compiles a function once
+    # for each literal value an argument takes, so advance (and all it inlines: the frame, the
+    # scripts) would be compiled once more, about a third of a training run's compile time
+    frame, interval = np.int64(0), np.int64(0)
+    frame, why = advance(setup, b, ag, store, dec, rec, frame, interval, result)
     while why == NEED_ROOM:
         T, R, P_idx, P_val = reserve(store.T, store.R, store.P_idx, store.P_val, store.cnt, 1,
                                      setup.ap.input_size + CANDIDATE_ENTRIES)
         store = Store(T, R, P_idx, P_val, store.cnt)
-        frame, why = advance(setup, b, ag, store, dec, rec, frame, 0, result)
+        frame, why = advance(setup, b, ag, store, dec, rec, frame, interval, result)
     return store, ag.decisions[0], ag.paid[0]
 
 

@@ -253,26 +253,30 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
     inputs_b = RANDOM_INPUTS if blue_script == RANDOM else BLUE_INPUTS
     inputs_r = RANDOM_INPUTS if red_script == RANDOM else RED_INPUTS
     due_b = due_r = NEVER  # the frame by which a random side must be called again (pure: never)
+    # the teams and the first frame as int64 variables, not literals: numba compiles a callee once
+    # for each literal value an argument takes (and, while inferring the loop's types, once for the
+    # literal 0 a counter starts at), so the scripts would be compiled four times over
+    blue, red = np.int64(BLUE), np.int64(RED)
     for g in range(games.shape[0]):
         start_game(seed, games[g], sc, table, b)
         if rec is not None:
             record_frame(rec, 0, b)
-        frame = 0
+        frame = np.int64(0)
         changed = CH_ALL
         jumped = False
         while True:
             # a side's turn, unless nothing it reads changed, or it would give every unit the
             # order the unit already shows
             if not (skip_b and (changed & inputs_b == 0 and frame < due_b
-                                or repeats_orders(blue_script, u, BLUE, reach, dist, cmd))):
-                script_turn(blue_script, lat_b, b, BLUE, mem_b, rng_b, table, frame)
+                                or repeats_orders(blue_script, u, blue, reach, dist, cmd))):
+                script_turn(blue_script, lat_b, b, blue, mem_b, rng_b, table, frame)
                 if blue_script == RANDOM:
-                    due_b = random_next_decision(u, BLUE, mem_b)
+                    due_b = random_next_decision(u, blue, mem_b)
             if not (skip_r and (changed & inputs_r == 0 and frame < due_r
-                                or repeats_orders(red_script, u, RED, reach, dist, cmd))):
-                script_turn(red_script, lat_r, b, RED, mem_r, rng_r, table, frame)
+                                or repeats_orders(red_script, u, red, reach, dist, cmd))):
+                script_turn(red_script, lat_r, b, red, mem_r, rng_r, table, frame)
                 if red_script == RANDOM:
-                    due_r = random_next_decision(u, RED, mem_r)
+                    due_r = random_next_decision(u, red, mem_r)
             delivered = 0
             if lat:  # the commands due now take effect in this frame's tick
                 delivered = deliver_commands(u, cmd, frame)
