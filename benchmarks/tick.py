@@ -101,16 +101,17 @@ def capture(seed: int, first: int, games: int, sc, table, blue: int, red: int, l
     su, sev, sreach, sdist, srng, schanged = states
     b = new_battle(int(sc[SC_N_BLUE]) + int(sc[SC_N_RED]), latency)
     result = np.zeros(N_RESULTS)
+    team_b, team_r = np.int64(BLUE), np.int64(RED)  # not literals: see game._play_games
     m = 0
     for g in range(games):
         start_game(seed, first + g, sc, table, b)
         kept = m  # the ticks of the games before this one
-        frame = 0
+        frame = np.int64(0)
         while True:
             if m == su.shape[0]:
                 return kept, g
-            script_turn(blue, latency > 0, b, BLUE, b.mem_b, b.rng_b, table, frame)
-            script_turn(red, latency > 0, b, RED, b.mem_r, b.rng_r, table, frame)
+            script_turn(blue, latency > 0, b, team_b, b.mem_b, b.rng_b, table, frame)
+            script_turn(red, latency > 0, b, team_r, b.mem_r, b.rng_r, table, frame)
             if latency > 0:
                 deliver_commands(b.u, b.cmd, frame)
             su[m], sev[m], sreach[m], sdist[m], srng[m] = b.u, b.ev, b.reach, b.dist, b.rng[0]

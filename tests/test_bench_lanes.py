@@ -4,41 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from battles import RED_ATTACKS_AT, TABLE, attack_from_red, three_against_three
 
 from benchmarks import lanes
-from starcraft_rl.sim.battle import (
-    ALIVE,
-    N_EVENTS,
-    ORDER,
-    ORDER_ATTACK,
-    ORDER_MOVE,
-    ORDER_TARGET,
-    ORDER_X,
-    ORDER_Y,
-    place_units,
-)
-from starcraft_rl.sim.geometry import update_geometry
+from starcraft_rl.sim.battle import ALIVE
 from starcraft_rl.sim.rules import CH_ALL
 from starcraft_rl.sim.rules import tick as rules_tick
-from starcraft_rl.sim.units import unit_table
 
-TABLE = unit_table()
 x86_64_only = pytest.mark.skipif(not lanes.X86_64, reason="the cycle counter is read on x86-64 only")
-
-
-def _battle(seed: int):
-    """Three against three: blue attacks, red walks toward blue's corner (attacking from frame 40)."""
-    rng = np.random.default_rng(seed)
-    blue = [(float(x), float(y)) for x, y in rng.uniform(100, 300, (3, 2))]
-    red = [(float(x), float(y)) for x, y in rng.uniform(400, 600, (3, 2))]
-    u = place_units(blue, red, TABLE)
-    for i in range(3):
-        u[i, ORDER], u[i, ORDER_TARGET] = ORDER_ATTACK, 3 + i
-        u[3 + i, ORDER], u[3 + i, ORDER_X], u[3 + i, ORDER_Y] = ORDER_MOVE, 150.0, 150.0
-    n = u.shape[0]
-    reach, dist = np.zeros((n, n)), np.zeros((n, n))
-    update_geometry(u, TABLE, reach, dist)
-    return [u, np.zeros((n, N_EVENTS)), reach, dist, np.array([1000 + seed], dtype=np.uint64)]
 
 
 @x86_64_only
@@ -48,18 +21,17 @@ def test_tick_lanes_plays_rules_tick_through_whole_battles():
     # bullets and deaths, each lane compared with rules.tick on its own battle. Battles 0, 3 and 7
     # end within 200 frames; in 1 and 5 units stand idle once their targets died (they stop).
     seeds = (0, 1, 3, 5, 7)
-    games = [_battle(seed) for seed in seeds]
+    games = [three_against_three(seed, 1000 + seed) for seed in seeds]
     n = games[0][0].shape[0]
     U, E, R, D, rng, S, CI, CHG = buf = lanes.lane_buffers(n, len(games))
     for g, (u, ev, reach, dist, dice) in enumerate(games):
         U[:, :, g], E[:, :, g], R[:, :, g], D[:, :, g], rng[g] = u.T, ev.T, reach, dist, dice[0]
     events = 0
     for frame in range(250):
-        if frame == 40:
+        if frame == RED_ATTACKS_AT:
             for g in range(len(games)):
-                for i in range(3):
-                    for u in (games[g][0], U[:, :, g].T):  # the battle, and its lane (a view of U)
-                        u[3 + i, ORDER], u[3 + i, ORDER_TARGET] = ORDER_ATTACK, i
+                for u in (games[g][0], U[:, :, g].T):  # the battle, and its lane (a view of U)
+                    attack_from_red(u)
         # (a battle that has ended goes on ticking, in both)
         changed = [rules_tick(u, ev, TABLE, reach, dist, 1000.0, 1000.0, dice) for u, ev, reach, dist, dice in games]
         lanes.tick_lanes(*buf[:5], TABLE, 1000.0, 1000.0, S, CI, CHG, np.zeros(5, dtype=np.uint64))

@@ -4,25 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from battles import RED_ATTACKS_AT, TABLE, attack_from_red, three_against_three
 
 from benchmarks import tick
-from starcraft_rl.sim.battle import (
-    ALIVE,
-    N_EVENTS,
-    ORDER,
-    ORDER_ATTACK,
-    ORDER_MOVE,
-    ORDER_TARGET,
-    ORDER_X,
-    ORDER_Y,
-    place_units,
-)
-from starcraft_rl.sim.geometry import update_geometry
+from starcraft_rl.sim.battle import ALIVE
 from starcraft_rl.sim.rules import CH_ALL
 from starcraft_rl.sim.rules import tick as rules_tick
-from starcraft_rl.sim.units import unit_table
 
-TABLE = unit_table()
 x86_64_only = pytest.mark.skipif(not tick.X86_64, reason="the cycle counter is read on x86-64 only")
 
 
@@ -30,23 +18,11 @@ x86_64_only = pytest.mark.skipif(not tick.X86_64, reason="the cycle counter is r
 def test_the_tick_in_steps_plays_rules_tick_through_a_whole_battle():
     # three against three, each blue unit attacking a red one, red walking toward blue's corner,
     # then attacking: walking, turning, collisions, shots, bullets and deaths, frame by frame
-    rng = np.random.default_rng(7)
-    blue = [(float(x), float(y)) for x, y in rng.uniform(100, 300, (3, 2))]
-    red = [(float(x), float(y)) for x, y in rng.uniform(400, 600, (3, 2))]
-    u = place_units(blue, red, TABLE)
-    n = u.shape[0]
-    for i in range(3):
-        u[i, ORDER], u[i, ORDER_TARGET] = ORDER_ATTACK, 3 + i
-        u[3 + i, ORDER], u[3 + i, ORDER_X], u[3 + i, ORDER_Y] = ORDER_MOVE, 150.0, 150.0
-    reach, dist = np.zeros((n, n)), np.zeros((n, n))
-    update_geometry(u, TABLE, reach, dist)
-    ev = np.zeros((n, N_EVENTS))
-    dice = np.array([12345], dtype=np.uint64)
+    u, ev, reach, dist, dice = three_against_three(7, 12345)
     events = 0
     for frame in range(600):
-        if frame == 40:
-            for i in range(3):
-                u[3 + i, ORDER], u[3 + i, ORDER_TARGET] = ORDER_ATTACK, i
+        if frame == RED_ATTACKS_AT:
+            attack_from_red(u)
         a = [x.copy() for x in (u, ev, reach, dist, dice)]
         changed = rules_tick(u, ev, TABLE, reach, dist, 1000.0, 1000.0, dice)
         cycles = np.zeros(5, dtype=np.uint64)
