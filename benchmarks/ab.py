@@ -66,9 +66,15 @@ if spec["what"] == "duel":
     from starcraft_rl.sim.scripts import script_index
     from starcraft_rl.sim.units import unit_table
     sc, table = scenario_array(make_scenario("3v3")), unit_table()
-    args = [sc, table, script_index("random"), script_index("attack_closest"), 2400, True]
-    if "latency" in inspect.signature(play_scripted_games.py_func).parameters:
-        args.append(0 if spec["old_rules"] else 2)
+    latency = 0 if spec["old_rules"] else 2
+    params = inspect.signature(play_scripted_games.py_func).parameters
+    if "game" in params:  # a version whose loops read the game's settings as one bundle (sim/settings.py)
+        from starcraft_rl.sim.settings import Game
+        args = [Game(sc, table, 2400, latency), script_index("random"), script_index("attack_closest"), True]
+    else:
+        args = [sc, table, script_index("random"), script_index("attack_closest"), 2400, True]
+        if "latency" in params:
+            args.append(latency)
     play_scripted_games(0, np.arange(50, dtype=np.int64), *args)
     c0 = time.process_time()
     out = play_scripted_games(0, np.arange(spec["games"], dtype=np.int64), *args)

@@ -89,8 +89,9 @@ from starcraft_rl.sim.battle import (
 from starcraft_rl.sim.geometry import turn_toward
 from starcraft_rl.sim.rng import GOLDEN, _mix
 from starcraft_rl.sim.rules import CH_ALIVE, CH_EVENTS, CH_HP_BLUE, CH_HP_RED, CH_ORDER, CH_POS
-from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, make_scenario, scenario_array
+from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, game_of
 from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import GameSettings
 from starcraft_rl.sim.units import (
     ARMOR,
     BOX_DOWN,
@@ -108,7 +109,6 @@ from starcraft_rl.sim.units import (
     SIN_TURN,
     SPEED,
     WEAPON_RANGE,
-    unit_table,
 )
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 
@@ -487,11 +487,11 @@ def measure(games: int = GAMES, lanes: tuple[int, ...] = LANES, passes: int = PA
     """Counter ticks per game-tick of rules.tick (states in game order) and of tick_lanes with each
     lane count, on the ticks of ``games`` duel games: the least of ``passes`` interleaved passes,
     figure by figure. Raises if tick_lanes's results differ from rules.tick's."""
-    sc, table = scenario_array(make_scenario("3v3")), unit_table()
+    game = game_of(GameSettings("3v3", latency=latency))
+    sc, table = game.sc, game.table
     n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
     states = tick_states(games * 400, n_units)
-    m, games = capture(0, 0, games, sc, table, script_index("random"), script_index("attack_closest"), latency,
-                       states)
+    m, games = capture(0, 0, games, game, script_index("random"), script_index("attack_closest"), states)
     if np.any(states[0][:m, :, TYPE] != 0.0):
         raise ValueError("tick_lanes plays marines (unit type 0) only")
     w, h = sc[SC_WIDTH], sc[SC_HEIGHT]

@@ -145,6 +145,7 @@ def decision_cost(scenario: str, precision: str = "float64", repeats: int = 2000
     from starcraft_rl.agent.params import agent_params
     from starcraft_rl.config import AgentConfig
     from starcraft_rl.learn.qnet import Weights, init_weights
+    from starcraft_rl.sim.settings import GameSettings
     from starcraft_rl.viz.inspect import battle_at
 
     @njit(cache=False)
@@ -161,7 +162,7 @@ def decision_cost(scenario: str, precision: str = "float64", repeats: int = 2000
     w = Weights(*(np.ascontiguousarray(a, dtype=dtype) for a in init_weights(ap.input_size, 50, 0, 1.0, 1.0)))
     times = []
     for frame in (30, 60, 90):
-        u, scn, table, _ = battle_at(scenario, 0, 0, frame, "focus_fire", "focus_fire")
+        u, scn, table, _ = battle_at(GameSettings(scenario, latency=0), 0, 0, frame, "focus_fire", "focus_fire")
         diag = float(np.hypot(scn.width, scn.height))
         loop(u, table, ap, scn.n_blue, diag, w, 10)
         t0 = time.thread_time()

@@ -105,21 +105,22 @@ def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire",
     totals. ``script`` plays blue, and red too unless ``red`` is given."""
     from starcraft_rl.sim.battle import R_FRAMES
     from starcraft_rl.sim.game import play_scripted_games
-    from starcraft_rl.sim.scenarios import make_scenario, scenario_array
+    from starcraft_rl.sim.scenarios import game_of
     from starcraft_rl.sim.scripts import script_index
-    from starcraft_rl.sim.units import unit_table
+    from starcraft_rl.sim.settings import GameSettings
 
-    s = make_scenario(scenario)
-    sc, table, k = scenario_array(s), unit_table(), script_index(script)
+    settings = GameSettings(scenario, latency=0)  # the figures are of games without command latency
+    game = game_of(settings)
+    k = script_index(script)
     r = k if red is None else script_index(red)
-    play_scripted_games(0, np.arange(1, dtype=np.int64), sc, table, k, r, 2400, shortcuts)  # compile / warm up
+    play_scripted_games(0, np.arange(1, dtype=np.int64), game, k, r, shortcuts)  # compile / warm up
     games = frames = 0
     batch = 8
     elapsed = 0.0
     batches = []  # (seconds, games, frames)
     while elapsed < seconds or len(batches) < 5:
         start = time.perf_counter()
-        out = play_scripted_games(0, np.arange(games, games + batch, dtype=np.int64), sc, table, k, r, 2400, shortcuts)
+        out = play_scripted_games(0, np.arange(games, games + batch, dtype=np.int64), game, k, r, shortcuts)
         took = time.perf_counter() - start
         elapsed += took
         games += batch
@@ -133,14 +134,14 @@ def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire",
         "script": script,
         "red": script if red is None else red,
         "shortcuts": shortcuts,
-        "units": s.n_units,
+        "units": settings.n_units,
         "games": games,
         "seconds": elapsed,
         "games_per_second": n / took,
         "frames_per_second": f / took,
         "mean_frames": frames / games,
         "us_per_frame": 1e6 * took / f,
-        "ns_per_frame_per_unit": 1e9 * took / (f * s.n_units),
+        "ns_per_frame_per_unit": 1e9 * took / (f * settings.n_units),
     }
 
 

@@ -43,9 +43,8 @@ from numba import njit, types
 from numba.extending import intrinsic
 
 from starcraft_rl.sim.battle import BLUE, N_EVENTS, N_FIELDS, N_RESULTS, RED
-from starcraft_rl.sim.game import game_over, new_battle, script_turn, start_game
+from starcraft_rl.sim.game import deliver, game_over, new_battle, play_tick, script_turn, start_game
 from starcraft_rl.sim.geometry import drop_dead_from_geometry, refresh_pairs, type_constants
-from starcraft_rl.sim.latency import deliver_commands
 from starcraft_rl.sim.rules import (
     CH_ALIVE,
     CH_POS,
@@ -56,12 +55,11 @@ from starcraft_rl.sim.rules import (
     move_units,
     tick,
 )
-from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, make_scenario, scenario_array
+from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, game_of
 from starcraft_rl.sim.scripts import script_index
-from starcraft_rl.sim.units import unit_table
+from starcraft_rl.sim.settings import LATENCY, GameSettings
 
 GAMES = 200
-TIME_LIMIT = 2400  # frames, as scrl duel's default
 MAX_STATES = 40000  # states kept (about 150 a game)
 PASSES = 5  # interleaved passes over the states in each order and timing; the least disturbed counts
 REPEATS = 20  # times each state is played in a row in the "repeated" order
@@ -93,32 +91,32 @@ def tick_states(n_states: int, n_units: int):
 
 
 @njit(cache=True)
-def capture(seed: int, first: int, games: int, sc, table, blue: int, red: int, latency: int, states):
-    """Play games ``first``, ``first + 1``, ... (at most ``games``) of run ``seed`` every frame in
-    full, keeping each tick in ``states`` (``tick_states``), whole games only: returns (ticks kept,
-    games played), stopping before a game that would not fit. (A buffer of TIME_LIMIT + 1 ticks
-    holds any game.)"""
+def capture(seed: int, first: int, games: int, game, blue: int, red: int, states):
+    """Play games ``first``, ``first + 1``, ... (at most ``games``) of run ``seed`` in Game ``game``
+    (sim/settings.py) every frame in full, by sim/game.py's frame (the scripts' turns, the
+    deliveries, the tick, the end), keeping each tick in ``states`` (``tick_states``), whole games
+    only: returns (ticks kept, games played), stopping before a game that would not fit. (A buffer
+    of time_limit + 1 ticks holds any game.)"""
     su, sev, sreach, sdist, srng, schanged = states
-    b = new_battle(int(sc[SC_N_BLUE]) + int(sc[SC_N_RED]), latency)
+    b = new_battle(game)
     result = np.zeros(N_RESULTS)
     team_b, team_r = np.int64(BLUE), np.int64(RED)  # not literals: see game._play_games
     m = 0
     for g in range(games):
-        start_game(seed, first + g, sc, table, b)
+        start_game(seed, first + g, game, b)
         kept = m  # the ticks of the games before this one
         frame = np.int64(0)
         while True:
             if m == su.shape[0]:
                 return kept, g
-            script_turn(blue, latency > 0, b, team_b, b.mem_b, b.rng_b, table, frame)
-            script_turn(red, latency > 0, b, team_r, b.mem_r, b.rng_r, table, frame)
-            if latency > 0:
-                deliver_commands(b.u, b.cmd, frame)
+            script_turn(game, b, blue, team_b, b.mem_b, b.rng_b, frame)
+            script_turn(game, b, red, team_r, b.mem_r, b.rng_r, frame)
+            deliver(game, b, frame)
             su[m], sev[m], sreach[m], sdist[m], srng[m] = b.u, b.ev, b.reach, b.dist, b.rng[0]
-            schanged[m] = tick(b.u, b.ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
+            schanged[m] = play_tick(game, b)
             m += 1
             frame += 1
-            if game_over(b.u, frame, TIME_LIMIT, result):
+            if game_over(b.u, frame, game.time_limit, result):
                 break
     return m, games
 
@@ -180,16 +178,17 @@ def _time(states, m: int, table, width, height, repeats: int, stepwise: bool, cy
         ou[k], oev[k], oreach[k], odist[k], orng[k], ochanged[k] = u, ev, reach, dist, rng[0], changed
 
 
-def measure(games: int = GAMES, latency: int = 2, passes: int = PASSES) -> dict:
+def measure(games: int = GAMES, latency: int = LATENCY, passes: int = PASSES) -> dict:
     """Cycles per tick of ``games`` duel games (as many as MAX_STATES ticks hold): for each order ("as
     played", "repeated") and timing ("whole": rules.tick; "in steps"), the tick's, the walking
     and still ticks' apart, and (in steps) each step's: the least of ``passes`` passes, figure by
     figure. Raises if a play differs from rules.tick."""
-    sc, table = scenario_array(make_scenario("3v3")), unit_table()
+    game = game_of(GameSettings("3v3", latency=latency))
+    sc, table = game.sc, game.table
     n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
-    n_states = min(MAX_STATES, games * (TIME_LIMIT + 1))
+    n_states = min(MAX_STATES, games * (game.time_limit + 1))
     states = tick_states(n_states, n_units)
-    m, games = capture(0, 0, games, sc, table, script_index("random"), script_index("attack_closest"), latency, states)
+    m, games = capture(0, 0, games, game, script_index("random"), script_index("attack_closest"), states)
     walked = states[5][:m] & CH_POS != 0
     configs = [(order, repeats, stepwise) for order, repeats in (("as played", 1), ("repeated", REPEATS))
                for stepwise in (False, True)]

@@ -51,9 +51,10 @@ from starcraft_rl.sim.battle import (
 )
 from starcraft_rl.sim.geometry import box_gap, pair_constants
 from starcraft_rl.sim.rules import CH_POS
-from starcraft_rl.sim.scenarios import SC_N_BLUE, SC_N_RED, make_scenario, scenario_array
+from starcraft_rl.sim.scenarios import SC_N_BLUE, SC_N_RED, game_of
 from starcraft_rl.sim.scripts import script_index
-from starcraft_rl.sim.units import SPEED, unit_table
+from starcraft_rl.sim.settings import GameSettings
+from starcraft_rl.sim.units import SPEED
 
 GAMES = 5000
 BUCKETS = 5  # bounds 0, 1, 2, 3 and 4 or more
@@ -126,13 +127,13 @@ def _add_bounds(states, m: int, table, hist) -> None:
 
 
 def main(games: int = GAMES) -> None:
-    sc, table = scenario_array(make_scenario("3v3")), unit_table()
+    game = game_of(GameSettings("3v3", latency=2))
+    sc, table = game.sc, game.table
     hist = np.zeros((BUCKETS, 4), dtype=np.int64)
     states = tick_states(MAX_STATES, int(sc[SC_N_BLUE]) + int(sc[SC_N_RED]))
     played = 0
     while played < games:  # every frame in full (the shortcuts change no result), a buffer at a time
-        m, g = capture(0, played, games - played, sc, table, script_index("random"), script_index("attack_closest"),
-                       2, states)
+        m, g = capture(0, played, games - played, game, script_index("random"), script_index("attack_closest"), states)
         _add_bounds(states, m, table, hist)
         played += g
     walking = hist[:, 0].sum() / games

@@ -2,11 +2,17 @@
 
 Hydra composes YAML from ``conf/`` over these structured configs (so it validates every key and
 type); each command converts its config to these objects once, at the entry point, and calls the
-object's ``check()``: every value, against the choices of the registries it names (the scripts in
-sim/scripts.py, the learners in learn/__init__.py) or the bounds below. A bad value raises
-``UsageError``, whose message is one line naming it and what is allowed (``scrl`` prints it and
-exits with status 2). The plain functions (``train``, ``run_duel``, ...) call ``check()`` too, so
-a config fails the same way from the command line and from Python.
+object's ``check()``: every value, against the choices of the registry (starcraft_rl/registry.py:
+players, learners) or the bounds below. A bad value raises ``UsageError``, whose message is one
+line naming it and what is allowed (``scrl`` prints it and exits with status 2). The plain
+functions (``train``, ``run_duel``, ...) call ``check()`` too, so a config fails the same way from
+the command line and from Python. Checks that touch the file system (run folders, output files)
+are not here: the entry points make them (starcraft_rl/paths.py and each command's module).
+
+This module imports only the registry and sim/settings.py (a game's defaults and bounds), neither
+of which imports numba: so reading the configs (``scrl --help``) compiles nothing, and no config
+reaches up into the code that uses it. A command's game settings are one bundle,
+``GameSettings`` (sim/settings.py), built by the config's ``game()``.
 
 Defaults are the paper's (Table I, Sec. III/IV: ../shared/paper, ../shared/reference/paper-table1.csv)
 unless marked (ours), in which case the docstring says why.
@@ -16,12 +22,21 @@ from __future__ import annotations
 
 import math
 import numbers
-import os
-import tempfile
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Optional
+
+from starcraft_rl import registry
+from starcraft_rl.sim.settings import (
+    LATENCY,
+    MAX_LATENCY,
+    MAX_SIDE,
+    MAX_TIME_LIMIT,
+    TIME_LIMIT,
+    GameSettings,
+    ScenarioError,
+    parse_sides,
+)
 
 PRECISIONS = ("float64", "float32")
 """``algo.precision``: see LearnerConfig"""
@@ -40,8 +55,6 @@ MAX_TRAIN_GAMES = 10_000_000
 """games of one training run: 200 times the paper's 50,000 (games.csv about 400 MB)"""
 MAX_GAMES = 1_000_000_000
 """games of a duel or an evaluation (a few hours at full speed)"""
-MAX_TIME_LIMIT = 86_400
-"""frames of one game: an hour of game time at Fastest (23.81 frames/s)"""
 MAX_WORKERS = 256
 MAX_HIDDEN = 4096
 MAX_GRID_CELLS = 63
@@ -50,6 +63,9 @@ MAX_PASSES = 1000
 MAX_FPS = 1000.0
 MAX_RECORDING_BYTES = 2 * 2**30
 """a replay keeps every frame in memory: (time_limit + 1) x units x 26 numbers of 8 bytes"""
+RECORDED_NUMBERS = 26
+"""numbers a recording keeps per unit and frame: the battle matrix's 19 columns and the events' 7
+(sim/battle.py N_FIELDS + N_EVENTS; tests/test_replay.py holds the two equal)"""
 SEED_LIMIT = 2**63
 """the random streams take the seed as an unsigned 64-bit integer (sim/rng.py)"""
 
@@ -58,18 +74,9 @@ class UsageError(ValueError):
     """Bad user input. The message is one line: the bad value and what is allowed."""
 
 
-def __getattr__(name: str):
-    # the lists of allowed names live with the code they name; read them only when asked, so that
-    # importing the configs (``scrl --help``) does not import numba
-    if name == "OPPONENTS":
-        from starcraft_rl.sim.scripts import SCRIPTS
-
-        return SCRIPTS
-    if name == "ALGOS":
-        from starcraft_rl.learn import LEARNERS
-
-        return LEARNERS
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+OPPONENTS = registry.SCRIPTS
+"""the scripted players any side may be"""
+ALGOS = registry.LEARNERS
 
 
 # --- value checks: each raises UsageError naming the key, the value and what is allowed ---------
@@ -118,38 +125,28 @@ def seed(key: str, value: Any) -> None:
 
 
 def script(key: str, value: Any) -> None:
-    """A scripted player's name (sim/scripts.py SCRIPTS)."""
-    from starcraft_rl.sim.scripts import SCRIPTS
-
-    one_of(key, value, SCRIPTS)
+    """A scripted player's name (registry.SCRIPTS)."""
+    one_of(key, value, registry.SCRIPTS)
 
 
 def blue_player(key: str, value: Any) -> None:
     """A player for blue in ``scrl duel``: a script, or one of the players that drive blue through
-    the agent's controller (agent/evader.py AGENT_PLAYERS)."""
-    from starcraft_rl.agent.evader import AGENT_PLAYERS
-    from starcraft_rl.sim.scripts import SCRIPTS
-
-    one_of(key, value, SCRIPTS + AGENT_PLAYERS)
+    the agent's controller (registry.AGENT_PLAYERS)."""
+    one_of(key, value, registry.SCRIPTS + registry.AGENT_PLAYERS)
 
 
 def red_player(key: str, value: Any) -> None:
     """A script for red; an agent player is refused by name (the controller drives blue only)."""
-    from starcraft_rl.agent.evader import AGENT_PLAYERS
-    from starcraft_rl.sim.scripts import SCRIPTS
-
-    if value in AGENT_PLAYERS:
+    if value in registry.AGENT_PLAYERS:
         raise UsageError(f"{key}={value!r} plays blue only (the agent's controller drives blue units); "
-                         f"{key} is one of {', '.join(SCRIPTS)}")
-    one_of(key, value, SCRIPTS)
+                         f"{key} is one of {', '.join(registry.SCRIPTS)}")
+    one_of(key, value, registry.SCRIPTS)
 
 
 def scenario_sides(key: str, value: Any) -> tuple[int, int]:
     """(n_blue, n_red) of a scenario name, which must be spelt ``NvM`` exactly (``3v3``, not
     ``03v3``, ``3V3`` or `` 3v3``): the name is part of the run folder's name, so two spellings of
     one scenario would be two run folders."""
-    from starcraft_rl.sim.scenarios import ScenarioError, parse_sides
-
     text = str(value)
     try:
         n_blue, n_red = parse_sides(text.lower())
@@ -158,63 +155,6 @@ def scenario_sides(key: str, value: Any) -> tuple[int, int]:
     if text != f"{n_blue}v{n_red}":
         raise UsageError(f"{key}={value!r}: write it {n_blue}v{n_red} (one spelling per scenario: NvM)")
     return n_blue, n_red
-
-
-def existing_folder(key: str, value: Any, what: str) -> Path:
-    if value is None or not str(value).strip() or not Path(str(value)).is_dir():
-        raise UsageError(f"{key}={value!r}: no such folder ({what})")
-    return Path(str(value))
-
-
-def writable_folder(key: str, value: Any) -> Path:
-    """A folder that exists and can be written into, or can be made: the first part of the path
-    that exists must be a folder we may create things in. Probed by making (and removing) an empty
-    folder there, so a read-only file system, a path through a file or a folder of another user
-    are caught before any work starts."""
-    text = "" if value is None else str(value)
-    if not text.strip():
-        raise UsageError(f"{key}={value!r}: give a folder")
-    path = Path(text)
-    probe = path
-    while not os.path.lexists(probe) and probe != probe.parent:
-        probe = probe.parent
-    if not probe.is_dir():
-        raise UsageError(f"{key}={value!r}: '{probe}' is a file, not a folder")
-    try:
-        if not os.access(probe, os.W_OK | os.X_OK):
-            raise PermissionError
-        tempfile.TemporaryDirectory(dir=probe, prefix=".scrl-probe-").cleanup()
-    except OSError:
-        raise UsageError(f"{key}={value!r}: cannot write into '{probe}'") from None
-    return path
-
-
-def output_file(key: str, value: Any, suffixes: Iterable[str], what: str = "") -> Path:
-    """A file to write: one of ``suffixes`` (lower case, with the dot), in a writable folder."""
-    suffixes = tuple(suffixes)
-    text = "" if value is None else str(value)
-    path = Path(text)
-    if not text.strip() or path.suffix.lower() not in suffixes:
-        raise UsageError(f"{key}={value!r}: give {what or 'a file name ending in ' + ', '.join(suffixes)}")
-    if path.is_dir():
-        raise UsageError(f"{key}={value!r} is a folder; give a file name")
-    writable_folder(key, path.parent)
-    if path.exists() and not os.access(path, os.W_OK):
-        raise UsageError(f"{key}={value!r}: the file exists and cannot be written")
-    return path
-
-
-def image_suffixes() -> tuple[str, ...]:
-    """The suffixes matplotlib's ``savefig`` writes without extra programs (pgf needs LaTeX)."""
-    from matplotlib.backend_bases import FigureCanvasBase
-
-    return tuple(f".{s}" for s in sorted(FigureCanvasBase.get_supported_filetypes()) if s != "pgf")
-
-
-def replay_suffixes() -> tuple[str, ...]:
-    from starcraft_rl.viz.replay.render import FORMATS as RENDERED
-
-    return (*RENDERED, ".npz")
 
 
 def units_of(key: str, value: Any, n_units: int, scenario: str) -> None:
@@ -237,16 +177,10 @@ def at_least(key: str, value: Any, low: float, what: str = "") -> None:
         raise UsageError(f"{key}={value!r}: must be a finite number of at least {low:g}{hint}")
 
 
-def max_latency() -> int:
-    from starcraft_rl.sim.latency import MAX_LATENCY
-
-    return MAX_LATENCY
-
-
-def max_side() -> int:
-    from starcraft_rl.sim.scenarios import MAX_SIDE
-
-    return MAX_SIDE
+def non_empty(key: str, value: Any, what: str) -> None:
+    """A path-like value that is given (its file or folder is checked at the entry point)."""
+    if value is None or not str(value).strip():
+        raise UsageError(f"{key}={value!r}: give {what}")
 
 
 # --- the configs ----------------------------------------------------------------------------------
@@ -304,7 +238,7 @@ class AgentConfig:
     Training and the environments pay by this one rule (agent/controller.py)"""
 
     def check(self, prefix: str = "agent.") -> None:
-        count(prefix + "max_units", self.max_units, 1, max_side(), "input slots a side")
+        count(prefix + "max_units", self.max_units, 1, MAX_SIDE, "input slots a side")
         count(prefix + "grid_cells", self.grid_cells, 1, MAX_GRID_CELLS)
         above(prefix + "cell_size", self.cell_size, 0, "px")
         above(prefix + "near_distance", self.near_distance, 0, "px")
@@ -327,7 +261,7 @@ class LearnerConfig:
 
     name: str = "sarsa"
     """``sarsa`` (online, updates after every game) or ``nfs`` (neural-fitted, every nfs_every games);
-    the names are learn/__init__.py's LEARNERS, one conf/algo/<name>.yaml each"""
+    the names are registry.LEARNERS, one conf/algo/<name>.yaml each"""
     hidden: int = 50
     """tanh hidden units, linear output (Table I)"""
     learning_rate: float = 0.001
@@ -360,9 +294,7 @@ class LearnerConfig:
     whose experiments/ files pin it until the next republish)"""
 
     def check(self, prefix: str = "algo.") -> None:
-        from starcraft_rl.learn import LEARNERS
-
-        one_of(prefix + "name", self.name, LEARNERS)
+        one_of(prefix + "name", self.name, registry.LEARNERS)
         count(prefix + "hidden", self.hidden, 1, MAX_HIDDEN, "hidden units")
         above(prefix + "learning_rate", self.learning_rate, 0)
         within(prefix + "discount", self.discount, 0.0, 1.0)
@@ -379,6 +311,27 @@ class LearnerConfig:
         one_of(prefix + "precision", self.precision, PRECISIONS)
 
 
+# A game's settings (sim/settings.py: each default and where it comes from). Every command that plays
+# games has the same two keys, checked by one function; ``game_settings()`` builds the bundle the loops read.
+
+
+def game_limits(time_limit: Any, latency: Any) -> None:
+    """The time limit and the command latency of a game."""
+    count("time_limit", time_limit, 1, MAX_TIME_LIMIT, "frames")
+    count("latency", latency, 0, MAX_LATENCY, "frames")
+
+
+def recording_fits(settings: GameSettings) -> None:
+    """A replay keeps every frame in memory: refuse one that would not fit MAX_RECORDING_BYTES."""
+    n = settings.n_units
+    size = (settings.time_limit + 1) * n * RECORDED_NUMBERS * 8
+    if size > MAX_RECORDING_BYTES:
+        raise UsageError(
+            f"time_limit={settings.time_limit}: a recording of {n} units that long needs "
+            f"{size / 2**30:.1f} GiB; at most {MAX_RECORDING_BYTES / 2**30:.0f} GiB, so lower time_limit"
+        )
+
+
 @dataclass
 class TrainConfig:
     """``scrl train``: one training run into its run folder (run/folder.py says what it holds)."""
@@ -392,11 +345,11 @@ class TrainConfig:
     opponent: str = "focus_fire"
     init: Optional[str] = None
     """a run folder whose final networks start this run (incremental learning, Sec. III-F)"""
-    time_limit: int = 2400
-    """frames before a game is stopped (100 game seconds); a stopped game is not a win"""
-    latency: int = 2
+    time_limit: int = TIME_LIMIT
+    """frames before a game is stopped, a draw (sim/settings.py TIME_LIMIT); a stopped game is not a win"""
+    latency: int = LATENCY
     """frames before a commanded order takes effect, for the agent and every script alike (not the
-    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
+    engine's own ``builtin``): BWAPI's single-player latency (sim/settings.py LATENCY); 0: none"""
     checkpoint_every: int = 1000
     """games between checkpoints (a resumed run restarts from the last one)"""
     progress: bool = True
@@ -413,12 +366,13 @@ class TrainConfig:
         count("games", self.games, 1, MAX_TRAIN_GAMES, "a count of games")
         script("opponent", self.opponent)
         if self.init is not None:
-            # a folder is enough here: a sweep checks its commands before the 3v3 runs have written
-            # their networks; train() itself rejects a folder without them (one line, via the CLI)
-            existing_folder("init", self.init, "a run folder whose networks start this run")
-        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
-        count("latency", self.latency, 0, max_latency(), "frames")
+            # that it is a run folder with networks is checked by train() (run/train.py check_paths)
+            non_empty("init", self.init, "a run folder whose networks start this run")
+        game_limits(self.time_limit, self.latency)
         count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
+
+    def game_settings(self) -> GameSettings:
+        return GameSettings(self.scenario, False, self.time_limit, self.latency)
 
 
 @dataclass
@@ -431,10 +385,11 @@ class DuelConfig:
     games: int = 10000
     seed: int = 0
     workers: int = 1
-    time_limit: int = 2400
-    latency: int = 2
+    time_limit: int = TIME_LIMIT
+    """frames before a game is stopped, a draw (sim/settings.py TIME_LIMIT)"""
+    latency: int = LATENCY
     """frames before a commanded order takes effect, for the agent and every script alike (not the
-    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
+    engine's own ``builtin``): BWAPI's single-player latency (sim/settings.py LATENCY); 0: none"""
     mirror: bool = False
     """red starts as blue's mirror image (same jitter), for unbiased mirror matches"""
     format: str = "text"
@@ -447,44 +402,61 @@ class DuelConfig:
         count("games", self.games, 1, MAX_GAMES, "a count of games")
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)
-        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
-        count("latency", self.latency, 0, max_latency(), "frames")
+        game_limits(self.time_limit, self.latency)
         one_of("format", self.format, FORMATS)
+
+    def game_settings(self) -> GameSettings:
+        return GameSettings(self.scenario, bool(self.mirror), self.time_limit, self.latency)
 
 
 @dataclass
 class EvaluateConfig:
-    """``scrl evaluate``: a run's greedy agent against a scripted player."""
+    """``scrl evaluate``: a run's greedy agent against a scripted player, in the run's own games
+    (scenario, time limit, latency) unless a key here changes them."""
 
     run: str = "???"
     """a run folder: its final networks (weights.npz, else its last checkpoint)"""
     games: int = 1000
     opponent: str = "builtin"
     scenario: Optional[str] = None
-    """default: the run's own scenario"""
+    """default (null): the run's own scenario"""
     seed: int = 1_000_003
     """evaluation games use their own seed so they never repeat training games"""
     workers: int = 1
-    time_limit: int = 2400
-    latency: int = 2
-    """frames before a commanded order takes effect, for the agent and every script alike (not the
-    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
+    time_limit: Optional[int] = None
+    """frames before a game is stopped; default (null): the run's own"""
+    latency: Optional[int] = None
+    """frames before a commanded order takes effect (sim/latency.py); default (null): the run's own"""
     format: str = "text"
+    progress: bool = True
 
     def check(self) -> None:
-        from starcraft_rl.run.folder import networks_file
-
-        existing_folder("run", self.run, "the run folder of a `scrl train`")
-        networks_file(self.run, "run")
+        non_empty("run", self.run, "the run folder of a `scrl train`")
         count("games", self.games, 1, MAX_GAMES, "a count of games")
         script("opponent", self.opponent)
         if self.scenario is not None:
             scenario_sides("scenario", self.scenario)
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)
-        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
-        count("latency", self.latency, 0, max_latency(), "frames")
+        own_game_limits(self.time_limit, self.latency)
         one_of("format", self.format, FORMATS)
+
+    def game_settings(self, own: GameSettings) -> GameSettings:
+        """The games to play: the run's own settings ``own``, with what this config changes."""
+        return changed_settings(own, self.scenario, self.time_limit, self.latency)
+
+
+def own_game_limits(time_limit: Any, latency: Any) -> None:
+    """game_limits for the keys that default (None) to a run's own."""
+    game_limits(TIME_LIMIT if time_limit is None else time_limit, LATENCY if latency is None else latency)
+
+
+def changed_settings(own: GameSettings, scenario: Optional[str], time_limit: Optional[int],
+                     latency: Optional[int]) -> GameSettings:
+    """``own`` with each of the given (not None) settings in its place."""
+    return GameSettings(own.scenario if scenario is None else scenario, own.mirror,
+                        own.time_limit if time_limit is None else time_limit,
+                        own.latency if latency is None else latency)
 
 
 @dataclass
@@ -501,9 +473,9 @@ class InspectConfig:
     """a unit row (blue first, then red), alive at ``frame``"""
     blue: str = "focus_fire"
     red: str = "focus_fire"
-    latency: int = 2
+    latency: int = LATENCY
     """frames before a commanded order takes effect, for the agent and every script alike (not the
-    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
+    engine's own ``builtin``): BWAPI's single-player latency (sim/settings.py LATENCY); 0: none"""
     out: str = "grids.png"
     """an image file; its suffix picks the format (.png, .pdf, .svg, ...)"""
     agent: AgentConfig = field(default_factory=AgentConfig)
@@ -516,9 +488,13 @@ class InspectConfig:
         units_of("unit", self.unit, n_blue + n_red, self.scenario)
         script("blue", self.blue)
         script("red", self.red)
-        count("latency", self.latency, 0, max_latency(), "frames")
+        count("latency", self.latency, 0, MAX_LATENCY, "frames")
         self.agent.check()
-        output_file("out", self.out, image_suffixes())
+        non_empty("out", self.out, "an image file name")
+
+    def game_settings(self) -> GameSettings:
+        """The game's settings: its time limit is TIME_LIMIT (a frame past the game's end is refused)."""
+        return GameSettings(self.scenario, False, TIME_LIMIT, self.latency)
 
 
 @dataclass
@@ -531,26 +507,38 @@ class ReportConfig:
     """where the tables and figures go"""
 
     def check(self) -> None:
-        existing_folder("runs", self.runs, "the folder holding `scrl train` runs")
-        writable_folder("out", self.out)
+        non_empty("runs", self.runs, "the folder holding `scrl train` runs")
+        non_empty("out", self.out, "a folder for the tables and figures")
+
+
+REPLAY_SCENARIO = "3v3"
+"""``scrl replay``'s scenario without ``run=`` (with it: the run's own)"""
+REPLAY_BLUE = "focus_fire"
+"""``scrl replay``'s blue script without ``run=`` and ``blue=``"""
 
 
 @dataclass
 class ReplayConfig:
-    """``scrl replay``: record one game and render it."""
+    """``scrl replay``: record one game and render it. With ``run=`` the game is one of the run's
+    own (its scenario, time limit and latency) unless a key here changes them."""
 
     run: Optional[str] = None
     """a run folder whose greedy agent plays blue; null: the ``blue`` script plays"""
-    scenario: str = "3v3"
-    blue: str = "focus_fire"
+    scenario: Optional[str] = None
+    """default (null): the run's own scenario with ``run=``, else 3v3 (REPLAY_SCENARIO)"""
+    blue: Optional[str] = None
+    """the script that plays blue without ``run=`` (default: REPLAY_BLUE, focus_fire); refused with
+    ``run=``, whose agent plays blue"""
     red: str = "focus_fire"
     seed: int = 0
     game: int = 0
     """game index: with the seed, fixes the game's random streams"""
-    time_limit: int = 2400
-    latency: int = 2
-    """frames before a commanded order takes effect, for the agent and every script alike (not the
-    engine's own ``builtin``): BWAPI's single-player command latency (sim/latency.py); 0 turns it off"""
+    time_limit: Optional[int] = None
+    """frames before a game is stopped; default (null): the run's own with ``run=``, else
+    sim/settings.py TIME_LIMIT"""
+    latency: Optional[int] = None
+    """frames before a commanded order takes effect (sim/latency.py); default (null): the run's own
+    with ``run=``, else sim/settings.py LATENCY"""
     out: str = "replay.gif"
     """.gif, .mp4 (needs ffmpeg on PATH) or .html (a self-contained player); the recording goes beside
     it as .npz (out=*.npz writes the recording only)"""
@@ -566,35 +554,43 @@ class ReplayConfig:
     """a unit row whose nine vision grids are drawn beside the arena"""
 
     def check(self) -> None:
-        from starcraft_rl.sim.battle import N_EVENTS, N_FIELDS
-
+        if self.file is not None:
+            non_empty("file", self.file, "a recording (.npz) to render")
+            # a recording is rendered as it was played: a setting of the game would be ignored
+            for key in ("run", "scenario", "blue", "opponent", "time_limit", "latency"):
+                if getattr(self, key) is not None:
+                    raise UsageError(f"{key}= plays a new game; file= renders a recording as it was played: "
+                                     f"give one of the two")
         if self.run is not None:
-            from starcraft_rl.run.folder import networks_file
-
-            existing_folder("run", self.run, "the run folder of a `scrl train`")
-            networks_file(self.run, "run")
-        if self.file is not None and not Path(str(self.file)).is_file():
-            raise UsageError(f"file={self.file!r}: the recording (.npz) to render does not exist")
-        n_blue, n_red = scenario_sides("scenario", self.scenario)
-        script("blue", self.blue)
+            non_empty("run", self.run, "the run folder of a `scrl train`")
+            if self.blue is not None:
+                raise UsageError(f"blue={self.blue!r}: with run= the run's agent plays blue; leave blue out")
+        if self.scenario is not None:
+            scenario_sides("scenario", self.scenario)
+        if self.blue is not None:
+            script("blue", self.blue)
         script("red", self.red)
         if self.opponent is not None:
             script("opponent", self.opponent)
         seed("seed", self.seed)
         count("game", self.game, 0, MAX_GAMES, "a game index")
-        count("time_limit", self.time_limit, 1, MAX_TIME_LIMIT, "frames")
-        count("latency", self.latency, 0, max_latency(), "frames")
-        size = (self.time_limit + 1) * (n_blue + n_red) * (N_FIELDS + N_EVENTS) * 8
-        if self.file is None and size > MAX_RECORDING_BYTES:
-            raise UsageError(
-                f"time_limit={self.time_limit}: a recording of {n_blue + n_red} units that long needs "
-                f"{size / 2**30:.1f} GiB; at most {MAX_RECORDING_BYTES / 2**30:.0f} GiB, so lower time_limit"
-            )
+        own_game_limits(self.time_limit, self.latency)
         above("fps", self.fps, 0, "drawn frames a second")
         within("fps", self.fps, 0, MAX_FPS, "drawn frames a second")
         count("skip", self.skip, 1, MAX_TIME_LIMIT, "draw every skip-th frame")
-        # a recording's own scenario is checked when it is read
-        if self.grids_of is not None and self.file is None:
-            units_of("grids_of", self.grids_of, n_blue + n_red, self.scenario)
-        output_file("out", self.out, replay_suffixes(),
-                    "a .gif, .mp4 or .html file (or .npz for the recording only)")
+        non_empty("out", self.out, "a .gif, .mp4 or .html file (or .npz for the recording only)")
+        if self.file is None and self.run is None:
+            self.check_game(self.game_settings(None))
+
+    def game_settings(self, own: Optional[GameSettings]) -> GameSettings:
+        """The game to play: ``own`` (a run's) or the defaults, with what this config changes."""
+        return changed_settings(own or GameSettings(REPLAY_SCENARIO), self.scenario, self.time_limit, self.latency)
+
+    def blue_script(self) -> str:
+        return REPLAY_BLUE if self.blue is None else self.blue
+
+    def check_game(self, settings: GameSettings) -> None:
+        """What can be checked once the game's settings are known (a run's, for ``run=``)."""
+        recording_fits(settings)
+        if self.grids_of is not None:
+            units_of("grids_of", self.grids_of, settings.n_units, settings.scenario)

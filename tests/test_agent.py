@@ -288,12 +288,13 @@ def _sense_reference(u, i, table, ap, n_ally0, n_enemy0):
 def test_compiled_sensing_gives_the_bits_of_the_cell_by_cell_reference(scenario, blue):
     from starcraft_rl.sim.battle import ALIVE
     from starcraft_rl.sim.scenarios import make_scenario
+    from starcraft_rl.sim.settings import GameSettings
     from starcraft_rl.viz.inspect import battle_at
 
     scn = make_scenario(scenario)
     checked = 0
     for game, frame in ((0, 40), (1, 90), (2, 150), (3, 230)):
-        u, _, table, _ = battle_at(scenario, 0, game, frame, blue, "focus_fire")
+        u, _, table, _ = battle_at(GameSettings(scenario, latency=0), 0, game, frame, blue, "focus_fire")
         for i in range(u.shape[0]):
             n_ally0, n_enemy0 = (scn.n_blue, scn.n_red) if i < scn.n_blue else (scn.n_red, scn.n_blue)
             if u[i, ALIVE] == 0.0 or max(n_ally0, n_enemy0) > int(AP[0]):

@@ -46,6 +46,7 @@ from starcraft_rl.sim.scripts import (
     run_script,
     script_index,
 )
+from starcraft_rl.sim.settings import Game as GameSettingsTuple
 from starcraft_rl.sim.units import unit_table
 
 TABLE = unit_table()
@@ -295,8 +296,7 @@ LEGACY = [("3v3", "focus_fire", "legacy_builtin", 300, "1d9cadce688a353a"),
 @pytest.mark.parametrize(("scenario", "blue", "red", "games", "digest"), LEGACY)
 def test_legacy_builtin_plays_the_first_versions_games_bit_for_bit(scenario, blue, red, games, digest):
     sc = scenario_array(make_scenario(scenario))
-    out = play_scripted_games(0, np.arange(games, dtype=np.int64), sc, TABLE, script_index(blue),
-                              script_index(red), 2400)
+    out = play_scripted_games(0, np.arange(games, dtype=np.int64), GameSettingsTuple(sc, TABLE, 2400, 0), script_index(blue), script_index(red))
     assert hashlib.sha256(out.tobytes()).hexdigest()[:16] == digest
 
 

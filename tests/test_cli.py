@@ -209,7 +209,19 @@ def test_evaluate_and_replay_name_what_a_published_run_lacks(tmp_path, capsys):
     for command in ("evaluate", "replay"):
         assert cli.main([command, f"run={tmp_path}", "out=r.gif"][: 2 if command == "evaluate" else 3]) == 2
         err = capsys.readouterr().err
-        assert err.count("\n") == 1 and "holds the run's games (games.csv) but not its networks" in err
+        assert err.count("\n") == 1 and "holds the run's games but not its networks" in err
+        assert "train it again with the command that made it" in err
+
+
+def test_a_published_seed_without_networks_is_told_how_to_train_them(tmp_path, capsys):
+    """The published sweeps keep seed 0's networks only (make publish): the message names the command
+    that trains another seed's again."""
+    run = tmp_path / "runs" / "3v3_nfs" / "seed3"
+    run.mkdir(parents=True)
+    (run / "games.csv.gz").write_bytes(b"")
+    assert cli.main(["evaluate", f"run={run}"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "`scrl train experiment=3v3_nfs seed=3` trains them again" in err
 
 
 def test_duel_prints_its_config_as_hydra_does(capsys):
@@ -298,7 +310,8 @@ def test_evaluate_prints_the_plain_functions_summary(tmp_path, monkeypatch, caps
     import types
 
     fake = types.ModuleType("starcraft_rl.run.evaluate")
-    fake.evaluate = lambda cfg: {"games": cfg.games, "opponent": cfg.opponent}
+    fake.evaluate = lambda cfg, log=None: {"games": cfg.games, "opponent": cfg.opponent}
+    fake.check_paths = lambda cfg: None
     monkeypatch.setitem(sys.modules, "starcraft_rl.run.evaluate", fake)
     run = finished_run(tmp_path / "run")
     monkeypatch.chdir(tmp_path)
@@ -310,11 +323,12 @@ def test_evaluate_prints_the_plain_functions_summary(tmp_path, monkeypatch, caps
 def test_an_input_error_inside_a_command_is_one_line_too(tmp_path, monkeypatch, capsys):
     import types
 
-    def evaluate(cfg):
+    def evaluate(cfg, log=None):
         raise ValueError("scenario '12v12' needs more unit slots than the run's networks have (6 a side)")
 
     fake = types.ModuleType("starcraft_rl.run.evaluate")
     fake.evaluate = evaluate
+    fake.check_paths = lambda cfg: None
     monkeypatch.setitem(sys.modules, "starcraft_rl.run.evaluate", fake)
     assert cli.main(["evaluate", f"run={finished_run(tmp_path)}", "scenario=12v12"]) == 2
     out, err = capsys.readouterr()

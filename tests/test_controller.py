@@ -22,6 +22,7 @@ from starcraft_rl.sim.battle import ALIVE, N_RESULTS, R_FRAMES, R_OUTCOME, R_TIM
 from starcraft_rl.sim.game import new_record
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import Game
 from starcraft_rl.sim.units import unit_table
 
 
@@ -37,7 +38,7 @@ def test_end_reward_living_leaves_out_every_dead_unit():
         runs = {}
         for rule in ("all", "living"):
             ap = agent_params(AgentConfig(end_reward=rule))
-            setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("builtin"), 2400, latency=2)
+            setup = make_setup(Game(scenario_array(scn), unit_table(), 2400, 2), ap, script_index("builtin"))
             result, rec = np.zeros(N_RESULTS), new_record(2401, scn.n_units)
             store, _, paid = play_agent_game(1, game, setup, w, new_store(64, 4096), POLICY_BOLTZMANN, 0.5,
                                                      True, result, rec)
@@ -63,7 +64,7 @@ def test_a_full_store_grows_mid_game_without_changing_anything():
     decisions and rewards are those of a store that never fills."""
     scn = make_scenario("6v6")
     ap = agent_params(AgentConfig())
-    setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("focus_fire"), 2400)
+    setup = make_setup(Game(scenario_array(scn), unit_table(), 2400, 0), ap, script_index("focus_fire"))
     w = Weights(*init_weights(ap.input_size, 50, seed=7, output_scale=1.0))
     runs = []
     for store in (new_store(2, ap.input_size), new_store(4096, 1 << 20)):
@@ -92,7 +93,7 @@ def test_a_timeout_pays_timeout_reward_and_a_dead_unit_no_end_reward():
         runs = {}
         for x in (0.0, -7.0):
             ap = agent_params(AgentConfig(timeout_reward=x))
-            setup = make_setup(scenario_array(scn), unit_table(), ap, script_index("builtin"), 150, latency=2)
+            setup = make_setup(Game(scenario_array(scn), unit_table(), 150, 2), ap, script_index("builtin"))
             result, rec = np.zeros(N_RESULTS), new_record(151, scn.n_units)
             store, _, paid = play_agent_game(3, game, setup, w, new_store(64, 4096), POLICY_BOLTZMANN, 0.5,
                                              True, result, rec)

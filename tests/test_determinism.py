@@ -13,6 +13,7 @@ from starcraft_rl.run.duel import duel_results, run_duel
 from starcraft_rl.sim.game import play_scripted_games
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import Game
 from starcraft_rl.sim.units import unit_table
 
 TABLE = unit_table()
@@ -23,7 +24,7 @@ def play(seed: int, games, scenario: str = "3v3", blue: str = "focus_fire", red:
          latency: int = 0):
     sc = scenario_array(make_scenario(scenario))
     games = np.asarray(games, dtype=np.int64)
-    return play_scripted_games(seed, games, sc, TABLE, script_index(blue), script_index(red), 2400, True, latency)
+    return play_scripted_games(seed, games, Game(sc, TABLE, 2400, latency), script_index(blue), script_index(red), True)
 
 
 @pytest.mark.parametrize(("blue", "red"), PAIRS)

@@ -64,7 +64,7 @@ def test_observation_rows_are_the_paper_inputs():
     rng = np.random.default_rng(0)
     for _ in range(8):
         obs, *_ = env.step(random_actions(env, obs, rng))
-    u, ap, n_b, table, diag = env._b.u, env._ap, 3, env._setup.table, env._setup.diag
+    u, ap, n_b, table, diag = env._b.u, env._ap, 3, env._setup.game.table, env._setup.diag
     for a in env.agents:
         i = env._index[a]
         want = sense_dense(u, i, -1, -1, table, ap, 3, 3, diag)

@@ -13,6 +13,7 @@ from starcraft_rl.sim.battle import R_OUTCOME, R_RED_ALIVE, R_RED_HP
 from starcraft_rl.sim.rng import BLUE_STREAM, new_state
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import Game
 from starcraft_rl.sim.units import unit_table
 
 TABLE = unit_table()
@@ -30,8 +31,7 @@ def test_the_evader_never_fires_so_red_keeps_every_hit_point():
     # phase one (no enemy within 224 px) cannot shoot: weapon range ends 148 px from the centre;
     # from then on every decision is evade. So no red marine is ever hit.
     sc = scenario_array(make_scenario("3v3"))
-    out = play_evader_games(0, np.arange(12, dtype=np.int64), evader_setup(sc, TABLE, script_index("attack_closest"),
-                                                                           2400))
+    out = play_evader_games(0, np.arange(12, dtype=np.int64), evader_setup(Game(sc, TABLE, 2400, 0), script_index("attack_closest")))
     assert (out[:, R_RED_HP] == 3 * 40.0).all() and (out[:, R_RED_ALIVE] == 3).all()
     assert (out[:, R_OUTCOME] <= 0.0).all()
 
@@ -39,7 +39,7 @@ def test_the_evader_never_fires_so_red_keeps_every_hit_point():
 def test_a_duel_plays_the_evader_as_play_evader_games_on_any_number_of_workers():
     sc = scenario_array(make_scenario("3v3"))
     direct = play_evader_games(5, np.arange(10, dtype=np.int64),
-                               evader_setup(sc, TABLE, script_index("builtin"), 600, DuelConfig().latency))
+                               evader_setup(Game(sc, TABLE, 600, DuelConfig().latency), script_index("builtin")))
     for workers in (1, 2):
         cfg = DuelConfig(blue="evader", red="builtin", games=10, seed=5, workers=workers, time_limit=600,
                          progress=False)

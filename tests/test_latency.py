@@ -43,6 +43,7 @@ from starcraft_rl.sim.rng import SIM_STREAM, new_state
 from starcraft_rl.sim.rules import CH_ALIVE, CH_ORDER, count_alive, tick
 from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_WIDTH, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import move, repeats_orders, run_script, script_index
+from starcraft_rl.sim.settings import Game
 from starcraft_rl.sim.units import unit_table
 
 TABLE = unit_table()
@@ -125,8 +126,8 @@ def test_the_kept_first_due_frame_is_the_earliest_command_in_flight():
     scripts = (script_index("random"), script_index("kiter"))
     checked = early = 0
     for game in range(3):
-        b = new_battle(6, 3)
-        start_game(7, game, sc, TABLE, b)
+        b = new_battle(Game(sc, TABLE, 2400, 3))
+        start_game(7, game, Game(sc, TABLE, 2400, 3), b)
         for frame in range(400):
             for team, mem, rng in ((BLUE, b.mem_b, b.rng_b), (RED, b.mem_r, b.rng_r)):
                 view_commands(b.u, b.cmd, team)
@@ -158,13 +159,14 @@ def test_a_script_known_to_repeat_its_orders_would_change_nothing(latency):
     blue, red = script_index("random"), script_index("attack_closest")
     said = {True: 0, False: 0}
     for game in range(4):
-        b = new_battle(6, latency)
-        start_game(11, game, sc, TABLE, b)
+        g = Game(sc, TABLE, 2400, latency)
+        b = new_battle(g)
+        start_game(11, game, g, b)
         for frame in range(400):
-            script_turn(blue, latency > 0, b, BLUE, b.mem_b, b.rng_b, TABLE, frame)
+            script_turn(g, b, blue, BLUE, b.mem_b, b.rng_b, frame)
             repeats = repeats_orders(red, b.u, RED, b.reach, b.dist, b.cmd)
             before = (b.u.copy(), b.cmd.queue.copy(), b.cmd.count.copy())
-            script_turn(red, latency > 0, b, RED, b.mem_r, b.rng_r, TABLE, frame)
+            script_turn(g, b, red, RED, b.mem_r, b.rng_r, frame)
             unchanged = all(np.array_equal(x, y) for x, y in zip(before, (b.u, b.cmd.queue, b.cmd.count), strict=True))
             assert unchanged == repeats, (game, frame)
             said[repeats] += 1
@@ -189,8 +191,8 @@ def test_the_shortcuts_stay_exact_with_latency(blue, red, scenario):
     sc = scenario_array(make_scenario(scenario))
     games = np.arange(60, dtype=np.int64)
     b, r = script_index(blue), script_index(red)
-    fast = play_scripted_games(4, games, sc, TABLE, b, r, 2400, True, 2)
-    full = play_scripted_games(4, games, sc, TABLE, b, r, 2400, False, 2)
+    fast = play_scripted_games(4, games, Game(sc, TABLE, 2400, 2), b, r, True)
+    full = play_scripted_games(4, games, Game(sc, TABLE, 2400, 2), b, r, False)
     np.testing.assert_array_equal(fast, full)
 
 
@@ -200,10 +202,10 @@ def test_latency_changes_scripted_games_but_not_the_engines_own_ai():
     sc = scenario_array(make_scenario("3v3"))
     games = np.arange(100, dtype=np.int64)
     bi, ff = script_index("builtin"), script_index("focus_fire")
-    np.testing.assert_array_equal(play_scripted_games(1, games, sc, TABLE, bi, bi, 2400, True, 0),
-                                  play_scripted_games(1, games, sc, TABLE, bi, bi, 2400, True, 5))
-    assert not np.array_equal(play_scripted_games(1, games, sc, TABLE, ff, bi, 2400, True, 0),
-                              play_scripted_games(1, games, sc, TABLE, ff, bi, 2400, True, 2))
+    np.testing.assert_array_equal(play_scripted_games(1, games, Game(sc, TABLE, 2400, 0), bi, bi, True),
+                                  play_scripted_games(1, games, Game(sc, TABLE, 2400, 5), bi, bi, True))
+    assert not np.array_equal(play_scripted_games(1, games, Game(sc, TABLE, 2400, 0), ff, bi, True),
+                              play_scripted_games(1, games, Game(sc, TABLE, 2400, 2), ff, bi, True))
 
 
 def test_the_agents_games_change_with_latency_and_are_deterministic():
@@ -212,7 +214,7 @@ def test_the_agents_games_change_with_latency_and_are_deterministic():
     w = Weights(*init_weights(ap.input_size, 50, seed=4, output_scale=1.0))
     out = {}
     for latency in (0, 2, 2):
-        setup = make_setup(scenario_array(scn), TABLE, ap, script_index("focus_fire"), 2400, latency=latency)
+        setup = make_setup(Game(scenario_array(scn), TABLE, 2400, latency), ap, script_index("focus_fire"))
         rows = []
         for game in range(20):
             result = np.zeros(N_RESULTS)

@@ -13,7 +13,7 @@ import yaml
 
 from starcraft_rl import cli
 from starcraft_rl.run.folder import FORMAT_1_OPPONENTS, own_rules
-from starcraft_rl.run.publish import games_file, open_games
+from starcraft_rl.run.games import games_file, open_games
 from starcraft_rl.run.train import train
 
 ROOT = Path(__file__).resolve().parents[1]

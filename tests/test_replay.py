@@ -26,6 +26,7 @@ from starcraft_rl.sim import battle as B
 from starcraft_rl.sim.game import play_scripted_games
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import Game, GameSettings
 from starcraft_rl.sim.units import unit_table
 from starcraft_rl.viz.inspect import battle_at
 from starcraft_rl.viz.replay import RecordingError, record, render, replay
@@ -47,16 +48,16 @@ def _assert_last_frame_is_the_result(rec):
 
 # --- recording ----------------------------------------------------------------------------------
 def test_scripted_recording_is_the_simulators_game():
-    rec = record.record_scripted("3v3", "focus_fire", "builtin", seed=0, game=2)
+    rec = record.record_scripted(GameSettings("3v3", latency=0), "focus_fire", "builtin", seed=0, game=2)
     sc = scenario_array(make_scenario("3v3"))
-    expected = play_scripted_games(0, np.array([2]), sc, unit_table(), script_index("focus_fire"),
-                                   script_index("builtin"), 2400)[0]
+    expected = play_scripted_games(0, np.array([2]), Game(sc, unit_table(), 2400, 0), script_index("focus_fire"),
+                                   script_index("builtin"))[0]
     np.testing.assert_array_equal(rec.result, expected)
     _assert_last_frame_is_the_result(rec)
-    final, _, _, frames = battle_at("3v3", 0, 2, 10**6, "focus_fire", "builtin")  # an independent loop
+    final, _, _, frames = battle_at(GameSettings("3v3", latency=0), 0, 2, 10**6, "focus_fire", "builtin")  # an independent loop
     assert frames == rec.frames
     np.testing.assert_array_equal(rec.battle[-1], final)
-    again = record.record_scripted("3v3", "focus_fire", "builtin", seed=0, game=2)
+    again = record.record_scripted(GameSettings("3v3", latency=0), "focus_fire", "builtin", seed=0, game=2)
     np.testing.assert_array_equal(again.battle, rec.battle)
     np.testing.assert_array_equal(again.events, rec.events)
     start = rec.battle[0]
@@ -66,7 +67,7 @@ def test_scripted_recording_is_the_simulators_game():
 @pytest.mark.parametrize(("scenario", "blue", "red"), [("3v3", "focus_fire", "builtin"), ("6v6", "kiter", "random"),
                                                        ("5v6", "attack_weakest", "attack_closest")])
 def test_events_rebuilt_from_the_battle_are_the_simulators(scenario, blue, red):
-    rec = record.record_scripted(scenario, blue, red, seed=4, game=1)
+    rec = record.record_scripted(GameSettings(scenario, latency=0), blue, red, seed=4, game=1)
     assert rec.events[:, :, B.SHOTS].sum() > 0 and rec.events[:, :, B.DIED].sum() > 0
     np.testing.assert_array_equal(record.events_from_battle(rec.battle, unit_table()), rec.events)
 
@@ -91,8 +92,8 @@ def test_agent_recording_replays_to_the_same_final_state(tmp_path):
     np.testing.assert_array_equal(first.battle, second.battle)
     np.testing.assert_array_equal(first.result, second.result)
     # recording does not change the game: the same as evaluate's greedy play of game 0
-    np.testing.assert_array_equal(first.result, play_policy(weights, agent, "3v3", "focus_fire", 1, 3,
-                                                            latency=cfg.latency)[0])
+    np.testing.assert_array_equal(first.result, play_policy(weights, agent, GameSettings("3v3"), "focus_fire",
+                                                            1, 3)[0])
     _assert_last_frame_is_the_result(first)
     assert first.header["players"]["blue"] == {"kind": "run", "run": str(run), "policy": "greedy"}
     assert first.header["players"]["red"]["name"] == "focus_fire"
@@ -102,7 +103,7 @@ def test_agent_recording_replays_to_the_same_final_state(tmp_path):
 
 
 def test_a_saved_recording_loads_unchanged(tmp_path):
-    rec = record.record_scripted("6v6", "kiter", "builtin", seed=1, game=0)
+    rec = record.record_scripted(GameSettings("6v6", latency=0), "kiter", "builtin", seed=1, game=0)
     back = record.load(record.save(rec, tmp_path / "r.npz"))
     for name in ("battle", "events", "result"):
         np.testing.assert_array_equal(getattr(back, name), getattr(rec, name))
@@ -113,7 +114,7 @@ def test_a_saved_recording_loads_unchanged(tmp_path):
 # --- rendering ----------------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def short_game():
-    return record.record_scripted("3v3", "focus_fire", "builtin", seed=0, game=0, time_limit=40)
+    return record.record_scripted(GameSettings("3v3", time_limit=40, latency=0), "focus_fire", "builtin", seed=0, game=0)
 
 
 @pytest.mark.parametrize(("skip", "grids_of"), [(1, None), (3, None), (7, 0)])
@@ -198,7 +199,7 @@ def test_mp4_frames_are_piped_to_ffmpeg(tmp_path, short_game, monkeypatch):
 # --- bad input ----------------------------------------------------------------------------------
 def _damaged(tmp_path, kind: str):
     path = tmp_path / f"{kind}.npz"
-    good = record.save(record.record_scripted("3v3", "focus_fire", "focus_fire", 0, 0, time_limit=30),
+    good = record.save(record.record_scripted(GameSettings("3v3", time_limit=30, latency=0), "focus_fire", "focus_fire", 0, 0),
                        tmp_path / "good.npz")
     if kind == "garbage":
         path.write_bytes(b"this is not a recording")

@@ -357,7 +357,7 @@ def test_evaluate_plays_the_same_games_from_weights_npz_alone(finished, tmp_path
     with_checkpoint.pop("games_per_second"), alone.pop("games_per_second")
     assert alone == with_checkpoint
     (run / "weights.npz").unlink()
-    with pytest.raises(UsageError, match="holds the run's games \\(games.csv\\) but not its networks"):
+    with pytest.raises(UsageError, match="holds the run's games but not its networks"):
         evaluate(config)
 
 

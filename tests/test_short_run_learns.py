@@ -21,12 +21,12 @@ def test_short_run_beats_random_policy(tmp_path, algo):
     blob = checkpoint.load(tmp_path / "checkpoints" / "last.pt")
     weights = tuple(np.ascontiguousarray(a) for a in blob["weights"])
     agent = cfg.agent
-    greedy = play_policy(weights, agent, "3v3", "builtin", 500, 12345, "greedy", latency=cfg.latency)
-    uniform = play_policy(weights, agent, "3v3", "builtin", 500, 12345, "uniform", latency=cfg.latency)
+    greedy = play_policy(weights, agent, cfg.game_settings(), "builtin", 500, 12345, "greedy")
+    uniform = play_policy(weights, agent, cfg.game_settings(), "builtin", 500, 12345, "uniform")
     win_g = (greedy[:, R_OUTCOME] > 0).mean()
     win_u = (uniform[:, R_OUTCOME] > 0).mean()
     assert win_g > win_u + 0.2, (win_g, win_u)
     # against focus_fire (a much stronger opponent) the learned policy at least kills more
-    greedy_ff = play_policy(weights, agent, "3v3", "focus_fire", 500, 12345, "greedy", latency=cfg.latency)
-    uniform_ff = play_policy(weights, agent, "3v3", "focus_fire", 500, 12345, "uniform", latency=cfg.latency)
+    greedy_ff = play_policy(weights, agent, cfg.game_settings(), "focus_fire", 500, 12345, "greedy")
+    uniform_ff = play_policy(weights, agent, cfg.game_settings(), "focus_fire", 500, 12345, "uniform")
     assert greedy_ff[:, R_RED_ALIVE].mean() < uniform_ff[:, R_RED_ALIVE].mean()

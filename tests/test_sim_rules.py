@@ -36,6 +36,7 @@ from starcraft_rl.sim.rng import BLUE_STREAM, RED_STREAM, SIM_STREAM, new_state
 from starcraft_rl.sim.rules import tick
 from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
 from starcraft_rl.sim.scripts import MEM_FIELDS, SCRIPTS, run_script, script_index
+from starcraft_rl.sim.settings import Game
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SPEED, shots_to_kill, unit_table
 
 TABLE = unit_table()
@@ -138,7 +139,7 @@ def test_cooldown_jitter_covers_its_four_values():
 
 def test_the_time_limit_ends_a_game_as_a_draw():
     sc = scenario_array(make_scenario("3v3"))
-    out = play_scripted_games(0, np.arange(3, dtype=np.int64), sc, TABLE, 0, 0, 5)
+    out = play_scripted_games(0, np.arange(3, dtype=np.int64), Game(sc, TABLE, 5, 0), 0, 0)
     assert (out[:, R_FRAMES] == 5).all() and (out[:, R_TIMEOUT] == 1).all() and (out[:, R_OUTCOME] == 0).all()
 
 

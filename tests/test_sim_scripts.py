@@ -53,6 +53,7 @@ from starcraft_rl.sim.scripts import (
     script_index,
     weakest_closest,
 )
+from starcraft_rl.sim.settings import Game
 from starcraft_rl.sim.units import unit_table
 
 TABLE = unit_table()
@@ -344,7 +345,7 @@ def test_a_script_against_itself_from_mirrored_starts_is_even(script):
     games = 3000
     sc = scenario_array(make_scenario("3v3", mirror=True))
     k = script_index(script)
-    outcome = play_scripted_games(5, np.arange(games, dtype=np.int64), sc, TABLE, k, k, 2400)[:, R_OUTCOME]
+    outcome = play_scripted_games(5, np.arange(games, dtype=np.int64), Game(sc, TABLE, 2400, 0), k, k)[:, R_OUTCOME]
     wins, losses = int((outcome == 1).sum()), int((outcome == -1).sum())
     decided = wins + losses
     z = NormalDist().inv_cdf(0.995)  # a 99% band around 0.5 (normal approximation of the binomial)

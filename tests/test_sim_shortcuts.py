@@ -62,6 +62,7 @@ from starcraft_rl.sim.scripts import (
     run_script,
     script_index,
 )
+from starcraft_rl.sim.settings import Game
 from starcraft_rl.sim.units import UNIT_TYPES, unit_table
 
 TABLE = unit_table()
@@ -76,8 +77,8 @@ def test_the_shortcuts_give_the_results_of_playing_every_frame(scenario, games, 
     sc = scenario_array(make_scenario(scenario))
     idx = np.arange(games, dtype=np.int64)
     b, r = script_index(blue), script_index(red)
-    fast = play_scripted_games(3, idx, sc, TABLE, b, r, 2400, True)
-    full = play_scripted_games(3, idx, sc, TABLE, b, r, 2400, False)
+    fast = play_scripted_games(3, idx, Game(sc, TABLE, 2400, 0), b, r, True)
+    full = play_scripted_games(3, idx, Game(sc, TABLE, 2400, 0), b, r, False)
     np.testing.assert_array_equal(fast, full)
 
 
@@ -92,8 +93,8 @@ def test_random_between_its_decisions_is_skipped_exactly(scenario, games, blue, 
     sc = scenario_array(make_scenario(scenario))
     idx = np.arange(games, dtype=np.int64)
     b, r = script_index(blue), script_index(red)
-    fast = play_scripted_games(7, idx, sc, TABLE, b, r, 2400, True)
-    full = play_scripted_games(7, idx, sc, TABLE, b, r, 2400, False)
+    fast = play_scripted_games(7, idx, Game(sc, TABLE, 2400, 0), b, r, True)
+    full = play_scripted_games(7, idx, Game(sc, TABLE, 2400, 0), b, r, False)
     np.testing.assert_array_equal(fast, full)
 
 
@@ -104,8 +105,8 @@ def test_random_shortcuts_hold_at_the_time_limit(blue, red):
     idx = np.arange(300, dtype=np.int64)
     b, r = script_index(blue), script_index(red)
     for limit in (1, 23, 24, 25, 47, 60, 100, 170):
-        fast = play_scripted_games(5, idx, sc, TABLE, b, r, limit, True)
-        full = play_scripted_games(5, idx, sc, TABLE, b, r, limit, False)
+        fast = play_scripted_games(5, idx, Game(sc, TABLE, limit, 0), b, r, True)
+        full = play_scripted_games(5, idx, Game(sc, TABLE, limit, 0), b, r, False)
         np.testing.assert_array_equal(fast, full)
 
 
@@ -141,8 +142,8 @@ def test_the_shortcuts_hold_at_the_time_limit():
     sc = scenario_array(make_scenario("3v3"))
     idx = np.arange(200, dtype=np.int64)
     for limit in (1, 7, 60, 95, 140):
-        fast = play_scripted_games(5, idx, sc, TABLE, 0, 0, limit, True)
-        full = play_scripted_games(5, idx, sc, TABLE, 0, 0, limit, False)
+        fast = play_scripted_games(5, idx, Game(sc, TABLE, limit, 0), 0, 0, True)
+        full = play_scripted_games(5, idx, Game(sc, TABLE, limit, 0), 0, 0, False)
         np.testing.assert_array_equal(fast, full)
         assert fast[:, 1].max() <= limit
 

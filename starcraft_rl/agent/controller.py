@@ -7,12 +7,15 @@ play the agent's games through ``advance``. A game is, frame after frame:
         (actions.action_finished) closes it, which pays its short-term memory reward, and starts
         the next: the simple rule's while no enemy is near (phase one, Sec. II-B3), otherwise one
         it must decide (phase two)
-    (2) the opponent's script gives red's orders
-    (3) the simulator ticks
+    (2) the opponent's script gives red's orders (sim.game.script_turn)
+    (3) the simulator ticks, after the commands due take effect (sim.game.deliver, play_tick)
     (4) the short-term memory reward of every action under way takes the frame's reward (eq. 5)
     (5) a unit that died closes its action with the dead-unit reward (Sec. III-D2)
     (6) if the game is over (sim.game.game_over): every action still under way is closed and the
         end-of-game reward paid by ``agent.end_reward`` (reward.end_reward_due); else (1) again
+
+Steps (2), (3) and the test of (6) are the simulator's frame (sim/game.py), the same steps the
+scripted loop plays; (4), (5) and the rewards of (6) are the agent's.
 
 ``start_agents`` starts the agents of a game (after sim.game.start_game) with (1) at frame 0 due;
 ``advance`` takes it, then plays (2) to (6) and (1) of each next frame until a decision is due or
@@ -59,12 +62,20 @@ from starcraft_rl.learn.qnet import ATTACK_NET, EVADE_NET, Weights, hidden_pre, 
 from starcraft_rl.learn.transitions import T_GAME, T_NET, T_NEXT, T_NNZ, T_START, Store, reserve
 from starcraft_rl.learn.vector import accumulate_rows, nonzeros
 from starcraft_rl.sim.battle import ALIVE, BLUE, DIED, R_OUTCOME, R_TIMEOUT, RED
-from starcraft_rl.sim.game import game_over, new_battle, record_frame, script_turn, start_game
+from starcraft_rl.sim.game import (
+    deliver,
+    game_over,
+    new_battle,
+    play_tick,
+    record_frame,
+    script_turn,
+    start_game,
+)
 from starcraft_rl.sim.jit import inline_kernel, kernel
-from starcraft_rl.sim.latency import commit_commands, deliver_commands, view_commands
-from starcraft_rl.sim.rules import tick
-from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH
-from starcraft_rl.sim.scripts import attack, is_engine
+from starcraft_rl.sim.latency import commit_commands, view_commands
+from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_WIDTH
+from starcraft_rl.sim.scripts import attack
+from starcraft_rl.sim.settings import Game
 
 # why advance() stopped
 DECISION = 0  # a unit must decide (action-completion steps)
@@ -78,14 +89,11 @@ CANDIDATE_ENTRIES = 8  # room for candidate_features' (index, value) pairs (it w
 class Setup(NamedTuple):
     """What stays fixed over a run's games."""
 
-    sc: np.ndarray  # the scenario array (scenarios.SC_*)
-    table: np.ndarray  # the unit table (units.py)
+    game: Game  # the game's settings (sim/settings.py): scenario array, unit table, time limit, latency
     ap: AgentParams
     opponent: int  # red's script (scripts.SCRIPTS index)
-    time_limit: int  # frames
     rule: bool  # phase one: the simple rule drives units with no enemy near; False: they decide from frame 0
     diag: float  # the arena's diagonal, px (the distance input's normaliser)
-    latency: int  # frames before a commanded order takes effect (sim/latency.py); the Battle's
 
 
 class AgentState(NamedTuple):
@@ -281,7 +289,7 @@ def _store_decision(setup, b, ag, store, dec, i: int, j: int, nnz: int) -> None:
     s, T, R, P_idx, P_val, cnt = dec.scratch, store.T, store.R, store.P_idx, store.P_val, store.cnt
     m = 0
     if j >= 0:
-        m = candidate_features(b.u, i, j, ag.prev_target[i], setup.table, setup.ap, int(setup.sc[SC_N_BLUE]),
+        m = candidate_features(b.u, i, j, ag.prev_target[i], setup.game.table, setup.ap, int(setup.game.sc[SC_N_BLUE]),
                                setup.diag, s.cidx, s.cval)
     t = cnt[0]
     p0 = cnt[1]
@@ -313,15 +321,15 @@ def _store_decision(setup, b, ag, store, dec, i: int, j: int, nnz: int) -> None:
 def _decide(setup, b, ag, store, dec, i: int, frame: int) -> None:
     """The networks decide for unit i (evade or attack a living enemy) with the Decider's policy;
     the decision is stored if learning (the store has room) and the action begins."""
-    u, sc, s = b.u, setup.sc, dec.scratch
-    nc, nnz = score_candidates(u, i, setup.table, setup.ap, int(sc[SC_N_BLUE]), setup.diag, ag.prev_target[i],
+    u, sc, s = b.u, setup.game.sc, dec.scratch
+    nc, nnz = score_candidates(u, i, setup.game.table, setup.ap, int(sc[SC_N_BLUE]), setup.diag, ag.prev_target[i],
                                dec.weights, s)
     k = choose(s.q, nc, dec.tau, dec.policy, b.rng_b, s.probs)
     j = s.cand[k]
     ag.decisions[0] += 1
     if dec.learn:
         _store_decision(setup, b, ag, store, dec, i, j, nnz)
-    begin_action(u, ag, i, j, frame, setup.table, setup.ap, sc[SC_WIDTH], sc[SC_HEIGHT])
+    begin_action(u, ag, i, j, frame, setup.game.table, setup.ap, sc[SC_WIDTH], sc[SC_HEIGHT])
 
 
 @inline_kernel
@@ -331,7 +339,7 @@ def next_due(setup, b, ag, R, frame: int, everyone: bool, first: int) -> int:
     phase one. Returns the row of the first that must decide (n_blue if none): it decides, then
     step (1) goes on from the next row, so that units decide in row order."""
     u, ap = b.u, setup.ap
-    n_b = int(setup.sc[SC_N_BLUE])
+    n_b = int(setup.game.sc[SC_N_BLUE])
     for i in range(first, n_b):
         if u[i, ALIVE] == 0.0:
             continue
@@ -394,20 +402,17 @@ def end_game(u, ev, ag, R, ap, n_b: int, won: bool, timeout: bool) -> None:
 def play_frame(setup, b, ag, R, frame: int, result) -> bool:
     """Steps (2) to (6) of the frame after ``frame``: returns whether the game is over (its result
     row is then in ``result``)."""
-    u, ev = b.u, b.ev
-    sc, table, ap = setup.sc, setup.table, setup.ap
-    n_b = int(sc[SC_N_BLUE])
-    lat = setup.latency > 0
-    if lat:  # blue's orders of step (1) become commands (sim/latency.py)
+    u, ev, game, ap = b.u, b.ev, setup.game, setup.ap
+    n_b = int(game.sc[SC_N_BLUE])
+    if game.latency > 0:  # blue's orders of step (1) become commands (sim/latency.py)
         commit_commands(u, b.cmd, BLUE, frame)
-    script_turn(setup.opponent, lat and not is_engine(setup.opponent), b, RED, b.mem_r, b.rng_r, table, frame)
-    if lat:
-        deliver_commands(u, b.cmd, frame)
-    tick(u, ev, table, b.reach, b.dist, sc[SC_WIDTH], sc[SC_HEIGHT], b.rng)
+    script_turn(game, b, setup.opponent, RED, b.mem_r, b.rng_r, frame)
+    deliver(game, b, frame)
+    play_tick(game, b)
     frame += 1
     stmr_frame(ev, ag, ap, n_b)
     dead_units(u, ev, ag, R, ap, n_b)
-    if game_over(u, frame, setup.time_limit, result):
+    if game_over(u, frame, game.time_limit, result):
         end_game(u, ev, ag, R, ap, n_b, result[R_OUTCOME] > 0.5, result[R_TIMEOUT] > 0.5)
         return True
     return False
@@ -424,7 +429,7 @@ def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
     action is then over and all but those in phase one must decide; in between, units in phase one
     follow the rule every frame. Every frame goes to Record ``rec`` (if it has room; or None).
     """
-    n_b = int(setup.sc[SC_N_BLUE])
+    n_b = int(setup.game.sc[SC_N_BLUE])
     played = 0
     while True:
         if ag.due[0] < 0:  # step (1) is done: play the next frame
@@ -436,7 +441,7 @@ def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
             if over:
                 return frame, GAME_OVER
             if interval > 0:
-                if setup.latency > 0:
+                if setup.game.latency > 0:
                     view_commands(b.u, b.cmd, BLUE)
                 for i in range(n_b):
                     if b.u[i, ALIVE] == 1.0 and ag.act[i] == ACT_RULE:
@@ -447,7 +452,7 @@ def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
             ag.due[1] = 1 if interval > 0 else 0
         everyone = ag.due[1] == 1
         any_ready = False
-        if setup.latency > 0:  # blue's controller sees its commands in flight (sim/latency.py)
+        if setup.game.latency > 0:  # blue's controller sees its commands in flight (sim/latency.py)
             view_commands(b.u, b.cmd, BLUE)
         i = next_due(setup, b, ag, store.R, frame, everyone, ag.due[0])
         while i < n_b:
@@ -472,13 +477,13 @@ def advance(setup, b, ag, store, dec, rec, frame: int, interval: int, result):
 def issue_actions(setup, b, ag, actions, frame: int) -> None:
     """The caller's decisions: unit i with ``actions[i] >= 0`` begins action 0 (evade) or 1 + k
     (attack enemy k, row n_blue + k). The caller has checked them against the action mask."""
-    sc = setup.sc
+    sc = setup.game.sc
     n_b = int(sc[SC_N_BLUE])
     for i in range(n_b):
         a = actions[i]
         if a < 0:
             continue
-        begin_action(b.u, ag, i, n_b + a - 1 if a > 0 else -1, frame, setup.table, setup.ap, sc[SC_WIDTH],
+        begin_action(b.u, ag, i, n_b + a - 1 if a > 0 else -1, frame, setup.game.table, setup.ap, sc[SC_WIDTH],
                      sc[SC_HEIGHT])
 
 
@@ -489,15 +494,15 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
     POLICY_*, temperature ``tau``); write its result row to ``result`` and its frames to Record
     ``rec`` (or None). If ``learn``, phase-two decisions are appended to ``store``, whose arrays may be
     reallocated. Returns (store, decisions, the total reward paid)."""
-    sc = setup.sc
+    sc = setup.game.sc
     n_b = int(sc[SC_N_BLUE])
-    n = n_b + int(sc[SC_N_RED])
-    b = new_battle(n, setup.latency)
-    start_game(seed, game, sc, setup.table, b)
+    b = new_battle(setup.game)
+    start_game(seed, game, setup.game, b)
     if rec is not None:
         record_frame(rec, 0, b)
     ag = new_agents(n_b)
-    dec = Decider(True, policy, tau, learn, game, weights, new_scratch(setup.ap.input_size, weights.w1.shape[2], n, weights.w1))
+    dec = Decider(True, policy, tau, learn, game, weights,
+                  new_scratch(setup.ap.input_size, weights.w1.shape[2], b.u.shape[0], weights.w1))
     # frame and interval as int64 variables, not the literal 0: numba compiles a function once
     # for each literal value an argument takes, so advance (and all it inlines: the frame, the
     # scripts) would be compiled once more, about a third of a training run's compile time
@@ -511,10 +516,8 @@ def play_agent_game(seed: int, game: int, setup, weights, store, policy: int, ta
     return store, ag.decisions[0], ag.paid[0]
 
 
-def make_setup(sc: np.ndarray, table: np.ndarray, ap: AgentParams, opponent: int, time_limit: int,
-               rule: bool = True, latency: int = 0) -> Setup:
-    """The Setup of a scenario array, unit table, agent settings, red script, time limit and command
-    latency (frames; the Battle of its games must be made with the same: ``new_battle(n, latency)``)."""
-    width, height = float(sc[SC_WIDTH]), float(sc[SC_HEIGHT])
-    return Setup(sc, table, ap, int(opponent), int(time_limit), bool(rule), float(np.sqrt(width * width + height * height)),
-                 int(latency))
+def make_setup(game: Game, ap: AgentParams, opponent: int, rule: bool = True) -> Setup:
+    """The Setup of a game's settings (sim/settings.py Game), agent settings and red script; its
+    games' Battles are made from the same Game (``new_battle(setup.game)``)."""
+    width, height = float(game.sc[SC_WIDTH]), float(game.sc[SC_HEIGHT])
+    return Setup(game, ap, int(opponent), bool(rule), float(np.sqrt(width * width + height * height)))

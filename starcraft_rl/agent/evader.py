@@ -25,16 +25,14 @@ from starcraft_rl.learn.qnet import Weights
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.sim.battle import N_RESULTS
 from starcraft_rl.sim.scenarios import SC_N_BLUE, SC_N_RED
-
-AGENT_PLAYERS = ("evader",)
-"""players that drive blue through the agent's controller (not sim/scripts.py scripts)"""
+from starcraft_rl.sim.settings import Game
 
 
-def evader_setup(sc: np.ndarray, table: np.ndarray, opponent: int, time_limit: int, latency: int = 0) -> Setup:
-    """The controller's Setup for the evader against script ``opponent`` (a SCRIPTS index), its
-    orders ``latency`` frames late like the learning agent's (sim/latency.py)."""
-    agent = AgentConfig(max_units=max(int(sc[SC_N_BLUE]), int(sc[SC_N_RED]), AgentConfig.max_units))
-    return make_setup(sc, table, agent_params(agent), opponent, time_limit, latency=latency)
+def evader_setup(game: Game, opponent: int) -> Setup:
+    """The controller's Setup for the evader against script ``opponent`` (a SCRIPTS index) in Game
+    ``game`` (sim/settings.py), its orders as late as the learning agent's (sim/latency.py)."""
+    agent = AgentConfig(max_units=max(int(game.sc[SC_N_BLUE]), int(game.sc[SC_N_RED]), AgentConfig.max_units))
+    return make_setup(game, agent_params(agent), opponent)
 
 
 def zero_weights(input_size: int) -> Weights:

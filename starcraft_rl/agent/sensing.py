@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from starcraft_rl.agent.layout import (
     G_ALLY_HP,
     G_ALLY_POS,
@@ -220,8 +222,6 @@ def candidate_features(u, i: int, j: int, prev_target: int, table, ap, n_ally0: 
 
 def sense_dense(u, i: int, j: int, prev_target: int, table, ap, n_ally0: int, n_enemy0: int, diag: float):
     """The whole input vector of unit i for candidate j (-1: evade), from Python (tests, tools)."""
-    import numpy as np
-
     x = np.zeros(int(ap.input_size))
     n = u.shape[0]
     sense_shared(u, i, table, ap, n_ally0, n_enemy0, x, np.zeros(n, dtype=np.int64), np.zeros(n))

@@ -8,6 +8,10 @@ writable, the same run, consistent, not in use), so bad input gives one line on 
 status 2, and nothing is written. ``train`` then holds the run folder's lock while Hydra and the run
 write there. Each command function converts its DictConfig to the dataclass once and calls a plain
 function that tests call too.
+
+Imports of Hydra, OmegaConf and the commands' own modules are inside the functions that need them, to
+keep them lazy: ``scrl --help`` and a misspelt command answer without them, and a command imports only
+its own module (numba, torch and matplotlib are what the commands' modules bring).
 """
 
 from __future__ import annotations
@@ -37,6 +41,9 @@ class Command:
     schema: type
     summary: str
     example: str
+    paths: str = ""
+    """``module:function`` that checks the command's paths (starcraft_rl/paths.py), called with the
+    checked config before Hydra runs; imported then, since it imports the command's own module"""
 
 
 COMMANDS: dict[str, Command] = {
@@ -54,21 +61,25 @@ COMMANDS: dict[str, Command] = {
         config.EvaluateConfig,
         "play a trained run's greedy agent against a scripted player; win rate with a 95% interval",
         "scrl evaluate run=runs/3v3_nfs/seed0 games=1000 opponent=builtin",
+        "starcraft_rl.run.evaluate:check_paths",
     ),
     "inspect": Command(
         config.InspectConfig,
         "draw one unit's vision grids at one frame of a scripted game",
         "scrl inspect scenario=3v3 seed=0 frame=40 unit=0 out=grids.png",
+        "starcraft_rl.viz.inspect:check_paths",
     ),
     "report": Command(
         config.ReportConfig,
         "tables and figures from finished runs",
         "scrl report runs=runs   (writes beside the runs; out=... for another folder)",
+        "starcraft_rl.report:check_paths",
     ),
     "replay": Command(
         config.ReplayConfig,
         "record one game and render it",
         "scrl replay scenario=3v3 blue=focus_fire red=builtin seed=0 game=0 out=replay.gif",
+        "starcraft_rl.viz.replay:check_paths",
     ),
 }
 
@@ -118,13 +129,17 @@ def train_command(cfg) -> None:
     _user_errors(train, _to_object(cfg), run_dir)
 
 
+def _say(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
+
+
 def evaluate_command(cfg) -> None:
     from starcraft_rl.run.duel import format_text
 
     evaluate = _entry_point("starcraft_rl.run.evaluate", "evaluate")
 
     eval_cfg = _to_object(cfg)
-    summary = _user_errors(evaluate, eval_cfg)
+    summary = _user_errors(evaluate, eval_cfg, _say)
     print(json.dumps(summary) if eval_cfg.format == "json" else format_text(summary))
 
 
@@ -144,7 +159,7 @@ def report_command(cfg) -> None:
 def replay_command(cfg) -> None:
     replay = _entry_point("starcraft_rl.viz.replay", "replay")
 
-    print(_user_errors(replay, _to_object(cfg)))
+    print(_user_errors(replay, _to_object(cfg), _say))
 
 
 TASKS: dict[str, Callable] = {
@@ -269,6 +284,9 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
             except (HydraException, OmegaConfBaseException) as e:
                 raise UsageError(one_line(e)) from None
             obj.check()
+            if COMMANDS[command].paths:
+                module, name = COMMANDS[command].paths.split(":")
+                _entry_point(module, name)(obj)
             state = None
             if run_dir is not None:
                 state = _check_run_dir(obj, run_dir, "hydra.sweep.dir" if args.multirun else "hydra.run.dir")
@@ -298,9 +316,9 @@ def _run_dir(cfg, multirun: bool) -> Path | None:
 
 
 def _check_run_dir(cfg: config.TrainConfig, run_dir: Path, key: str):
-    from starcraft_rl.run.folder import check_run
+    from starcraft_rl.run.folder import check_paths, check_run
 
-    config.writable_folder(key, run_dir)
+    check_paths(cfg, run_dir, key)
     return check_run(cfg, run_dir)
 
 

@@ -16,6 +16,7 @@ import gymnasium
 import numpy as np
 
 from starcraft_rl.envs.parallel import MarineParallelEnv
+from starcraft_rl.sim.settings import TIME_LIMIT
 
 
 class MarineCentralEnv(gymnasium.Env):
@@ -77,7 +78,7 @@ class MarineCentralEnv(gymnasium.Env):
 
 
 def gym_env(scenario: str = "3v3", opponent: str = "focus_fire", seed: int = 0, decision_interval: int | None = None,
-            agent_config=None, time_limit: int = 2400, render_mode: str | None = None,
+            agent_config=None, time_limit: int = TIME_LIMIT, render_mode: str | None = None,
             phase_one: str = "rule") -> MarineCentralEnv:
     """The blue side as one Gymnasium env with a MultiDiscrete action (see this module's docstring)."""
     return MarineCentralEnv(scenario=scenario, opponent=opponent, seed=seed, decision_interval=decision_interval,

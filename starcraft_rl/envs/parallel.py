@@ -58,8 +58,9 @@ paid here as well. Frames in phase one pay nothing.
 
 Episode end: ``terminated`` when a side has no units left (and for each agent whose unit dies);
 ``truncated`` for the living agents when ``time_limit`` frames have been played with both sides alive.
-``latency`` (default 2, as ``scrl train``): frames before an agent's or the opponent script's order
-takes effect (sim/latency.py).
+``latency`` (default sim/settings.py LATENCY, 2, as ``scrl train``): frames before an agent's or the
+opponent script's order takes effect (sim/latency.py); ``time_limit`` defaults to sim/settings.py
+TIME_LIMIT.
 
 Seeding: ``seed`` is the run seed; episode k of a run uses the random streams of (seed, k), as game
 k of ``scrl train``/``duel`` does, so its start positions, engine dice and opponent dice are those
@@ -75,6 +76,7 @@ from __future__ import annotations
 from typing import Any, ClassVar
 
 import gymnasium
+import numba
 import numpy as np
 from pettingzoo import ParallelEnv
 
@@ -89,7 +91,7 @@ from starcraft_rl.agent.controller import (
     start_agents,
 )
 from starcraft_rl.agent.params import agent_params
-from starcraft_rl.config import MAX_TIME_LIMIT, AgentConfig, count, one_of, scenario_sides, script
+from starcraft_rl.config import AgentConfig, count, game_limits, one_of, scenario_sides, script
 from starcraft_rl.config import seed as check_seed
 from starcraft_rl.envs.observe import observe
 from starcraft_rl.learn.exploration import POLICY_GREEDY
@@ -97,9 +99,9 @@ from starcraft_rl.learn.qnet import Weights
 from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.sim.battle import ALIVE, HP, N_FIELDS, N_RESULTS, R_OUTCOME, R_TIMEOUT, X, Y
 from starcraft_rl.sim.game import new_battle, start_game
-from starcraft_rl.sim.latency import MAX_LATENCY
 from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import LATENCY, MAX_TIME_LIMIT, TIME_LIMIT, Game
 from starcraft_rl.sim.units import unit_table
 
 PHASE_ONE = ("rule", "agent")
@@ -109,8 +111,6 @@ def _bound(dispatcher, *args):
     """The compiled version of ``dispatcher`` for the types of ``args``, as a plain callable that
     skips numba's type dispatch (which, for named tuples, costs tens of microseconds a call); the
     dispatcher itself if numba's compile results are not where this expects them."""
-    import numba
-
     sig = tuple(numba.typeof(a) for a in args)
     dispatcher.compile(sig)
     try:
@@ -126,8 +126,8 @@ class MarineParallelEnv(ParallelEnv):
 
     def __init__(self, scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
                  decision_interval: int | None = None, agent_config: AgentConfig | None = None,
-                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule",
-                 latency: int = 2):
+                 time_limit: int = TIME_LIMIT, render_mode: str | None = None, phase_one: str = "rule",
+                 latency: int = LATENCY):
         # the checks of config.py (UsageError, a ValueError, with one line)
         if not isinstance(scenario, Scenario):
             scenario_sides("scenario", scenario)
@@ -136,8 +136,7 @@ class MarineParallelEnv(ParallelEnv):
         script("opponent", opponent)
         if decision_interval is not None:
             count("decision_interval", decision_interval, 1, MAX_TIME_LIMIT, "frames, or None")
-        count("time_limit", time_limit, 1, MAX_TIME_LIMIT, "frames")
-        count("latency", latency, 0, MAX_LATENCY, "frames")
+        game_limits(time_limit, latency)
         check_seed("seed", seed)
         if render_mode is not None:
             one_of("render_mode", render_mode, self.metadata["render_modes"])
@@ -157,15 +156,16 @@ class MarineParallelEnv(ParallelEnv):
         self.phase_one = phase_one
 
         self._ap = agent_params(self.agent_config)
-        self._setup = make_setup(scenario_array(self.scenario), unit_table(), self._ap, script_index(opponent),
-                                 self.time_limit, rule=phase_one == "rule", latency=self.latency)
+        # the game's settings (sim/settings.py); a Scenario of one's own (another arena) is taken as it is
+        game = Game(scenario_array(self.scenario), unit_table(), self.time_limit, self.latency)
+        self._setup = make_setup(game, self._ap, script_index(opponent), rule=phase_one == "rule")
         self._n_b, self._n_r = n_b, n_r
         self._n_actions = 1 + m
         self._d = self._ap.input_size
         n = n_b + n_r
         # the controller's bundles: the battle, the agents' state, and a Decider that leaves the
         # decisions to the caller (its networks are never used; no transition is ever stored)
-        self._b = new_battle(n, self.latency)
+        self._b = new_battle(game)
         self._ag = new_agents(n_b)
         d = self._d
         self._decider = Decider(False, POLICY_GREEDY, 1.0, False, 0,
@@ -176,12 +176,12 @@ class MarineParallelEnv(ParallelEnv):
         self._actions = np.full(n_b, -1, dtype=np.int64)
         # the compiled steps, bound to this env's argument types once: numba's per-call dispatch on
         # the bundles (named tuples) would cost more than the frames of a step
-        self._start_game = _bound(start_game, 0, 0, self._setup.sc, self._setup.table, self._b)
+        self._start_game = _bound(start_game, 0, 0, game, self._b)
         self._start_agents = _bound(start_agents, self._ag)
         self._issue = _bound(issue_actions, self._setup, self._b, self._ag, self._actions, 0)
         self._advance_bound = _bound(advance, self._setup, self._b, self._ag, self._store, self._decider, None, 0, 0,
                                      self._result)
-        self._observe_bound = _bound(observe, self._b.u, self._setup.table, self._ap, self._setup.sc,
+        self._observe_bound = _bound(observe, self._b.u, game.table, self._ap, game.sc,
                                      self._setup.diag, self._ag.prev_target, np.zeros(n_b, dtype=np.bool_),
                                      np.zeros((n_b, self._n_actions, self._d), dtype=np.float32),
                                      np.zeros((n_b, self._n_actions), dtype=np.int8), self._decider.scratch)
@@ -228,7 +228,7 @@ class MarineParallelEnv(ParallelEnv):
             self._game = -1
         options = options or {}
         self._game = int(options["game"]) if "game" in options else self._game + 1
-        self._start_game(self._seed, self._game, self._setup.sc, self._setup.table, self._b)
+        self._start_game(self._seed, self._game, self._setup.game, self._b)
         self._frame = 0
         self._over = False
         self._start_agents(self._ag)
@@ -295,9 +295,8 @@ class MarineParallelEnv(ParallelEnv):
         out = np.zeros((self._n_b, self._n_actions, self._d), dtype=np.float32)
         mask = np.zeros((self._n_b, self._n_actions), dtype=np.int8)
         setup = self._setup
-        self._observe_bound(self._b.u, setup.table, setup.ap, setup.sc, setup.diag, self._ag.prev_target, which, out,
-                            mask,
-                self._decider.scratch)
+        self._observe_bound(self._b.u, setup.game.table, setup.ap, setup.game.sc, setup.diag, self._ag.prev_target,
+                            which, out, mask, self._decider.scratch)
         self._mask = mask
         return {a: {"observation": out[self._index[a]], "action_mask": mask[self._index[a]]} for a in agents}
 
@@ -328,8 +327,8 @@ class MarineParallelEnv(ParallelEnv):
 
 def parallel_env(scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
                  decision_interval: int | None = None, agent_config: AgentConfig | None = None,
-                 time_limit: int = 2400, render_mode: str | None = None, phase_one: str = "rule",
-                 latency: int = 2) -> MarineParallelEnv:
+                 time_limit: int = TIME_LIMIT, render_mode: str | None = None, phase_one: str = "rule",
+                 latency: int = LATENCY) -> MarineParallelEnv:
     """The battle as a PettingZoo ParallelEnv (see this module's docstring)."""
     return MarineParallelEnv(scenario, opponent, seed, decision_interval, agent_config, time_limit, render_mode,
                              phase_one, latency)

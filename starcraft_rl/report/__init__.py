@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 from rich.markup import escape
 
+from starcraft_rl.config import UsageError
 from starcraft_rl.report import figures, stats, table2
 from starcraft_rl.report.runs import RunRecord, load_runs
 from starcraft_rl.run import layout
@@ -85,6 +86,14 @@ def check_report(runs: str | Path, out: str | Path) -> Path:
             "choose another out= (by default the report goes into the runs folder)"
         )
     return out_dir
+
+
+def check_paths(cfg) -> None:
+    """``scrl report``'s paths (a config.ReportConfig), before anything is read: check_report."""
+    try:
+        check_report(cfg.runs, cfg.out)
+    except ReportError as e:
+        raise UsageError(str(e)) from None
 
 
 def _no_runs_message(runs: Path, records: dict[str, dict[int, RunRecord]]) -> str:

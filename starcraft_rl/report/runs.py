@@ -17,7 +17,7 @@ import pandas as pd
 
 from starcraft_rl.config import TrainConfig
 from starcraft_rl.run import layout
-from starcraft_rl.run.publish import games_file, open_games
+from starcraft_rl.run.games import games_file, open_games
 
 
 @dataclass(frozen=True)
@@ -65,7 +65,10 @@ def run_time_limit(folder: Path) -> int:
     """A run's time limit in frames, from its identity (run/folder.py ``recorded_identity``:
     identity.json, else a published run's .hydra/config.yaml, a setting the folder predates taking
     its default); TrainConfig's default where neither says (a folder of summary.json alone)."""
-    from starcraft_rl.run.folder import RunFolderError, recorded_identity
+    from starcraft_rl.run.folder import (  # torch (checkpoints): only if asked
+        RunFolderError,
+        recorded_identity,
+    )
 
     try:
         ident, _ = recorded_identity(Path(folder))

@@ -20,7 +20,8 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from starcraft_rl.config import MAX_GAMES, MAX_WORKERS, DuelConfig, UsageError, count, output_file, seed
+from starcraft_rl.config import MAX_GAMES, MAX_WORKERS, DuelConfig, UsageError, count, seed
+from starcraft_rl.paths import output_file
 
 RED = "builtin"
 SCENARIOS = ("3v3", "6v6", "15v16")

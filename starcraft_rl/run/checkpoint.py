@@ -28,7 +28,14 @@ import numpy as np
 import torch
 
 from starcraft_rl import __version__
-from starcraft_rl.learn.qnet import NET_NAMES, Weights, from_torch, to_torch
+from starcraft_rl.config import UsageError
+from starcraft_rl.learn.qnet import NET_NAMES, QNet, Weights, from_torch, to_torch
+from starcraft_rl.run.games import games_file
+
+WEIGHTS_FILE = "weights.npz"
+"""a run's final networks (save_weights)"""
+CHECKPOINT = Path("checkpoints") / "last.pt"
+"""a run's last checkpoint, in its run folder (save)"""
 
 FORMAT = 1
 WEIGHTS_FORMAT = 1
@@ -79,7 +86,6 @@ def load(path: Path) -> dict:
         raise CheckpointError(f"checkpoint '{path}' is damaged or not a starcraft_rl checkpoint ({type(e).__name__})") from None
     if not isinstance(blob, dict) or blob.get("format") != FORMAT or not all(n in blob for n in NET_NAMES):
         raise CheckpointError(f"checkpoint '{path}' is not a starcraft_rl checkpoint of format {FORMAT}")
-    from starcraft_rl.learn.qnet import QNet
 
     nets = []
     for name in NET_NAMES:
@@ -127,6 +133,28 @@ def load_weights(path: Path) -> tuple[tuple, dict]:
     return weights, meta
 
 
+def networks_file(run: str | Path, key: str = "run") -> Path:
+    """The file holding a run folder's networks (its weights.npz, else its last checkpoint);
+    UsageError (one line) saying what the folder lacks."""
+    run_dir = Path(run)
+    for path in (run_dir / WEIGHTS_FILE, run_dir / CHECKPOINT):
+        if path.is_file():
+            return path
+    if games_file(run_dir).is_file() or (run_dir / "summary.json").is_file():
+        how = "train it again with the command that made it (the same seed gives the same networks, bit for bit)"
+        if run_dir.name.startswith("seed") and run_dir.name[4:].isdigit():
+            how = (f"the published sweeps keep seed 0's only; `scrl train experiment={run_dir.parent.name} "
+                   f"seed={run_dir.name[4:]}` trains them again, bit for bit")
+        raise UsageError(
+            f"{key}='{run}' holds the run's games but not its networks (no {WEIGHTS_FILE}, no "
+            f"{CHECKPOINT.as_posix()}): {how}"
+        )
+    raise UsageError(
+        f"{key}='{run}' is not a run folder of `scrl train`: it holds no checkpoint "
+        f"({CHECKPOINT.as_posix()}) and no final weights ({WEIGHTS_FILE})"
+    )
+
+
 class Networks(NamedTuple):
     """A run folder's networks as ``final_networks`` found them."""
 
@@ -143,8 +171,6 @@ def final_networks(run_dir: Path, key: str = "run") -> Networks:
     """The networks a run folder ends with: its weights.npz or its last checkpoint, whichever is
     further on (the checkpoint, while an extended run is under way); CheckpointError saying what the
     folder lacks if it has neither."""
-    from starcraft_rl.run.folder import WEIGHTS_FILE, networks_file
-
     run_dir = Path(run_dir)
     try:
         networks_file(run_dir, key)

@@ -16,10 +16,12 @@ import time
 import numpy as np
 
 from starcraft_rl.config import DuelConfig
+from starcraft_rl.registry import AGENT_PLAYERS
 from starcraft_rl.report.stats import wilson_interval
 from starcraft_rl.run.workers import map_ordered
+from starcraft_rl.sim.battle import R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
+from starcraft_rl.sim.settings import FRAMES_PER_SECOND
 
-FRAMES_PER_SECOND = 23.81  # Brood War at Fastest: 42 ms a frame (../shared/reference)
 CHUNK_GAMES = 2048
 """games per chunk: large enough that a chunk's overhead vanishes, small enough for a lively bar"""
 
@@ -45,26 +47,29 @@ def _chunks(games: int, workers: int) -> list[np.ndarray]:
 
 
 def _play_chunk(task: tuple) -> np.ndarray:
+    # imported when games are played (numba compiles them): the summary and its printing need none
     from starcraft_rl.sim.game import play_scripted_games
 
-    seed, games, sc, table, blue, red, time_limit, latency = task
+    seed, games, game, blue, red = task
     if blue < 0:  # an agent player (agent/evader.py): the controller plays blue
-        from starcraft_rl.agent.evader import evader_setup, play_evader_games
+        from starcraft_rl.agent.evader import evader_setup, play_evader_games  # torch, only for the evader
 
-        setup = evader_setup(sc, table, red, time_limit, latency)
+        setup = evader_setup(game, red)
         if len(games) == 0:  # duel_results' warm-up: compile here (one game), so forked workers inherit it
             return play_evader_games(seed, np.zeros(1, dtype=np.int64), setup)[:0]
         return play_evader_games(seed, games, setup)
-    return play_scripted_games(seed, games, sc, table, blue, red, time_limit, True, latency)
+    return play_scripted_games(seed, games, game, blue, red, True)
 
 
-def _progress(enabled: bool):
+def progress_bar(name: str, enabled: bool):
+    """A transient bar of games on a terminal's stderr (disabled elsewhere); its tasks carry a
+    ``rate`` field."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     console = Console(stderr=True)
     return Progress(
-        TextColumn("[bold]duel"),
+        TextColumn(f"[bold]{name}"),
         BarColumn(),
         MofNCompleteColumn(),
         TextColumn("games"),
@@ -81,23 +86,20 @@ def duel_results(cfg: DuelConfig) -> tuple[np.ndarray, float]:
 
     The seconds exclude compiling the simulator (done once, before the clock starts).
     """
-    from starcraft_rl.agent.evader import AGENT_PLAYERS
-    from starcraft_rl.sim.scenarios import make_scenario, scenario_array
+    from starcraft_rl.sim.scenarios import game_of  # numba: only when games are played
     from starcraft_rl.sim.scripts import script_index
-    from starcraft_rl.sim.units import unit_table
 
     cfg.check()
-    sc = scenario_array(make_scenario(cfg.scenario, mirror=cfg.mirror))
-    table = unit_table()
+    game = game_of(cfg.game_settings())
     # blue: a script's index, or -1 for the evader (the only agent player)
     blue = -1 - AGENT_PLAYERS.index(cfg.blue) if cfg.blue in AGENT_PLAYERS else script_index(cfg.blue)
     red = script_index(cfg.red)
     chunks = _chunks(cfg.games, cfg.workers)
-    tasks = [(cfg.seed, games, sc, table, blue, red, cfg.time_limit, cfg.latency) for games in chunks]
-    with _progress(cfg.progress) as progress:
+    tasks = [(cfg.seed, games, game, blue, red) for games in chunks]
+    with progress_bar("duel", cfg.progress) as progress:
         bar = progress.add_task("duel", total=cfg.games, rate="compiling the simulator")
         # compile (or load from numba's cache) in this process, so that forked workers inherit it
-        _play_chunk((cfg.seed, np.zeros(0, dtype=np.int64), sc, table, blue, red, cfg.time_limit, cfg.latency))
+        _play_chunk((cfg.seed, np.zeros(0, dtype=np.int64), game, blue, red))
         start = time.perf_counter()
 
         def advance(result: np.ndarray) -> None:
@@ -112,8 +114,6 @@ def duel_results(cfg: DuelConfig) -> tuple[np.ndarray, float]:
 
 def summarize(results: np.ndarray, seconds: float) -> dict:
     """The duel's numbers from its results (n, N_RESULTS); fields are SUMMARY_FIELDS."""
-    from starcraft_rl.sim.battle import R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
-
     n = len(results)
     wins = int(np.sum(results[:, R_OUTCOME] == 1.0))
     losses = int(np.sum(results[:, R_OUTCOME] == -1.0))

@@ -38,8 +38,14 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any, NamedTuple
 
+import yaml
+
 from starcraft_rl.config import TrainConfig, UsageError
-from starcraft_rl.run.publish import games_file, read_games_bytes
+from starcraft_rl.paths import existing_folder, writable_folder
+from starcraft_rl.run import checkpoint
+from starcraft_rl.run.checkpoint import CHECKPOINT
+from starcraft_rl.run.games import games_file, read_games_bytes
+from starcraft_rl.sim.settings import GameSettings
 
 
 class GameRow(NamedTuple):
@@ -60,8 +66,6 @@ COLUMNS = GameRow._fields
 HEADER = ",".join(COLUMNS) + "\n"
 IDENTITY_FILE = "identity.json"
 LOCK_FILE = ".lock"
-WEIGHTS_FILE = "weights.npz"
-CHECKPOINT = Path("checkpoints") / "last.pt"
 IDENTITY_FORMAT = 2
 IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "time_limit", "latency")
 """what makes two runs different runs; ``games`` may change (a run is extended by raising it), and
@@ -272,8 +276,6 @@ def _read_identity(run_dir: Path) -> tuple[dict | None, str, dict, int]:
         return None, "", {}, IDENTITY_FORMAT
     hydra = run_dir / ".hydra" / "config.yaml"
     if hydra.exists():
-        import yaml
-
         try:
             data = yaml.safe_load(hydra.read_text())
             assert isinstance(data, dict)
@@ -293,6 +295,17 @@ def _read_identity(run_dir: Path) -> tuple[dict | None, str, dict, int]:
             ident["opponent"] = FORMAT_1_OPPONENTS[ident["opponent"]]
         return ident, "summary.json", ident, 1
     return None, "", {}, IDENTITY_FORMAT
+
+
+def own_game_settings(run_dir: Path, config: dict) -> GameSettings:
+    """The game settings a run folder was trained under (its recorded identity, read as the rules it
+    was made under: FORMAT_1_RULES for a folder of format 1), or, for a folder with no record of
+    its games yet, those of ``config`` (its networks' TrainConfig as a dict)."""
+    recorded, _ = recorded_identity(run_dir)
+    source = recorded if recorded is not None and "scenario" in recorded else _with_defaults(config, IDENTITY_FORMAT)
+    defaults = TrainConfig()
+    return GameSettings(str(source["scenario"]), False, int(source.get("time_limit", defaults.time_limit)),
+                        int(source.get("latency", defaults.latency)))
 
 
 def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
@@ -387,11 +400,20 @@ def scan_csv(path: Path, numbered: int) -> tuple[CsvState, str]:
     return state, ""
 
 
+def check_paths(cfg: TrainConfig, run_dir: Path, key: str = "run folder") -> None:
+    """The paths of a training run, before anything is written: a run folder that can be written
+    (``key`` names it in the message), and an ``init`` folder that exists (that it holds networks is
+    checked when they are loaded: a sweep checks its runs before the runs they start from have
+    finished)."""
+    writable_folder(key, run_dir)
+    if cfg.init is not None:
+        existing_folder("init", cfg.init, "a run folder whose networks start this run")
+
+
 def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
     """What ``train(cfg, run_dir)`` would do with the folder: start, resume or nothing (complete);
     RunFolderError (one line, nothing written) when the folder and the command disagree or the
     folder is damaged. Reads only."""
-    from starcraft_rl.run import checkpoint
 
     run_dir = Path(run_dir)
     where = f"run folder '{run_dir}'"
@@ -456,22 +478,3 @@ def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
             f"from to games={cfg.games} (published runs keep only their final weights)"
         )
     return RunState("resume" if played else "new", played)
-
-
-# --- a run's networks, for evaluate, replay and init --------------------------------------------------
-def networks_file(run: str | Path, key: str = "run") -> Path:
-    """The file holding a run folder's networks (its weights.npz, else its last checkpoint);
-    UsageError (one line) saying what the folder lacks."""
-    run_dir = Path(run)
-    for path in (run_dir / WEIGHTS_FILE, run_dir / CHECKPOINT):
-        if path.is_file():
-            return path
-    if games_file(run_dir).is_file() or (run_dir / "summary.json").is_file():
-        raise UsageError(
-            f"{key}='{run}' holds the run's games (games.csv) but not its networks: no {WEIGHTS_FILE} "
-            f"(runs published before they were kept have none) and no {CHECKPOINT.as_posix()}"
-        )
-    raise UsageError(
-        f"{key}='{run}' is not a run folder of `scrl train`: it holds no checkpoint "
-        f"({CHECKPOINT.as_posix()}) and no final weights ({WEIGHTS_FILE})"
-    )

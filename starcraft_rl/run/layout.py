@@ -17,6 +17,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
+from starcraft_rl.run.games import games_file, open_games
+
 RUNS = "runs"
 """the default runs root of ``scrl train`` (its ``runs=``)"""
 RESOLVER = "scrl.experiment"
@@ -98,8 +100,6 @@ def recorded_settings(folder: Path) -> dict | None:
 def games_written(folder: Path) -> int:
     """Rows of ``games.csv`` so far (header excluded): a live run's progress; a published run's
     ``games.csv.gz`` (run/publish.py) is counted decompressed."""
-    from starcraft_rl.run.publish import games_file, open_games
-
     try:
         with open_games(games_file(folder)) as f:
             return max(sum(chunk.count(b"\n") for chunk in iter(lambda: f.read(1 << 20), b"")) - 1, 0)

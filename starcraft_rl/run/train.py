@@ -23,7 +23,7 @@ import numpy as np
 from starcraft_rl import __version__
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
-from starcraft_rl.config import TrainConfig, writable_folder
+from starcraft_rl.config import TrainConfig
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import Weights, init_weights
@@ -34,9 +34,8 @@ from starcraft_rl.run import folder as runlog
 from starcraft_rl.run.folder import GameRow
 from starcraft_rl.sim.battle import N_RESULTS, R_BLUE_ALIVE, R_FRAMES, R_OUTCOME, R_RED_ALIVE
 from starcraft_rl.sim.rng import new_state
-from starcraft_rl.sim.scenarios import make_scenario, scenario_array
+from starcraft_rl.sim.scenarios import game_of
 from starcraft_rl.sim.scripts import script_index
-from starcraft_rl.sim.units import unit_table
 
 NFS_STREAM = 3  # random stream of the NFS shuffles: (seed, fit index, NFS_STREAM)
 LIVE_ROWS_EVERY = 100  # games between writes of games.csv rows (checkpoints: cfg.checkpoint_every)
@@ -81,10 +80,9 @@ class Trainer:
         cfg.check()
         self.cfg = cfg
         self.run_dir = Path(run_dir)
-        self.scenario = make_scenario(cfg.scenario)
+        self.settings = cfg.game_settings()
         self.ap = agent_params(cfg.agent)
-        self.setup = make_setup(scenario_array(self.scenario), unit_table(), self.ap, script_index(cfg.opponent),
-                                cfg.time_limit, latency=cfg.latency)
+        self.setup = make_setup(game_of(self.settings), self.ap, script_index(cfg.opponent))
         self.store = new_store()
         self.next_game = 0
         self.wall_before = 0.0
@@ -155,7 +153,7 @@ class Trainer:
         """A checkpoint at ``next_game``, with the seconds spent on all games before it."""
         config = dataclasses.asdict(self.cfg)
         config["init"] = runlog.recorded_init(self.cfg.init, self.run_dir)
-        checkpoint.save(self.run_dir / runlog.CHECKPOINT, self.weights, self.next_game, config,
+        checkpoint.save(self.run_dir / checkpoint.CHECKPOINT, self.weights, self.next_game, config,
                         self.store if self.cfg.algo.name == "nfs" else None,
                         self.wall_before if wall_time_s is None else wall_time_s)
 
@@ -171,7 +169,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:
     """
     cfg.check()
     run_dir = Path(run_dir)
-    writable_folder("run folder", run_dir)
+    runlog.check_paths(cfg, run_dir)
     if runlog.check_run(cfg, run_dir).status == "complete":
         return runlog.read_summary(run_dir)  # left as it is: not even locked
     with runlog.lock(run_dir):
@@ -244,7 +242,7 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
     recent: deque[int] = deque(maxlen=500)
     last1000: deque[int] = deque(maxlen=1000)
     if trainer.next_game > 0:  # refill the windows from the log
-        import pandas as pd
+        import pandas as pd  # pandas: only to resume
 
         won = pd.read_csv(csv)["won"].to_numpy()
         recent.extend(won[-500:].tolist())
@@ -289,7 +287,7 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
         )
     config = dataclasses.asdict(cfg)
     config["init"] = runlog.recorded_init(cfg.init, run_dir)
-    checkpoint.save_weights(run_dir / runlog.WEIGHTS_FILE, trainer.weights, cfg.games, config)
+    checkpoint.save_weights(run_dir / checkpoint.WEIGHTS_FILE, trainer.weights, cfg.games, config)
     summary = {
         "games": cfg.games,
         "games_target": cfg.games,

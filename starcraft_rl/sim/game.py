@@ -1,21 +1,35 @@
-"""A game's start and end, and the compiled loop that plays scripted games: a batch of whole games,
-one after the other.
+"""A game's start, its frame and its end, and the compiled loop that plays scripted games: a batch of
+whole games, one after the other.
 
 Every game of every caller starts with ``start_game`` (its three random streams, derived from (run
 seed, game index), so its result does not depend on which batch or process plays it; the start
 formation; the geometry cache; the events; the scripts' memory) and ends with ``game_over`` (which
-writes its result row, ``battle.R_*``). What one game's simulator holds travels as one bundle,
-``Battle``; a ``Record`` receives the battle and event matrices of every frame (replays, ``inspect``).
-The learning agent's games are played by agent/controller.py over the same bundle.
+writes its result row, ``battle.R_*``). A game's settings are one bundle, ``Game``
+(sim/settings.py: scenario array, unit table, time limit, latency); what one game's simulator holds
+travels as another, ``Battle``; a ``Record`` receives the battle and event matrices of every frame
+(replays, ``inspect``).
 
-Exact shortcuts make the loop fast without changing any result (tests play every pair of
+One frame, written once here and played by every loop (the scripted loop below, the agent's
+controller in agent/controller.py, benchmarks/tick.py):
+
+    (1) blue's controller takes its turn  ``script_turn`` (a script), or the agent's decisions
+    (2) red's controller takes its turn   ``script_turn``
+    (3) the commands due take effect      ``deliver``   (sim/latency.py; none without latency)
+    (4) the simulator ticks               ``play_tick`` (sim/rules.py)
+    (5) the game may be over              ``game_over``
+
+A controller's orders become commands in flight through ``script_turn`` (or, for the agent,
+``commit_commands`` after its decisions), except for the engine's own unit AI (scripts.is_engine),
+which gives no commands: the rule is in ``script_turn`` alone.
+
+Exact shortcuts make the scripted loop fast without changing any result (tests play every pair of
 scripts with and without them): a pure script (scripts.PURE_SCRIPTS) is not called again while
 nothing it reads has changed, nor when it is known to repeat the orders its units show
 (scripts.repeats_orders: attack_closest), nor is ``random`` between its decision frames while
 none of its units loses its order; and when both sides are pure or random, the frames in which
-only timers count down are played in one step (rules.quiet_ticks), stopping at random's next
-decision frame and at the next delivery of a command. ``shortcuts=False`` plays every frame in
-full; a recording turns the quiet frames' shortcut off, since it wants every frame.
+only timers count down are played in one step (rules.quiet_ticks) in place of (4), stopping at
+random's next decision frame and at the next delivery of a command. ``shortcuts=False`` plays
+every frame in full; a recording turns the quiet frames' shortcut off, since it wants every frame.
 """
 
 from __future__ import annotations
@@ -121,9 +135,11 @@ class Record(NamedTuple):
 
 
 @njit(cache=True)
-def new_battle(n_units: int, latency: int = 0) -> Battle:
-    """Buffers for one game of ``n_units`` units whose commanded orders take effect ``latency``
-    frames after they are given (sim/latency.py); ``start_game`` fills them."""
+def new_battle(game) -> Battle:
+    """Buffers for one game of Game ``game``'s units, whose commanded orders take effect
+    ``game.latency`` frames after they are given (sim/latency.py); ``start_game`` fills them."""
+    n_units = int(game.sc[SC_N_BLUE]) + int(game.sc[SC_N_RED])
+    latency = game.latency
     return Battle(np.zeros((n_units, N_FIELDS)), np.zeros((n_units, N_EVENTS)), np.zeros((n_units, n_units)),
                   np.zeros((n_units, n_units)), np.zeros((n_units, MEM_FIELDS)), np.zeros((n_units, MEM_FIELDS)),
                   np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64),
@@ -137,15 +153,15 @@ def new_record(frames: int, n_units: int) -> Record:
 
 
 @kernel
-def start_game(seed: int, game: int, sc, table, b) -> None:
-    """Start game ``game`` of run ``seed`` in Battle ``b``: its three random streams, the start
-    formation of scenario array ``sc``, the geometry cache, cleared events, empty script memories, no
-    command in flight."""
-    seed_stream(b.rng, seed, game, SIM_STREAM)
-    seed_stream(b.rng_b, seed, game, BLUE_STREAM)
-    seed_stream(b.rng_r, seed, game, RED_STREAM)
-    reset_battle(b.u, sc, table, b.rng)
-    update_geometry(b.u, table, b.reach, b.dist)
+def start_game(seed: int, index: int, game, b) -> None:
+    """Start game ``index`` of run ``seed`` in Battle ``b``: its three random streams, the start
+    formation of Game ``game``'s scenario, the geometry cache, cleared events, empty script
+    memories, no command in flight."""
+    seed_stream(b.rng, seed, index, SIM_STREAM)
+    seed_stream(b.rng_b, seed, index, BLUE_STREAM)
+    seed_stream(b.rng_r, seed, index, RED_STREAM)
+    reset_battle(b.u, game.sc, game.table, b.rng)
+    update_geometry(b.u, game.table, b.reach, b.dist)
     clear_events(b.ev)
     for i in range(b.u.shape[0]):
         for k in range(MEM_FIELDS):
@@ -157,14 +173,37 @@ def start_game(seed: int, game: int, sc, table, b) -> None:
 
 
 @inline_kernel
-def script_turn(script: int, lat: bool, b, team: int, mem, rng, table, frame: int) -> None:
-    """Side ``team``'s scripted player takes its turn at ``frame`` in Battle ``b``: it writes its
-    orders, which with command latency (``lat``) become commands in flight (sim/latency.py)."""
+def commands(game, script: int) -> bool:
+    """Whether a controller's orders are commands in flight: with command latency, for every
+    controller but the engine's own unit AI, which gives no commands (sim/latency.py)."""
+    return game.latency > 0 and not is_engine(script)
+
+
+@inline_kernel
+def script_turn(game, b, script: int, team: int, mem, rng, frame: int) -> None:
+    """Steps (1)/(2): side ``team``'s scripted player takes its turn at ``frame`` in Battle ``b``: it
+    writes its orders, which become commands in flight where ``commands`` says so."""
+    lat = commands(game, script)
     if lat:
         view_commands(b.u, b.cmd, team)
-    run_script(script, b.u, b.ev, team, table, b.reach, b.dist, mem, rng, frame)
+    run_script(script, b.u, b.ev, team, game.table, b.reach, b.dist, mem, rng, frame)
     if lat:
         commit_commands(b.u, b.cmd, team, frame)
+
+
+@inline_kernel
+def deliver(game, b, frame: int) -> int:
+    """Step (3): the commands due at ``frame`` take effect in this frame's tick; returns CH_ORDER if
+    an order changed (sim/latency.py)."""
+    if game.latency > 0:
+        return deliver_commands(b.u, b.cmd, frame)
+    return 0
+
+
+@inline_kernel
+def play_tick(game, b) -> int:
+    """Step (4): one tick of the simulator (rules.tick); returns what it changed (CH_*)."""
+    return tick(b.u, b.ev, game.table, b.reach, b.dist, game.sc[SC_WIDTH], game.sc[SC_HEIGHT], b.rng)
 
 
 @inline_kernel
@@ -213,40 +252,34 @@ def game_over(u, frame: int, time_limit: int, out) -> bool:
 
 
 @njit(cache=True)
-def play_scripted_games(seed: int, games, sc, table, blue_script: int, red_script: int, time_limit: int,
-                        shortcuts: bool = True, latency: int = 0):
-    """Play game indices ``games`` (int64[n]) of scenario array ``sc``; returns results (n, N_RESULTS).
+def play_scripted_games(seed: int, games, game, blue_script: int, red_script: int, shortcuts: bool = True):
+    """Play game indices ``games`` (int64[n]) of Game ``game`` between two scripts (SCRIPTS indices);
+    returns results (n, N_RESULTS).
 
     ``shortcuts`` (default) uses the exact shortcuts of the module docstring; False plays every
-    frame in full, for tests and for measuring what they save. ``latency``: frames before a
-    script's order takes effect (sim/latency.py; the engine's own AI has none)."""
-    n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
+    frame in full, for tests and for measuring what they save."""
     out = np.zeros((games.shape[0], N_RESULTS))
-    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts,
-                new_battle(n_units, latency), None, out)
+    _play_games(seed, games, game, blue_script, red_script, shortcuts, new_battle(game), None, out)
     return out
 
 
 @njit(cache=True)
-def record_scripted_game(seed: int, game: int, sc, table, blue_script: int, red_script: int, time_limit: int, rec,
-                         latency: int = 0):
-    """Play game ``game`` as play_scripted_games does, keeping its frames in Record ``rec``
+def record_scripted_game(seed: int, index: int, game, blue_script: int, red_script: int, rec):
+    """Play game ``index`` as play_scripted_games does, keeping its frames in Record ``rec``
     (``time_limit + 1`` frames hold every game); returns its result row."""
     out = np.zeros((1, N_RESULTS))
-    games = np.full(1, game, dtype=np.int64)
-    _play_games(seed, games, sc, table, blue_script, red_script, time_limit, True,
-                new_battle(rec.battle.shape[1], latency), rec, out)
+    games = np.full(1, index, dtype=np.int64)
+    _play_games(seed, games, game, blue_script, red_script, True, new_battle(game), rec, out)
     return out[0]
 
 
 @kernel
-def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, shortcuts, b, rec, out) -> None:
+def _play_games(seed, games, game, blue_script, red_script, shortcuts, b, rec, out) -> None:
     """The loop of play_scripted_games over Battle ``b`` (a kernel cannot allocate), recording into
-    ``rec`` (or None)."""
+    ``rec`` (or None): the frame of the module docstring, with its shortcuts."""
     u, ev, reach, dist, mem_b, mem_r, rng, rng_b, rng_r, cmd = b
-    lat = cmd.latency[0] > 0
-    lat_b = lat and not is_engine(blue_script)  # the engine's own AI gives no commands
-    lat_r = lat and not is_engine(red_script)
+    table, time_limit = game.table, game.time_limit
+    lat = game.latency > 0
     skip_b = shortcuts and (is_pure(blue_script) or blue_script == RANDOM)
     skip_r = shortcuts and (is_pure(red_script) or red_script == RANDOM)
     jump = skip_b and skip_r and rec is None
@@ -258,28 +291,26 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
     # literal 0 a counter starts at), so the scripts would be compiled four times over
     blue, red = np.int64(BLUE), np.int64(RED)
     for g in range(games.shape[0]):
-        start_game(seed, games[g], sc, table, b)
+        start_game(seed, games[g], game, b)
         if rec is not None:
             record_frame(rec, 0, b)
         frame = np.int64(0)
         changed = CH_ALL
         jumped = False
         while True:
-            # a side's turn, unless nothing it reads changed, or it would give every unit the
-            # order the unit already shows
+            # (1), (2): a side's turn, unless nothing it reads changed, or it would give every unit
+            # the order the unit already shows
             if not (skip_b and (changed & inputs_b == 0 and frame < due_b
                                 or repeats_orders(blue_script, u, blue, reach, dist, cmd))):
-                script_turn(blue_script, lat_b, b, blue, mem_b, rng_b, table, frame)
+                script_turn(game, b, blue_script, blue, mem_b, rng_b, frame)
                 if blue_script == RANDOM:
                     due_b = random_next_decision(u, blue, mem_b)
             if not (skip_r and (changed & inputs_r == 0 and frame < due_r
                                 or repeats_orders(red_script, u, red, reach, dist, cmd))):
-                script_turn(red_script, lat_r, b, red, mem_r, rng_r, table, frame)
+                script_turn(game, b, red_script, red, mem_r, rng_r, frame)
                 if red_script == RANDOM:
                     due_r = random_next_decision(u, red, mem_r)
-            delivered = 0
-            if lat:  # the commands due now take effect in this frame's tick
-                delivered = deliver_commands(u, cmd, frame)
+            delivered = deliver(game, b, frame)  # (3)
             # quiet ticks, if the last tick did not move anyone (after a move, the next tick
             # nearly always moves or turns someone, so the check would be wasted; skipping it
             # changes nothing but speed)
@@ -300,9 +331,10 @@ def _play_games(seed, games, sc, table, blue_script, red_script, time_limit, sho
                         break
                     continue
             jumped = False
-            changed = tick(u, ev, table, reach, dist, sc[SC_WIDTH], sc[SC_HEIGHT], rng)
+            changed = play_tick(game, b)  # (4)
             frame += 1
             if rec is not None:
                 record_frame(rec, frame, b)
+            # (5)
             if (changed & CH_ALIVE or frame >= time_limit) and game_over(u, frame, time_limit, out[g]):
                 break

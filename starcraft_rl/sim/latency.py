@@ -3,7 +3,7 @@
 The paper's agent commanded the game through BWAPI, whose commands take effect only after the game's
 command latency: BWAPI's ``Latency::SinglePlayer`` is 2 frames (bwapi ``BWAPILIB/include/BWAPI/
 Latency.h``: ``SinglePlayer = 2``; ``GameImpl::getLatencyFrames`` returns it for a single-player
-game), so the project's default is ``latency=2`` (config.py). It applies alike to the learning
+game), so the project's default is ``latency=2`` (sim/settings.py ``LATENCY``). It applies alike to the learning
 agent and to every scripted player, blue or red, except the engine's own unit AI (``builtin`` and
 its variants, scripts.ENGINE_SCRIPTS), which gives no commands: it runs inside the engine.
 
@@ -45,12 +45,7 @@ from starcraft_rl.sim.battle import (
 )
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rules import CH_ORDER
-
-MAX_LATENCY = 24
-"""frames (one game second): far above any BWAPI setting (LanLow 5 ... BattlenetHigh 6, in turns of
-2 frames: at most 12 frames at the fastest speed)"""
-BWAPI_SINGLE_PLAYER = 2
-"""frames: BWAPI Latency::SinglePlayer, the latency of the paper's single-player games"""
+from starcraft_rl.sim.settings import MAX_LATENCY
 
 # a queued command: when it takes effect, and the four order fields
 CMD_DUE = 0

@@ -7,7 +7,6 @@ sides of the arena, facing each other, with seeded jitter; blue on the left.
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,18 +29,16 @@ from starcraft_rl.sim.battle import (
 )
 from starcraft_rl.sim.jit import kernel
 from starcraft_rl.sim.rng import uniform
-from starcraft_rl.sim.units import HP_MAX
+from starcraft_rl.sim.settings import MAX_SIDE, Game, GameSettings, ScenarioError, parse_sides
+from starcraft_rl.sim.units import HP_MAX, unit_table
 
-MAX_SIDE = 64
+__all__ = ["MAX_SIDE", "Scenario", "ScenarioError", "arena_of", "game_of", "make_scenario", "parse_sides",
+           "reset_battle", "scenario_array"]
+
 COLUMN_UNITS = 8  # a formation column holds at most this many units
 ROW_SPACING = 32.0  # px between centres within a column (boxes are 20 px tall)
 COLUMN_SPACING = 28.0  # px between columns (boxes are 17 px wide)
 BOX_W, BOX_H = 17.0, 20.0  # the largest unit box; starts must not overlap even with full jitter
-_NVM = re.compile(r"^(\d+)v(\d+)$")
-
-
-class ScenarioError(ValueError):
-    pass
 
 
 @dataclass(frozen=True)
@@ -66,18 +63,6 @@ class Scenario:
     @property
     def name(self) -> str:
         return f"{self.n_blue}v{self.n_red}"
-
-
-def parse_sides(name: str) -> tuple[int, int]:
-    """``"3v3"`` -> (3, 3); raises ScenarioError naming the value and what is allowed."""
-    m = _NVM.match(str(name).strip())
-    if not m:
-        raise ScenarioError(f"unknown scenario '{name}': use NvM, e.g. 3v3, 6v6, 12v12, 5v6 (1 to {MAX_SIDE} a side)")
-    n_blue, n_red = int(m.group(1)), int(m.group(2))
-    for n in (n_blue, n_red):
-        if not 1 <= n <= MAX_SIDE:
-            raise ScenarioError(f"scenario '{name}': each side needs 1 to {MAX_SIDE} units, got {n}")
-    return n_blue, n_red
 
 
 def make_scenario(name: str, width: float = 0.0, height: float = 0.0, start_gap: float = 320.0,
@@ -107,6 +92,17 @@ def scenario_array(s: Scenario) -> np.ndarray:
     """The numbers the compiled loops need, in the columns SC_*: n_blue, n_red, width, height,
     start_gap, jitter, mirror (1.0 or 0.0)."""
     return np.array([s.n_blue, s.n_red, s.width, s.height, s.start_gap, s.jitter, float(s.mirror)])
+
+
+def arena_of(settings: GameSettings) -> Scenario:
+    """The arena and formation of a game's settings (sim/settings.py)."""
+    return make_scenario(settings.scenario, mirror=settings.mirror)
+
+
+def game_of(settings: GameSettings) -> Game:
+    """A game's settings as the compiled loops read them: scenario array, unit table, time limit,
+    latency."""
+    return Game(scenario_array(arena_of(settings)), unit_table(), int(settings.time_limit), int(settings.latency))
 
 
 @kernel

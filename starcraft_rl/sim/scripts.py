@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 
+from starcraft_rl import registry
+from starcraft_rl.registry import SCRIPTS
 from starcraft_rl.sim.battle import (
     ALIVE,
     BLUE,
@@ -55,10 +57,10 @@ MEM_FOLLOW_Y = 8
 MEM_ASSIGNED = 9  # no_overkill, in an enemy's row: damage assigned to that enemy (scratch, rebuilt every call)
 MEM_FIELDS = 10
 
-SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random", "legacy_builtin",
-           "builtin_nochase", "no_overkill", "weakest_closest")
+# the scripts by their position in registry.SCRIPTS (run_script dispatches on it)
 (FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM, LEGACY_BUILTIN, BUILTIN_NOCHASE, NO_OVERKILL,
  WEAKEST_CLOSEST) = range(10)
+assert SCRIPTS[RANDOM] == "random" and SCRIPTS[WEAKEST_CLOSEST] == "weakest_closest" and len(SCRIPTS) == 10
 # Scripts whose orders depend only on positions, who lives, the enemy's hit points and the
 # geometry cache (not on any unit's orders, their own side's hit points, timers, events, the frame
 # number, their memory or dice). Called again on a battle in which none of these changed, they
@@ -70,6 +72,7 @@ PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST, WEAKEST_CLOSEST)
 # The engine's own unit AI: it gives no commands (it runs inside the engine), so no command latency
 # applies to it (sim/latency.py); every other script plays as a program commanding through BWAPI.
 ENGINE_SCRIPTS = (BUILTIN, LEGACY_BUILTIN, BUILTIN_NOCHASE)
+assert tuple(SCRIPTS[k] for k in ENGINE_SCRIPTS) == registry.ENGINE_SCRIPTS
 
 # legacy_builtin (the first version's builtin): idle and attack-moving units rescan every 15 frames
 BUILTIN_SCAN_FRAMES = 15

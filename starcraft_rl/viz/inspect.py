@@ -7,35 +7,53 @@ from pathlib import Path
 
 import numpy as np
 
+from starcraft_rl.agent.layout import GRID_NAMES, N_GRIDS
+from starcraft_rl.agent.params import agent_params
+from starcraft_rl.agent.sensing import sense_dense
 from starcraft_rl.config import AgentConfig, InspectConfig, UsageError
+from starcraft_rl.paths import image_suffixes, output_file
+from starcraft_rl.sim.battle import (
+    ALIVE,
+    HP,
+    HX,
+    HY,
+    ORDER,
+    ORDER_ATTACK,
+    ORDER_TARGET,
+    R_FRAMES,
+    TEAM,
+    TYPE,
+    X,
+    Y,
+)
+from starcraft_rl.sim.game import new_record, record_scripted_game
+from starcraft_rl.sim.scenarios import arena_of, game_of
+from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import GameSettings
+from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, WEAPON_RANGE
 
 
-def battle_at(scenario: str, seed: int, game: int, frame: int, blue: str, red: str, time_limit: int = 2400,
-              latency: int = 0):
-    """(battle matrix, Scenario, unit table, frame) of a scripted game after ``frame`` frames, or at
-    its end if sooner; the game is the simulator's (``sim.game.record_scripted_game``)."""
-    from starcraft_rl.sim.battle import R_FRAMES
-    from starcraft_rl.sim.game import new_record, record_scripted_game
-    from starcraft_rl.sim.scenarios import make_scenario, scenario_array
-    from starcraft_rl.sim.scripts import script_index
-    from starcraft_rl.sim.units import unit_table
-
-    scn = make_scenario(scenario)
-    table = unit_table()
-    rec = new_record(min(frame, time_limit) + 1, scn.n_units)
-    result = record_scripted_game(seed, game, scenario_array(scn), table, script_index(blue), script_index(red),
-                                  time_limit, rec, latency)
+def battle_at(settings: GameSettings, seed: int, game: int, frame: int, blue: str, red: str):
+    """(battle matrix, Scenario, unit table, frame) of a scripted game of ``settings`` after
+    ``frame`` frames, or at its end if sooner; the game is the simulator's
+    (``sim.game.record_scripted_game``)."""
+    scn = arena_of(settings)
+    g = game_of(settings)
+    rec = new_record(min(frame, settings.time_limit) + 1, scn.n_units)
+    result = record_scripted_game(seed, game, g, script_index(blue), script_index(red), rec)
     f = min(frame, int(result[R_FRAMES]))
-    return rec.battle[f].copy(), scn, table, f
+    return rec.battle[f].copy(), scn, g.table, f
+
+
+def check_paths(cfg: InspectConfig) -> None:
+    """``out=`` is an image file matplotlib writes, in a writable folder."""
+    output_file("out", cfg.out, image_suffixes())
 
 
 def draw_battle(ax, u, scn, table, highlight: int = -1, reach_margin: float = AgentConfig.reach_margin):
     """Units (boxes, facing arrows, hit-point bars), weapon reach (weapon range + ``reach_margin``,
     the circles of the vision grids) and attack lines on ``ax``; sizes from the unit table."""
-    from matplotlib.patches import Circle, Rectangle
-
-    from starcraft_rl.sim.battle import ALIVE, HP, HX, HY, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM, TYPE, X, Y
-    from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, WEAPON_RANGE
+    from matplotlib.patches import Circle, Rectangle  # matplotlib: only when drawing
 
     ax.set_xlim(0, scn.width)
     ax.set_ylim(scn.height, 0)
@@ -68,18 +86,14 @@ def draw_battle(ax, u, scn, table, highlight: int = -1, reach_margin: float = Ag
 def inspect(cfg: InspectConfig) -> Path:
     """Write the figure to ``cfg.out`` and return its path. UsageError (one line, nothing written)
     for a frame past the game's end or a unit dead at that frame."""
-    import matplotlib
+    import matplotlib  # matplotlib: only when drawing
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from starcraft_rl.agent.layout import GRID_NAMES, N_GRIDS
-    from starcraft_rl.agent.params import agent_params
-    from starcraft_rl.agent.sensing import sense_dense
-    from starcraft_rl.sim.battle import ALIVE, ORDER, ORDER_ATTACK, ORDER_TARGET, TEAM
-
     cfg.check()
-    u, scn, table, f = battle_at(cfg.scenario, cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red, latency=cfg.latency)
+    check_paths(cfg)
+    u, scn, table, f = battle_at(cfg.game_settings(), cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red)
     game = f"game {cfg.game} of seed {cfg.seed} ({cfg.blue} vs {cfg.red})"
     if f < cfg.frame:
         raise UsageError(f"frame={cfg.frame}: {game} ends at frame {f}; give frame=0 to {f}")

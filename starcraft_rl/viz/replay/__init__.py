@@ -9,17 +9,29 @@ from __future__ import annotations
 from pathlib import Path
 
 from starcraft_rl.config import AgentConfig, ReplayConfig
+from starcraft_rl.paths import existing_file, existing_folder, output_file, replay_suffixes
+from starcraft_rl.run.checkpoint import final_networks, networks_file
+from starcraft_rl.run.folder import own_game_settings
 from starcraft_rl.viz.replay import record, render
 from starcraft_rl.viz.replay.record import Recording, RecordingError
 
 __all__ = ["Recording", "RecordingError", "make_recording", "replay"]
 
 
-def make_recording(cfg: ReplayConfig) -> Recording:
-    """The game ``cfg`` asks for: loaded from ``cfg.file``, or played now (``cfg.run``'s networks
-    with the greedy policy as blue, else the ``cfg.blue`` script) and recorded."""
-    from starcraft_rl.run.checkpoint import final_networks
+def check_paths(cfg: ReplayConfig) -> None:
+    """Before anything is played: ``run=`` holds networks, ``file=`` exists, ``out=`` can be written."""
+    if cfg.run is not None:
+        existing_folder("run", cfg.run, "the run folder of a `scrl train`")
+        networks_file(cfg.run, "run")
+    if cfg.file is not None:
+        existing_file("file", cfg.file, "the recording (.npz) to render")
+    output_file("out", cfg.out, replay_suffixes(), "a .gif, .mp4 or .html file (or .npz for the recording only)")
 
+
+def make_recording(cfg: ReplayConfig, log=None) -> Recording:
+    """The game ``cfg`` asks for: loaded from ``cfg.file``, or played now (``cfg.run``'s networks
+    with the greedy policy as blue, in the run's own game settings unless ``cfg`` changes them,
+    else the ``cfg.blue`` script) and recorded. ``log(line)`` hears which settings are the run's."""
     cfg.check()
     if cfg.file is not None:
         return record.load(cfg.file)
@@ -27,23 +39,28 @@ def make_recording(cfg: ReplayConfig) -> Recording:
     if cfg.run is not None:
         nets = final_networks(cfg.run)  # weights.npz, or the last checkpoint if further on
         agent = AgentConfig(**nets.config["agent"])
-        return record.record_agent(nets.weights, agent, cfg.scenario, red, cfg.seed, cfg.game, cfg.time_limit,
-                                   run_label=str(cfg.run), latency=cfg.latency)
-    return record.record_scripted(cfg.scenario, cfg.blue, red, cfg.seed, cfg.game, cfg.time_limit,
-                                  latency=cfg.latency)
+        own = own_game_settings(cfg.run, nets.config)
+        settings = cfg.game_settings(own)
+        cfg.check_game(settings)
+        if log is not None:
+            same = "the run's own" if settings == own else f"the run's own: {own.described()}"
+            log(f"replaying {cfg.run}: {settings.described()} ({same})")
+        return record.record_agent(nets.weights, agent, settings, red, cfg.seed, cfg.game, run_label=str(cfg.run))
+    return record.record_scripted(cfg.game_settings(None), cfg.blue_script(), red, cfg.seed, cfg.game)
 
 
-def replay(cfg: ReplayConfig) -> Path:
+def replay(cfg: ReplayConfig, log=None) -> Path:
     """Record (or load) the game, save the recording beside ``cfg.out`` (same name, ``.npz``; not
     when rendering ``cfg.file`` again), render it to ``cfg.out``; returns ``cfg.out``. Every value
     and the output path are checked first (``cfg.check()``); the files are written beside under
     temporary names and renamed at the end, so a failure leaves nothing half-written."""
     cfg.check()
+    check_paths(cfg)
     out = Path(cfg.out)
     suffix = out.suffix.lower()
     if suffix == ".mp4":
         render.find_ffmpeg(out)  # before the game is played
-    rec = make_recording(cfg)
+    rec = make_recording(cfg, log)
     render.check_unit(rec, cfg.grids_of)
     done: list[tuple[Path, Path]] = []  # (temporary, final)
     try:

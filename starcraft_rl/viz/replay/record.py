@@ -28,10 +28,20 @@ from pathlib import Path
 import numpy as np
 
 from starcraft_rl import __version__
+from starcraft_rl.agent.controller import make_setup, play_agent_game
+from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import AgentConfig
+from starcraft_rl.learn.exploration import POLICY_GREEDY
+from starcraft_rl.learn.qnet import Weights
+from starcraft_rl.learn.transitions import new_store
+from starcraft_rl.registry import SCRIPTS
 from starcraft_rl.sim import battle as B
-from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
-from starcraft_rl.sim.units import BULLET_DELAY, unit_table
+from starcraft_rl.sim.game import new_record, record_scripted_game
+from starcraft_rl.sim.rules import hit_damage
+from starcraft_rl.sim.scenarios import Scenario, arena_of, game_of
+from starcraft_rl.sim.scripts import script_index
+from starcraft_rl.sim.settings import FRAMES_PER_SECOND, GameSettings
+from starcraft_rl.sim.units import BULLET_DELAY
 
 FORMAT = 1
 FIELD_NAMES = (
@@ -82,7 +92,7 @@ def _header(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_lim
         "game": int(game),
         "players": {"blue": blue, "red": red},
         "time_limit": int(time_limit),
-        "frames_per_second": 23.81,  # game frames a game second at Fastest
+        "frames_per_second": FRAMES_PER_SECOND,
         "agent": dataclasses.asdict(agent),
         "fields": list(FIELD_NAMES),
         "events": list(EVENT_NAMES),
@@ -106,54 +116,44 @@ def _recording(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_
     return Recording(header, rec.battle[: frames + 1].copy(), rec.events[: frames + 1].copy(), result)
 
 
-def record_scripted(scenario: str, blue: str, red: str, seed: int, game: int, time_limit: int = 2400,
-                    agent: AgentConfig | None = None, latency: int = 0) -> Recording:
-    """Play game ``game`` of ``seed`` between two scripts, recording every frame: the simulator's
-    own loop (``sim.game.record_scripted_game``), so it is the game ``scrl duel`` plays."""
-    from starcraft_rl.sim.game import new_record, record_scripted_game
-    from starcraft_rl.sim.scripts import SCRIPTS, script_index
-
+def record_scripted(settings: GameSettings, blue: str, red: str, seed: int, game: int,
+                    agent: AgentConfig | None = None) -> Recording:
+    """Play game ``game`` of ``seed`` between two scripts in the games of ``settings``, recording
+    every frame: the simulator's own loop (``sim.game.record_scripted_game``), so it is the game
+    ``scrl duel`` plays."""
     for key, name in (("blue", blue), ("red", red)):
         if name not in SCRIPTS:
             raise ValueError(f"{key}={name!r} is not one of {', '.join(SCRIPTS)}")
-    scn = make_scenario(scenario)
-    rec = new_record(time_limit + 1, scn.n_units)
-    result = record_scripted_game(seed, game, scenario_array(scn), unit_table(), script_index(blue), script_index(red),
-                                  time_limit, rec, latency)
+    scn = arena_of(settings)
+    rec = new_record(settings.time_limit + 1, scn.n_units)
+    result = record_scripted_game(seed, game, game_of(settings), script_index(blue), script_index(red), rec)
     return _recording(scn, seed, game, {"kind": "script", "name": blue}, {"kind": "script", "name": red},
-                      time_limit, agent or AgentConfig(), rec, result)
+                      settings.time_limit, agent or AgentConfig(), rec, result)
 
 
-def record_agent(weights, agent: AgentConfig, scenario: str, red: str, seed: int, game: int,
-                 time_limit: int = 2400, run_label: str = "", latency: int = 0) -> Recording:
+def record_agent(weights, agent: AgentConfig, settings: GameSettings, red: str, seed: int, game: int,
+                 run_label: str = "") -> Recording:
     """Play game ``game`` of ``seed`` with the networks ``weights`` as blue (greedy policy, no
-    learning) against the script ``red``, recording every frame: the agent's own loop
-    (``agent.controller.play_agent_game``), so it is the game ``scrl evaluate`` plays."""
-    from starcraft_rl.agent.controller import make_setup, play_agent_game
-    from starcraft_rl.agent.params import agent_params
-    from starcraft_rl.learn.exploration import POLICY_GREEDY
-    from starcraft_rl.learn.qnet import Weights
-    from starcraft_rl.learn.transitions import new_store
-    from starcraft_rl.sim.game import new_record
-    from starcraft_rl.sim.scripts import SCRIPTS, script_index
-
+    learning) against the script ``red`` in the games of ``settings``, recording every frame: the
+    agent's own loop (``agent.controller.play_agent_game``), so it is the game ``scrl evaluate``
+    plays."""
     if red not in SCRIPTS:
         raise ValueError(f"red={red!r} is not one of {', '.join(SCRIPTS)}")
-    scn = make_scenario(scenario)
+    scn = arena_of(settings)
     if max(scn.n_blue, scn.n_red) > agent.max_units:
-        raise ValueError(f"scenario '{scenario}' needs more unit slots than the run's networks have "
+        raise ValueError(f"scenario '{scn.name}' needs more unit slots than the run's networks have "
                          f"({agent.max_units} a side)")
     ap = agent_params(agent)
     weights = Weights(*weights)
     if ap.input_size != weights.w1.shape[1]:
         raise ValueError(f"the networks have {weights.w1.shape[1]} inputs; the run's agent settings need "
                          f"{ap.input_size}")
-    setup = make_setup(scenario_array(scn), unit_table(), ap, script_index(red), time_limit, latency=latency)
-    rec = new_record(time_limit + 1, scn.n_units)
+    setup = make_setup(game_of(settings), ap, script_index(red))
+    rec = new_record(settings.time_limit + 1, scn.n_units)
     result = np.zeros(B.N_RESULTS)
     play_agent_game(seed, game, setup, weights, new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)
     blue = {"kind": "run", "run": run_label, "policy": "greedy"}
-    return _recording(scn, seed, game, blue, {"kind": "script", "name": red}, time_limit, agent, rec, result)
+    return _recording(scn, seed, game, blue, {"kind": "script", "name": red}, settings.time_limit, agent, rec, result)
 
 
 def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:
@@ -163,8 +163,6 @@ def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:
     frame left at the end of f - 1 lands in f, in row order, on a target still alive with hit
     points left (as ``rules.land_bullets``, whose damage rule ``hit_damage`` this calls).
     """
-    from starcraft_rl.sim.rules import hit_damage
-
     n_frames, n, _ = battle.shape
     ev = np.zeros((n_frames, n, B.N_EVENTS))
     ev[:, :, B.HIT_BY] = -1.0

@@ -26,6 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
+from starcraft_rl.agent.layout import N_GRIDS
+from starcraft_rl.agent.params import agent_params
+from starcraft_rl.agent.sensing import sense_dense
+from starcraft_rl.registry import RENDER_FORMATS
 from starcraft_rl.sim import battle as B
 from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, WEAPON_RANGE, unit_table
 from starcraft_rl.viz.replay.record import Recording, player_label
@@ -33,7 +37,7 @@ from starcraft_rl.viz.replay.record import Recording, player_label
 GAME_FPS = 23.81  # game frames a second at Fastest
 MAX_GIF_FPS = 50.0  # GIF delays are in 1/100 s and browsers slow down delays under 2/100 s
 FINAL_HOLD_MS = 1500  # the last frame stays this long before the GIF loops
-FORMATS = (".gif", ".mp4", ".html")
+FORMATS = RENDER_FORMATS
 
 # --- the palette: fixed, so every frame shares it and needs no quantising ----------------------
 BG, INK, BLUE_UNIT, RED_UNIT, BLUE_FAINT, RED_FAINT, BLUE_DEAD, RED_DEAD = range(8)
@@ -86,10 +90,6 @@ def vision_grids(rec: Recording, unit: int, f: int, table=None) -> tuple[np.ndar
     """Unit ``unit``'s nine vision grids at frame ``f``, shape (9, G, G) indexed [grid, right, forward],
     and the enemy taken as the attack candidate (its attack target, else its closest living enemy);
     None if the unit is dead."""
-    from starcraft_rl.agent.layout import N_GRIDS
-    from starcraft_rl.agent.params import agent_params
-    from starcraft_rl.agent.sensing import sense_dense
-
     u = rec.battle[f]
     if u[unit, B.ALIVE] != 1.0:
         return None

@@ -1,0 +1,89 @@
+"""A game's settings: each default written once, and the one bundle every loop reads.
+
+``GameSettings`` (scenario, mirror, time limit, command latency) is built once from a command's
+config (config.py: each command's ``game_settings()``) and handed to every loop: the scripted loop
+(sim/game.py), the agent's controller (agent/controller.py), evaluation, replays, ``inspect``, the
+environments and the benchmarks. The compiled code reads its ``Game`` (the scenario array, the unit
+table, the time limit and the latency as numba takes them), which sim/scenarios.py's ``game_of``
+builds from the settings, and ``arena_of`` the arena and formation.
+
+This module imports nothing of the package, and no numba, so that config.py can take the defaults
+and bounds from it without compiling anything.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+TIME_LIMIT = 2400
+"""frames before a game is stopped, a draw: 100 game seconds at Fastest (ours; the paper plays until
+a side is gone, and no game of its experiments needs that long)"""
+MAX_TIME_LIMIT = 86_400
+"""frames of one game at most: an hour of game time at Fastest"""
+LATENCY = 2
+"""frames before a commanded order takes effect: BWAPI's ``Latency::SinglePlayer`` (bwapi
+``BWAPILIB/include/BWAPI/Latency.h``: ``SinglePlayer = 2``), the latency of the paper's single-player
+games (sim/latency.py); 0 turns it off"""
+MAX_LATENCY = 24
+"""frames (one game second): far above any BWAPI setting (LanLow 5 ... BattlenetHigh 6, in turns of
+2 frames: at most 12 frames at the fastest speed)"""
+FRAMES_PER_SECOND = 23.81
+"""Brood War at Fastest: 42 ms a frame (../shared/reference)"""
+MAX_SIDE = 64
+"""units a side at most"""
+_NVM = re.compile(r"^(\d+)v(\d+)$")
+
+
+class ScenarioError(ValueError):
+    pass
+
+
+def parse_sides(name: str) -> tuple[int, int]:
+    """``"3v3"`` -> (3, 3); raises ScenarioError naming the value and what is allowed."""
+    m = _NVM.match(str(name).strip())
+    if not m:
+        raise ScenarioError(f"unknown scenario '{name}': use NvM, e.g. 3v3, 6v6, 12v12, 5v6 (1 to {MAX_SIDE} a side)")
+    n_blue, n_red = int(m.group(1)), int(m.group(2))
+    for n in (n_blue, n_red):
+        if not 1 <= n <= MAX_SIDE:
+            raise ScenarioError(f"scenario '{name}': each side needs 1 to {MAX_SIDE} units, got {n}")
+    return n_blue, n_red
+
+
+class Game(NamedTuple):
+    """A game's settings as the compiled loops read them."""
+
+    sc: np.ndarray  # the scenario array (scenarios.SC_*)
+    table: np.ndarray  # the unit table (units.py)
+    time_limit: int  # frames
+    latency: int  # frames before a commanded order takes effect (sim/latency.py)
+
+
+@dataclass(frozen=True)
+class GameSettings:
+    """What fixes a game apart from its seed and its players: one bundle, built once, read by every
+    loop (module docstring)."""
+
+    scenario: str
+    """``NvM`` (sim/scenarios.py)"""
+    mirror: bool = False
+    """red starts as blue's mirror image (same jitter)"""
+    time_limit: int = TIME_LIMIT
+    latency: int = LATENCY
+
+    @property
+    def sides(self) -> tuple[int, int]:
+        return parse_sides(self.scenario)
+
+    @property
+    def n_units(self) -> int:
+        return sum(self.sides)
+
+    def described(self) -> str:
+        """``3v3, time limit 2400 frames, latency 2 frames`` (and ``mirrored starts``)."""
+        mirror = ", mirrored starts" if self.mirror else ""
+        return f"{self.scenario}{mirror}, time limit {self.time_limit} frames, latency {self.latency} frames"
