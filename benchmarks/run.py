@@ -23,11 +23,9 @@ from starcraft_rl.run.workers import pin_threads
 pin_threads()
 
 
-OPT_IN = ("ab", "lanes", "tick", "walking")
+OPT_IN = ("ab", "tick")
 """benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes;
-``lanes`` measures a design that was not taken (many games side by side in vector registers);
-``tick`` prints cycle counts of the tick's steps, for profiling; ``walking`` measures a bound on a
-shortcut, not a speed"""
+``tick`` prints cycle counts of the tick's steps, for profiling"""
 
 
 def benchmark_names() -> list[str]:

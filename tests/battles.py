@@ -1,5 +1,5 @@
 """A 3v3 battle for the tests that play rules.tick frame by frame against a copy of it
-(tests/test_bench_tick.py, tests/test_bench_lanes.py)."""
+(tests/test_bench_tick.py)."""
 
 from __future__ import annotations
 
