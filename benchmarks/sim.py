@@ -1,91 +1,24 @@
 """Simulator speed on one core: complete scripted games per second, frames per second, and the
-cost of a frame per unit, for focus_fire against focus_fire from 3v3 to 48v48.
+cost of a frame per unit.
 
-Issue 2's target on one core: 3v3 at 30,000 games per second or more, 6v6 at 10,000 or more.
-The main table uses the loop's exact shortcuts (sim/game.py: pure scripts are not rerun while
-nothing they read changed, quiet frames are played at once); a second table gives, for 3v3 and
-6v6, the speed with every frame played in full, with ``builtin`` (a script the shortcuts do not
-apply to) on both sides, and ``random`` against ``attack_closest`` with and without the
-shortcuts, so the shortcuts' share is plain. The compile happens before any clock starts.
-``python -m benchmarks.sim [SECONDS]``.
+``python -m benchmarks.run sim`` (part of ``make bench``), or ``python -m benchmarks.sim [SECONDS]``
+(SECONDS of measured time a row, default 3).
 
-Where the duel's time goes (``scrl duel scenario=3v3 blue=random red=attack_closest``, issue 12's
-target 35,000 games a second, not met): measured on 2026-12-20 with cycle counters
-(``llvm.readcyclecounter``) around the steps of sim/game.py's loop and of ``rules.tick``, in a
-scratch copy of the code, 20,000 games at ``latency=2`` (151 frames a game, 117 of them played by
-``tick``, the others in 13 quiet jumps): the tick 64 % of a game (about 700 cycles a tick with two
-units moving: movement 220, the geometry refresh 150, weapons 115, timers and clearing the events
-90, bullets 55), attack_closest with its command latency 20 % (104 calls a game, every frame
-someone moved), random 10 % (28 calls; 13 at ``latency=0``, as each delivered command then woke it),
-the steps between (deliveries, the quiet-tick test and jumps) 6 %. No one item is near the
-factor 1.75 that was missing; what is left is a tick's many small steps. Inlining ``tick``, the
-latency functions and ``random_next_decision`` into the loop (numba ``inline="always"``) played
-the same games 1.04x faster (median of 20 paired rounds, each between 0.87x and 1.36x), and
-inlining the scripts the duel calls as well 1.13x (0.82x to 1.55x), but made the scripted loop's
-first compile 20 % longer (108 -> 129 s on this machine that day), so neither was kept.
+- The main table: focus_fire against focus_fire at 3v3, 6v6, 12v12, 24v24 and 48v48, with the
+  loop's exact shortcuts (sim/game.py: pure scripts are not rerun while nothing they read changed,
+  quiet frames are played at once).
+- The second table, for 3v3 and 6v6: focus_fire with every frame played in full, ``builtin`` on
+  both sides (a script the shortcuts do not apply to), and ``random`` against ``attack_closest``
+  (issue 12's duel) with and without the shortcuts, so the shortcuts' share is plain.
 
-On 2026-12-21, the same counters and a scratch copy again. Timed on 4,000 states taken from real
-games, one call each: a tick about 640 cycles, 500 when each state was repeated 200 times so that
-its branches were learnt, so mispredicted branches cost about a fifth of it. attack_closest cost
-140 cycles a call (run_script calls it, and each call passes seven arrays, each as seven to nine
-machine words), a team's view and commit of its commands 70, a delivery 36 even with nothing due.
-Three changes were kept. They play the same games (every scripted pair at 3v3 and 6v6, latency 0
-and 2, with and without shortcuts; the games.csv and final weights of 200-game runs of both
-learners, scenarios and precisions):
-- ``deliver_commands`` returns at once before the first frame a command is due, which the
-  commands now keep (``Commands.due``); ``next_delivery`` reads it.
-- The small scripts are inlined into ``run_script``.
-- ``cool_down`` is written as selects.
-In paired rounds of 20,000 duel games, each change in turn played them faster (median ratio at
-latency 2 / latency 0): the delivery 1.05x / 1.04x, the inlined scripts 1.05x / 1.09x, the selects
-1.02x / 1.04x. The first compile of ``scrl duel`` took no longer (162 s, 172 s before, both
-compiling at once). Inlining the commands' view and commit as well gave 0.98x, so it was not kept.
-``make bench-ab BASE=049dc4b`` measures all three against the code before them.
+Every row plays ``play_scripted_games`` at its defaults (seed 0, time limit 2400 frames, no command
+latency; ``scrl duel`` plays ``latency=2``) in batches of about 0.1 s of new game indices until
+SECONDS have passed, and reports the rates of the median batch (the machine's speed varies from
+second to second). The compile happens before any clock starts.
 
-Later on 2026-12-21, counters in a scratch copy of the loop again (20,000 duel games, latency 2):
-blue's random was called 27.6 times a game (12.6 at latency 0), because every delivered command,
-red's too, woke it, though a delivery changes nothing a controller sees; and attack_closest was
-called 104 times a game, every frame someone moved, but gave a new order in only 7.8 of them.
-Two exact shortcuts followed (sim/game.py): a delivery wakes no script (random: 12.8 calls), and
-``scripts.repeats_orders`` finds attack_closest's targets without writing an order and skips the
-turn (its view, script and commit) when every unit already shows its target. In paired rounds of
-20,000 games, each against the code before it (median speed ratio at latency 2 / latency 0): the
-delivery 1.06x / 1.00x, the repeat check 1.06x / 1.09x; both against 776c787, 1.10x / 1.02x (14
-rounds). Inlining the tick, the script dispatch and the commands' view and commit into the loop
-as well gained 1.02-1.05x more, and made the loop's first compile 19 % longer (163 -> 194 s), so
-it was not kept. After them, the same counters (loop compiled without reference counting) put
-the tick at 67 % of a game, the repeat check at 13 % (about 170 cycles a check; a branch-free
-closest_enemies made it 250, so it was not kept), and everything else at 4 % or less each.
-
-The remaining idea was a shortcut over walking frames: play k ticks at once while no pair can
-collide, come into or leave weapon range, or change attack_closest's choice of target. It would
-not help here: ``python -m benchmarks.run walking`` estimates that window before every walking
-tick (its docstring says how; the README quotes its figures), and marines walk in a crowd.
-
-Late on 2026-12-21, the loop's counters again (a scratch copy, 20,000 duel games at latency 2,
-counter overhead included): the tick 61 % of a game, the repeat check 10.5 %, random's turns
-6.7 %, attack_closest's 4.3 %, everything else 3 % or less each; the same shares within a point
-at latency 0. ``python -m benchmarks.run tick`` (benchmarks/tick.py) then timed the tick alone,
-step by step, on the states of 200 games, in game order and with each state played 20 times in a
-row (least of 5 interleaved passes): the whole tick 871 and 673 counter ticks (walking ticks 1,087
-and 861, still ones 570 and 410); in steps, movement 315 and 225, weapons 182 and 117, geometry
-189 and 165, bullets 58 and 46, timers 83 and 82. So mispredicted branches are about a fifth of
-the tick, most of them in movement and weapons, and a tick with all of them predicted would make
-a game 1.15-1.2x faster. Tried on the same states in scratch copies, each playing the same ticks,
-and not kept, as none moved the tick by more than the noise of a few percent: the battle and
-event matrices indexed as flat arrays with constant row lengths (no strides loaded); movement's
-tests for a unit that does not walk as one branch; ``clear_events`` written out column by column
-(it called memset for every row); fire_weapons with selects instead of branches for the attack
-under way (turning computed for a locked unit too, and discarded). attack_closest's repeat check
-over the enemy rows only (blue's rows counted, the team as a slice, no team test per row) took
-the check from 10.7 % to 8.3 % of a game in three alternating runs each, about 2 % of the whole,
-so it was not tried in the package either.
-
-On 2026-12-22 the other design, many games side by side in vector registers with every rule
-written without branches, was measured by ``python -m benchmarks.run lanes`` (benchmarks/lanes.py,
-the same games bit for bit): on this machine its tick cost more than rules.tick's per game-tick
-in two runs, 1.18-1.29x with 16 to 64 games side by side and 1.74x and 1.66x with 4, so it was
-not taken.
+Targets on one core: issue 2's, 3v3 at 30,000 games a second or more and 6v6 at 10,000 or more;
+issue 12's, the duel at 35,000. Where the duel's time goes, and what was tried for it, is in
+docs/speed.md.
 """
 from __future__ import annotations
 
