@@ -23,10 +23,9 @@ from starcraft_rl.run.workers import pin_threads
 pin_threads()
 
 
-OPT_IN = ("ab", "layout_ab", "tick")
+OPT_IN = ("ab", "tick")
 """benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes;
-``layout_ab`` measures a layout of the battle state that is not the package's; ``tick`` prints
-cycle counts of the tick's steps, for profiling"""
+``tick`` prints cycle counts of the tick's steps, for profiling"""
 
 
 def benchmark_names() -> list[str]:

@@ -1,8 +1,45 @@
 """The state of one battle: a float64 matrix, one row per unit, one column per field.
 
-Blue units come first, red after, so a team is a slice (as in SMAX). A matrix of named columns is
-what numba compiles best; integer fields (team, order, target ids) are stored as exact floats.
-The per-frame event matrix has the same rows.
+Blue units come first, red after, so a team is a slice (as in SMAX). Integer fields (team, type,
+order, target rows, timers) are stored as exact floats. The per-frame event matrix has the same
+rows, and each script keeps its memory in a float matrix of the same rows (``scripts.MEM_*``).
+
+Why a matrix, and not SMAX's named per-unit arrays of their own types (issue 29). Measured on
+2026-12-22 on the 2-core AMD EPYC development machine: ``rules.move_units``, the costliest step of
+the tick, written a second time on named arrays and run on the states of 200 duel games (random
+against attack_closest, latency 2; the same results as the matrix's, state by state), with the
+cycle counter around the rule, the layouts alternating, least of 7 passes, two runs::
+
+    layout                          3v3            6v6
+    matrix (this module)            222, 220       606, 606   counter ticks a call
+    named arrays, all float64       0.97x, 0.99x   0.89x, 0.84x
+    named arrays, int64 and bool    0.81x, 0.82x   0.75x, 0.76x
+
+Rerun: ``git checkout a84968d && python -m benchmarks.run layout_ab`` (about 20 s after the
+compile). So the layout is not free: on this rule typed named arrays (int64 type, order, target
+and timers, bool alive and in range) take about a fifth fewer cycles at 3v3 and a quarter at 6v6,
+mostly from the types rather than from splitting the matrix. Movement is about a third of a tick
+and the tick about 60 % of a duel game (docs/speed.md), so this rule alone would make the duel
+about 4 % faster; the other rules were not measured.
+
+It stays a matrix for now; the change is a follow-up of its own, because:
+
+- it is not local: ``u[i, FIELD]`` is indexed on about 330 lines (the rules, the geometry, the
+  scripts and their memory, the command latency, the scenarios, the agent's sensing and actions,
+  the environments, ``inspect`` and the replay renderer);
+- the compiled loops pass one array for the state (``game.Battle``), and each array a numba
+  function takes travels as seven to nine machine words, so thirteen or more field arrays would
+  make every call that is not inlined (``run_script`` and the scripts, the sensing) dearer unless
+  the fields travel together; the measurement timed the rule inlined, as the tick has it;
+- recordings store the matrix (``viz/replay/record.py``: ``battle``, float64 (frames + 1, units,
+  N_FIELDS), read back by ``scrl replay file=``), so they would need a conversion or a new format;
+- every published run must stay bit for bit the same (tests/test_published_runs.py): the
+  measurement shows one rule moved with its arithmetic unchanged; each rule has to be shown so.
+
+What it would take: typed named arrays in ``game.Battle``, the rules, scripts, latency and agent
+moved over one module at a time with tests/test_sim_rules.py, tests/test_sim_shortcuts.py and the
+published runs checked after each, the recording written as today's matrix at record time, and
+``make bench-ab`` against the commit before, every item within the noise or faster.
 """
 
 from __future__ import annotations
