@@ -37,7 +37,7 @@ from starcraft_rl.run.workers import THREAD_VARIABLES
 
 BEFORE_SPEED_WORK = "e0a6c9f"
 """the code just before the speed work (learner kernels, float32, the random shortcut): the base
-the speed figures of the README and benchmarks/learn.py compare with"""
+the speed figures of docs/speed.md and benchmarks/learn.py compare with"""
 ITEMS = ("3v3-sarsa", "3v3-nfs", "6v6-sarsa", "6v6-nfs", "duel")
 PRECISIONS = ("float64", "float32")
 DUEL_GAMES = 50000

@@ -3,7 +3,7 @@
 ``python -m benchmarks.run tick`` (opt-in: it prints cycle counts, not a speed target; GAMES games).
 
 The tick is about two thirds of a game of issue 12's duel (3v3, ``random`` against
-``attack_closest``, ``latency=2``; benchmarks/sim.py's docstring). This module plays GAMES of
+``attack_closest``, ``latency=2``; docs/speed.md). This module plays GAMES of
 those games, every frame in full (the loop's shortcuts change no result; so about 154 ticks a
 game, where the loop plays about 117 one by one and the rest in quiet jumps), and keeps the state
 each tick starts from: the battle and event matrices, the geometry cache and the engine's dice. It

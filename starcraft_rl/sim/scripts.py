@@ -699,7 +699,7 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
     The small scripts are inlined here (``inline_kernel``); the engine's AI and no_overkill are
     called. A call passes each of its seven arrays as seven to nine machine words, and a pure
     script's inputs change in nearly every frame in which someone moved; what inlining gained is in
-    benchmarks/sim.py's docstring."""
+    docs/speed.md (2026-12-21)."""
     if script == FOCUS_FIRE:
         focus_fire(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == BUILTIN:
