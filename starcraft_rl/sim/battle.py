@@ -24,9 +24,9 @@ about 4 % faster; the other rules were not measured.
 
 It stays a matrix for now; the change is a follow-up of its own, because:
 
-- it is not local: ``u[i, FIELD]`` is indexed on about 330 lines (the rules, the geometry, the
-  scripts and their memory, the command latency, the scenarios, the agent's sensing and actions,
-  the environments, ``inspect`` and the replay renderer);
+- it is not local: ``u[i, FIELD]`` is indexed on more than 300 lines in 14 modules (the rules,
+  the geometry, the scripts and their memory, the command latency, the scenarios, the agent's
+  sensing and actions, the environments, ``inspect`` and the replay renderer);
 - the compiled loops pass one array for the state (``game.Battle``), and each array a numba
   function takes travels as seven to nine machine words, so thirteen or more field arrays would
   make every call that is not inlined (``run_script`` and the scripts, the sensing) dearer unless
