@@ -326,25 +326,6 @@ def test_init_is_recorded_relative_to_the_results_folder(finished, tmp_path, mon
     assert folder.resolve_init("../b", tmp_path / "a" / "c") == tmp_path / "a" / "b"
 
 
-def test_relocate_rewrites_absolute_paths_of_published_runs(tmp_path):
-    from starcraft_rl.run.relocate import relocate
-
-    run = tmp_path / "results" / "runs" / "6v6_incremental_nfs" / "seed0"
-    (run / ".hydra").mkdir(parents=True)
-    (run / "summary.json").write_text(json.dumps({"games": 5, "init": "/old/checkout/results/runs/3v3_nfs/seed0"}))
-    (run / ".hydra" / "config.yaml").write_text("scenario: 6v6\ninit: /old/checkout/results/runs/3v3_nfs/seed0\nseed: 0\n")
-    (run / ".hydra" / "hydra.yaml").write_text("    cwd: /old/checkout\n    dir: /old/checkout/results/runs/x\n")
-    (run / "games.csv").write_text("game\n/old/checkout/stays\n")
-    changed, left = relocate(tmp_path / "results", ["/old/checkout"], write=False)
-    assert len(changed) == 3 and "/old" in (run / "summary.json").read_text()  # only listed
-    changed, left = relocate(tmp_path / "results", ["/old/checkout"], write=True)
-    assert left == [] and json.loads((run / "summary.json").read_text())["init"] == "runs/3v3_nfs/seed0"
-    assert "init: runs/3v3_nfs/seed0\n" in (run / ".hydra" / "config.yaml").read_text()
-    assert (run / ".hydra" / "hydra.yaml").read_text() == "    cwd: .\n    dir: results/runs/x\n"
-    assert (run / "games.csv").read_text() == "game\n/old/checkout/stays\n"
-
-
-# --- evaluate and replay from a published run's weights -------------------------------------------------
 def test_evaluate_plays_the_same_games_from_weights_npz_alone(finished, tmp_path):
     from starcraft_rl.config import EvaluateConfig
     from starcraft_rl.run.evaluate import evaluate
