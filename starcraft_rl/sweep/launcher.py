@@ -15,11 +15,10 @@ from pathlib import Path
 from starcraft_rl.run import layout
 from starcraft_rl.sweep.plan import Run, knob_overrides
 from starcraft_rl.sweep.pool import (
-    _LIBC,
     SINGLE_THREAD_ENV,
     Outcome,
     StopSignals,
-    _ends_with_parent,
+    ends_with_parent,
     read_win_ratio,
 )
 
@@ -78,7 +77,7 @@ def run_multiruns(commands: Sequence[Sequence[str]], log_dir: Path, signals: Sto
                     env=env,
                     stdin=subprocess.DEVNULL,
                     start_new_session=True,
-                    preexec_fn=_ends_with_parent(os.getpid()) if _LIBC is not None else None,  # noqa: PLW1509
+                    preexec_fn=ends_with_parent(),  # noqa: PLW1509
                 ),
                 log,
             )

@@ -61,8 +61,12 @@ _PR_SET_PDEATHSIG = 1
 _LIBC = ctypes.CDLL(None, use_errno=True) if sys.platform.startswith("linux") else None
 
 
-def _ends_with_parent(parent: int) -> Callable[[], None]:
-    """In the child before exec: SIGTERM when the sweep dies (however it dies), exit if it already has."""
+def ends_with_parent() -> Callable[[], None] | None:
+    """A child's ``preexec_fn``: in the child before exec, SIGTERM when this process (the sweep) dies,
+    however it dies, and exit if it already has; None where prctl is not available (not Linux)."""
+    if _LIBC is None:
+        return None
+    parent = os.getpid()
 
     def preexec() -> None:
         _LIBC.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
@@ -90,7 +94,7 @@ class TrainProcess:
                 env={**os.environ, **SINGLE_THREAD_ENV},
                 start_new_session=True,  # own process group: a Ctrl-C at the terminal reaches the sweep only
                 # the sweep forks from its only thread, so preexec_fn is safe here
-                preexec_fn=_ends_with_parent(os.getpid()) if _LIBC is not None else None,  # noqa: PLW1509
+                preexec_fn=ends_with_parent(),  # noqa: PLW1509
             )
         except BaseException:
             self.log.close()
