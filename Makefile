@@ -7,9 +7,11 @@
 # make calibration  every scripted player against builtin, a markdown table (GAMES= WORKERS= OUT=)
 # make publish    compress the published runs' games, keep seed 0's networks (after a republishing sweep)
 # make ablations  one-at-a-time variants of our free choices against builtin (GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=)
+# Each study target is `scrl <command> key=value ...` (conf/<command>.yaml); run it by hand for other keys.
 VENV ?= .venv
 PYTHON ?= python3
 PY := $(VENV)/bin/python
+SCRL := $(VENV)/bin/scrl
 STAMP := $(VENV)/.installed
 PYTEST_ARGS ?=
 
@@ -57,20 +59,20 @@ OPPONENT ?=
 REPLACE ?=
 .PHONY: reproduce-table2
 reproduce-table2: $(STAMP)
-	$(PY) -m starcraft_rl.sweep --seeds "$(SEEDS)" --workers "$(WORKERS)" $(if $(GAMES),--games "$(GAMES)") \
-	    $(if $(OUT),--out "$(OUT)") $(if $(OPPONENT),--opponent "$(OPPONENT)") $(if $(REPLACE),--replace)
+	$(SCRL) sweep seeds="$(SEEDS)" workers="$(WORKERS)" $(if $(GAMES),games="$(GAMES)") \
+	    $(if $(OUT),out="$(OUT)") $(if $(OPPONENT),opponent="$(OPPONENT)") $(if $(REPLACE),replace=true)
 
 # make calibration [GAMES= WORKERS= OUT=]: every scripted player (and the evader) as blue against red=builtin
 # at 3v3, 6v6 and 15v16, seed 0, as a markdown table (default 2000 games a row, into results/calibration.md):
 #   make calibration GAMES=200 OUT=/tmp/calibration.md          (a quick look)
 .PHONY: calibration
 calibration: $(STAMP)
-	$(PY) -m starcraft_rl.run.calibration --seed 0 --workers "$(WORKERS)" $(if $(GAMES),--games "$(GAMES)") \
-	    $(if $(OUT),--out "$(OUT)")
+	$(SCRL) calibration seed=0 workers="$(WORKERS)" $(if $(GAMES),games="$(GAMES)") $(if $(OUT),out="$(OUT)")
 
 # make ablations [GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=]: the four base experiments (3v3/6v6 x
 # sarsa/nfs) against builtin with the defaults and with one free choice changed at a time
-# (starcraft_rl/sweep/ablations.py VARIANTS), then table.md, table.csv, runs.csv and ablations.png.
+# (conf/ablation/<variant>.yaml, the study's list in conf/ablations.yaml), then table.md, table.csv, runs.csv
+# and ablations.png. VARIANTS= names some of them, by spaces or commas (the default is always run).
 # With the published settings (GAMES=20000 SEEDS=3, every variant) the table and figure go to
 # results/ablations and the run folders to outputs/ablations/runs (never under results/: too big);
 # other settings go to outputs/ablations_<games>games_<seeds>seeds. A rerun skips finished runs.
@@ -78,15 +80,19 @@ ABL_GAMES ?= $(if $(GAMES),$(GAMES),20000)
 ABL_SEEDS ?= $(if $(filter file,$(origin SEEDS)),3,$(SEEDS))
 RUNS ?=
 VARIANTS ?=
+comma := ,
+space := $(subst ,, )
 .PHONY: ablations
 ablations: $(STAMP)
-	$(PY) -m starcraft_rl.sweep.ablations --games "$(ABL_GAMES)" --seeds "$(ABL_SEEDS)" --workers "$(WORKERS)" \
-	    $(if $(OUT),--out "$(OUT)") $(if $(RUNS),--runs "$(RUNS)") $(if $(VARIANTS),--variants $(VARIANTS)) \
-	    $(if $(REPLACE),--replace)
+	$(SCRL) ablations games="$(ABL_GAMES)" seeds="$(ABL_SEEDS)" workers="$(WORKERS)" \
+	    $(if $(OUT),out="$(OUT)") $(if $(RUNS),runs="$(RUNS)") \
+	    $(if $(VARIANTS),variants="[$(subst $(space),$(comma),$(strip $(subst $(comma), ,$(VARIANTS))))]") \
+	    $(if $(REPLACE),replace=true)
 
 # make publish: after a sweep into results/ (make reproduce-table2 [OPPONENT=builtin]), store its runs as
-# published (run/publish.py): games.csv.gz, weights.npz of seed 0 only. Refused while a run is unfinished.
+# published (scrl publish, run/publish.py): games.csv.gz, weights.npz of seed 0 only. Refused while a run is
+# unfinished.
 .PHONY: publish
 publish: $(STAMP)
-	$(PY) -m starcraft_rl.run.publish results/runs --weights-seeds 0
-	$(PY) -m starcraft_rl.run.publish results/builtin/runs --weights-seeds 0
+	$(SCRL) publish runs=results/runs weights_seeds=[0]
+	$(SCRL) publish runs=results/builtin/runs weights_seeds=[0]

@@ -3,7 +3,7 @@
 # 3v3 online Sarsa from random weights (Sec. IV-A, Fig. 3, Table II).
 # A Hydra experiment config over conf/train.yaml: the run goes to runs/3v3_sarsa/seed0 (runs=... for
 # another root). The sweep runs seeds 0-4 of every experiment (make reproduce-table2); this one:
-#   python -m starcraft_rl.sweep --experiments 3v3_sarsa
+#   scrl sweep experiments=[3v3_sarsa]
 defaults:
   - override /algo: sarsa
 scenario: 3v3

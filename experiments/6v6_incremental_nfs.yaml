@@ -4,7 +4,7 @@
 # A Hydra experiment config over conf/train.yaml: the run goes to runs/6v6_incremental_nfs/seed0 (runs=... for
 # another root) and starts from runs/3v3_nfs/seed0, the same seed's 3v3_nfs run, which must have finished.
 # The sweep runs seeds 0-4 of every experiment (make reproduce-table2); this one and its 3v3 runs:
-#   python -m starcraft_rl.sweep --experiments 6v6_incremental_nfs
+#   scrl sweep experiments=[6v6_incremental_nfs]
 defaults:
   - override /algo: nfs
 scenario: 6v6

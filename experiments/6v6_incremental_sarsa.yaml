@@ -4,7 +4,7 @@
 # A Hydra experiment config over conf/train.yaml: the run goes to runs/6v6_incremental_sarsa/seed0 (runs=... for
 # another root) and starts from runs/3v3_sarsa/seed0, the same seed's 3v3_sarsa run, which must have finished.
 # The sweep runs seeds 0-4 of every experiment (make reproduce-table2); this one and its 3v3 runs:
-#   python -m starcraft_rl.sweep --experiments 6v6_incremental_sarsa
+#   scrl sweep experiments=[6v6_incremental_sarsa]
 defaults:
   - override /algo: sarsa
 scenario: 6v6

@@ -3,7 +3,7 @@
 # 6v6 neural-fitted Sarsa from random weights (Sec. IV-A, Fig. 4, Table II).
 # A Hydra experiment config over conf/train.yaml: the run goes to runs/6v6_nfs/seed0 (runs=... for
 # another root). The sweep runs seeds 0-4 of every experiment (make reproduce-table2); this one:
-#   python -m starcraft_rl.sweep --experiments 6v6_nfs
+#   scrl sweep experiments=[6v6_nfs]
 defaults:
   - override /algo: nfs
 scenario: 6v6

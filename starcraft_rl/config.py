@@ -598,3 +598,193 @@ class ReplayConfig:
             units_of("grids_of", self.grids_of, n_blue + n_red, self.scenario)
         output_file("out", self.out, replay_suffixes(),
                     "a .gif, .mp4 or .html file (or .npz for the recording only)")
+
+
+# =================================================================================================
+# --- studies: scrl sweep, scrl ablations, scrl calibration, scrl publish ---------------------------
+# The commands that run many games or runs at once. Each is a Hydra app like the others
+# (conf/<command>.yaml over the dataclass below); checks that need the experiment files, the ablation
+# files or the run folders happen where those are read (sweep/, run/publish.py), still before any work.
+# =================================================================================================
+PUBLISHED_SWEEP_SEEDS = 5
+"""seeds of every experiment (Sec. IV-A) in the published results"""
+MAX_SWEEP_SEEDS = 1000
+ABLATION_EXPERIMENTS = ("3v3_sarsa", "3v3_nfs", "6v6_sarsa", "6v6_nfs")
+"""the experiment files (conf/experiment) every ablation variant is run on; not the incremental ones,
+whose start would itself be an ablated run"""
+PUBLISHED_ABLATION_GAMES = 20_000
+PUBLISHED_ABLATION_SEEDS = 3
+CALIBRATION_OUT = "results/calibration.md"
+
+
+def file_names(key: str, value: Any, what: str) -> None:
+    """A list of names, each of lower-case letters, digits and ``_`` (file stems under conf/), none twice."""
+    import re
+
+    if value is None:
+        return
+    for name in value:
+        if not isinstance(name, str) or not re.fullmatch(r"[a-z0-9_]+", name):
+            raise UsageError(f"{key}: {name!r} is not {what} (lower-case letters, digits and _)")
+    if len(set(value)) != len(value):
+        raise UsageError(f"{key}={list(value)}: a name is given twice")
+
+
+def workers_or_all(key: str, value: Any) -> None:
+    if value is not None:
+        count(key, value, 1, MAX_WORKERS, "runs or processes at once; null: every core")
+
+
+@dataclass
+class SweepConfig:
+    """``scrl sweep``: the paper's experiments x seeds as ``scrl train`` runs, then the report
+    (sweep/cli.py). Without ``out``, the published settings go to the published folders and any
+    others to a folder of their own under outputs/."""
+
+    games: Optional[int] = None
+    """games a run; null: the experiment files' (50,000)"""
+    seeds: int = PUBLISHED_SWEEP_SEEDS
+    """seeds 0..seeds-1 of every experiment"""
+    workers: Optional[int] = None
+    """runs at once here; null: every core"""
+    out: Optional[str] = None
+    """runs go to OUT/runs, the report and sweep.json to OUT; null: results (results/builtin against
+    builtin) for the published settings, else outputs/sweep_<games>games_<seeds>seeds[_<opponent>]"""
+    opponent: Optional[str] = None
+    """scripted opponent of every run; null: the experiment files' (focus_fire)"""
+    experiments: Optional[list[str]] = None
+    """only these experiment files (and the runs they start from); null: every file in experiments/"""
+    replace: bool = False
+    """delete run folders under OUT that hold a run of another games count, opponent or learner, and
+    train them again (without it the sweep refuses to start)"""
+    dry_run: bool = False
+    """print the plan and stop"""
+    report: bool = True
+    """write the report (scrl report) at the end"""
+    launcher: str = "local"
+    """'local' (child processes here) or a Hydra launcher: submitit_slurm, submitit_local, ..."""
+    launcher_overrides: list[str] = field(default_factory=list)
+    """extra Hydra overrides for the launcher, e.g. ['hydra.launcher.partition=cpu']"""
+
+    def check(self) -> None:
+        if self.games is not None:
+            count("games", self.games, 1, MAX_TRAIN_GAMES, "games a run")
+        count("seeds", self.seeds, 1, MAX_SWEEP_SEEDS, "seeds 0..seeds-1")
+        workers_or_all("workers", self.workers)
+        if self.out is not None and not str(self.out).strip():
+            raise UsageError(f"out={self.out!r}: give a folder (or leave it out)")
+        if self.opponent is not None:
+            script("opponent", self.opponent)
+        file_names("experiments", self.experiments, "an experiment file's name")
+        if not self.launcher or not all(c.isalnum() or c == "_" for c in self.launcher):
+            raise UsageError(f"launcher={self.launcher!r}: 'local' or a Hydra launcher's name")
+        for o in self.launcher_overrides:
+            if "=" not in o:
+                raise UsageError(f"launcher_overrides: {o!r} is not a key=value override")
+
+
+@dataclass
+class AblationVariant:
+    """One file of conf/ablation/: one of our free choices changed from the default (its name is
+    the file's stem: its runs' folder and its row in the table)."""
+
+    changes: str = "???"
+    """what it changes, for the table"""
+    overrides: list[str] = field(default_factory=list)
+    """``key=value`` overrides of ``scrl train``; ``{games}`` is replaced by the runs' games"""
+    learners: list[str] = field(default_factory=lambda: ["sarsa", "nfs"])
+    """the learners it applies to (``algo.nfs_*`` means nothing to online Sarsa)"""
+
+    def check(self, key: str = "learners") -> None:
+        from starcraft_rl.learn import LEARNERS
+
+        if not self.learners:
+            raise UsageError(f"{key}: name at least one learner ({', '.join(LEARNERS)})")
+        for learner in self.learners:
+            one_of(key, learner, LEARNERS)
+        for o in self.overrides:
+            if "=" not in o:
+                raise UsageError(f"overrides: {o!r} is not a key=value override of scrl train")
+
+
+@dataclass
+class AblationsConfig:
+    """``scrl ablations``: the base experiments against builtin with the default and with one choice
+    changed at a time (conf/ablation/<variant>.yaml), then the table (sweep/ablations.py)."""
+
+    games: int = PUBLISHED_ABLATION_GAMES
+    """games a run"""
+    seeds: int = PUBLISHED_ABLATION_SEEDS
+    """seeds 0..seeds-1 of every variant and experiment"""
+    workers: Optional[int] = None
+    """runs at once; null: every core"""
+    out: Optional[str] = None
+    """table.md, table.csv, runs.csv and the figure; null: results/ablations for the published settings,
+    else outputs/ablations_<games>games_<seeds>seeds"""
+    runs: Optional[str] = None
+    """the runs root; null: outputs/ablations/runs for the published games, else OUT/runs; never inside
+    results/"""
+    variants: Optional[list[str]] = None
+    """the variants (files of conf/ablation/), in the table's order; ``default``, the baseline, is always
+    run, first; conf/ablations.yaml lists every file (the published table's order); null: every file, by
+    name"""
+    experiments: Optional[list[str]] = None
+    """only these of ABLATION_EXPERIMENTS; null: all four"""
+    replace: bool = False
+    """delete run folders that hold a run of another games count, opponent or learner and train them
+    again (without it: refused)"""
+    dry_run: bool = False
+    """print the plan and stop"""
+
+    def check(self) -> None:
+        count("games", self.games, 1, MAX_TRAIN_GAMES, "games a run")
+        count("seeds", self.seeds, 1, MAX_SWEEP_SEEDS, "seeds 0..seeds-1")
+        workers_or_all("workers", self.workers)
+        for key in ("out", "runs"):
+            value = getattr(self, key)
+            if value is not None and not str(value).strip():
+                raise UsageError(f"{key}={value!r}: give a folder (or leave it out)")
+        file_names("variants", self.variants, "a variant's name")
+        if self.experiments is not None:
+            for name in self.experiments:
+                one_of("experiments", name, ABLATION_EXPERIMENTS)
+            file_names("experiments", self.experiments, "an experiment file's name")
+
+
+@dataclass
+class CalibrationConfig:
+    """``scrl calibration``: every scripted player, and the evader, as blue against builtin at 3v3, 6v6
+    and 15v16, as one markdown table (run/calibration.py)."""
+
+    games: int = 2000
+    """games a row"""
+    seed: int = 0
+    """run seed of every duel"""
+    workers: Optional[int] = None
+    """processes; null: every core (the table does not depend on it)"""
+    out: str = CALIBRATION_OUT
+    """the markdown file to write"""
+
+    def check(self) -> None:
+        # the duel's own bounds (DuelConfig.check)
+        count("games", self.games, 1, MAX_GAMES, "a count of games")
+        seed("seed", self.seed)
+        workers_or_all("workers", self.workers)
+        output_file("out", self.out, (".md",), "a file name ending in .md")
+
+
+@dataclass
+class PublishConfig:
+    """``scrl publish``: store a sweep's finished runs as published (run/publish.py): games.csv.gz,
+    and weights.npz only for the seeds asked."""
+
+    runs: str = "???"
+    """a folder of run folders, e.g. results/runs"""
+    weights_seeds: Optional[list[int]] = None
+    """keep weights.npz only in the runs of these seeds (e.g. [0]); null: keep all"""
+
+    def check(self) -> None:
+        existing_folder("runs", self.runs, "the folder holding run folders")
+        if self.weights_seeds is not None:
+            for k in self.weights_seeds:
+                seed("weights_seeds", k)

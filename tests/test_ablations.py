@@ -1,7 +1,8 @@
-"""The ablations command (starcraft_rl/sweep/ablations.py): its plan, its table's numbers, its outputs.
+"""``scrl ablations`` (starcraft_rl/sweep/ablations.py, report/ablations.py): its variant files, its plan,
+its table's numbers, its outputs.
 
-The variants whose keys this checkout has are run for real; the table's arithmetic is checked on fake runs
-with hand-computed Welch intervals.
+Every variant file is loaded and composed over every experiment it applies to; the table's arithmetic is
+checked on fake runs with hand-computed Welch intervals.
 """
 
 from __future__ import annotations
@@ -16,14 +17,15 @@ import pandas as pd
 import pytest
 from fakeruns import write_fake_run
 
+from starcraft_rl import cli
+from starcraft_rl.config import UsageError
 from starcraft_rl.sweep import ablations as ab
 
 TESTS = Path(__file__).parent
 FAKE_TRAINER = (sys.executable, str(TESTS / "fake_trainer.py"))
 TODAY = ("default", "end_reward_all", "reward_scale_1", "temperature_scaled", "nfs_window_200",
          "action_time_limit_24", "output_init_random")
-"""the variants whose keys exist in this checkout (the integrator adds agent.timeout_reward, latency and
-the builtin_nochase script)"""
+"""the variants the counts below are worked out for"""
 
 
 def rows_of(path: Path) -> list[dict]:
@@ -31,22 +33,43 @@ def rows_of(path: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
+def study() -> list[str]:
+    """conf/ablations.yaml's variants: the published table's rows, in order."""
+    cli.register_configs()
+    (job,) = cli.preflight("ablations", [])
+    return job.config.variants
+
+
 def today() -> list[ab.Variant]:
-    return [v for v in ab.VARIANTS if v.name in TODAY]
+    known = ab.load_variants()
+    return [known[n] for n in TODAY]
 
 
 def variant(name: str) -> ab.Variant:
-    return next(v for v in ab.VARIANTS if v.name == name)
+    return ab.load_variants()[name]
+
+
+def ablations(*overrides: str, **hooks) -> int:
+    """``scrl ablations overrides...`` in this process; ``hooks`` go to run_ablations (stand-ins)."""
+    return cli.main(["ablations", *overrides], **hooks)
+
+
+def prepare(*overrides: str, variants) -> ab.Setup:
+    cli.register_configs()
+    (job,) = cli.preflight("ablations", list(overrides))
+    return ab.prepare(job.config, trainer=FAKE_TRAINER, known=variants)
 
 
 # ---------------------------------------------------------------- the variants as data
 
 
-def test_the_variant_table_covers_the_issues_choices_once_each():
-    names = ab.variant_names()
+def test_the_variant_files_cover_the_issues_choices_once_each():
+    names = study()
+    assert sorted(names) == sorted(ab.load_variants())  # every file is in the study, and only files
+    known = ab.load_variants()
     assert names[0] == "default" and variant("default").overrides == ()
     assert len(names) == len(set(names)) == 10
-    keys = {o.split("=")[0] for v in ab.VARIANTS for o in v.overrides}
+    keys = {o.split("=")[0] for v in known.values() for o in v.overrides}
     assert keys == {"agent.end_reward", "agent.reward_scale", "agent.temperature_units", "algo.nfs_window",
                     "agent.action_time_limit", "agent.timeout_reward", "latency", "opponent",
                     "algo.output_init_scale"}
@@ -56,8 +79,32 @@ def test_the_variant_table_covers_the_issues_choices_once_each():
     assert variant("nfs_window_200").learners == ("nfs",)
     assert ab.Variant("all", "", ("algo.nfs_window={games}",)).overrides_for(20000) == ("algo.nfs_window=20000",)
     # 4 experiments: 9 variants (default included) for Sarsa, 10 for NFS -> 38 cells, 114 runs at 3 seeds
-    cells = sum(exp.split("_")[1] in v.learners for exp in ab.BASE_EXPERIMENTS for v in ab.VARIANTS)
+    cells = sum(exp.split("_")[1] in v.learners for exp in ab.BASE_EXPERIMENTS for v in known.values())
     assert cells == 38
+
+
+def test_every_variant_file_composes_and_its_first_line_is_its_command(tmp_path, monkeypatch):
+    """No variant file rots: each loads, its first comment runs it, and its overrides compose over every
+    experiment it applies to as ``scrl train`` composes and checks them."""
+    monkeypatch.chdir(tmp_path)
+    known = ab.load_variants()
+    for name in known:
+        first = (ab.variant_dir() / f"{name}.yaml").read_text().splitlines()[0]
+        assert first == f"# scrl ablations variants=[{name}]"
+        cells = prepare(*first[2:].split()[2:], variants=None).plan.cells
+        assert cells[0].variant.name == "default" and {c.variant.name for c in cells} == {"default", name}
+    p = ab.plan(list(known.values()), ab.BASE_EXPERIMENTS, 1, 100, tmp_path)
+    assert len(p.cells) == 38
+
+
+def test_a_bad_variant_file_is_one_line_naming_it(tmp_path):
+    (tmp_path / "typo.yaml").write_text("changes: x\noverride: [latency=0]\n")
+    with pytest.raises(UsageError, match="typo.yaml") as e:
+        ab.load_variants(tmp_path)
+    assert "\n" not in str(e.value) and "override" in str(e.value)
+    (tmp_path / "typo.yaml").write_text("changes: x\nlearners: [q]\n")
+    with pytest.raises(UsageError, match="learners='q' is not one of"):
+        ab.load_variants(tmp_path)
 
 
 def test_a_variants_overrides_replace_the_base_ones_of_the_same_key():
@@ -95,13 +142,13 @@ def test_a_variant_may_change_the_opponent_and_the_plan_knows_it(tmp_path):
 
 def test_a_key_this_checkout_lacks_fails_before_any_work_in_one_line(tmp_path, capsys):
     bogus = ab.Variant("bogus", "no such key", ("agent.no_such_key=1",))
-    argv = ["--games", "30", "--seeds", "2", "--out", str(tmp_path / "out"), "--experiments", "3v3_sarsa"]
-    assert ab.main(argv, trainer=FAKE_TRAINER, variants=[variant("default"), bogus]) == 2
+    argv = ["games=30", "seeds=2", f"out={tmp_path / 'out'}", "experiments=[3v3_sarsa]"]
+    assert ablations(*argv, "variants=[bogus]", trainer=FAKE_TRAINER, variants=[variant("default"), bogus]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("error: variant bogus (agent.no_such_key=1): ")
     assert "no_such_key" in err
     bad_value = ab.Variant("bad", "a value out of range", ("agent.reward_scale=-1",))
-    assert ab.main(argv, trainer=FAKE_TRAINER, variants=[variant("default"), bad_value]) == 2
+    assert ablations(*argv, "variants=[bad]", trainer=FAKE_TRAINER, variants=[variant("default"), bad_value]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "agent.reward_scale=-1" in err and "variant bad" in err
     assert not (tmp_path / "out").exists()
@@ -110,19 +157,22 @@ def test_a_key_this_checkout_lacks_fails_before_any_work_in_one_line(tmp_path, c
 def test_where_things_go(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     two = [variant("default"), variant("reward_scale_1")]  # the whole table, as far as prepare knows
-    published = ab.prepare(["--dry-run"], trainer=FAKE_TRAINER, variants=two)
+    every = "variants=[default,reward_scale_1]"
+    published = prepare("dry_run=true", every, variants=two)
     assert published.out == Path("results/ablations") and published.plan.runs_root == Path("outputs/ablations/runs")
-    quick = ab.prepare(["--games", "30", "--seeds", "2"], trainer=FAKE_TRAINER, variants=two)
+    quick = prepare("games=30", "seeds=2", every, variants=two)
     assert quick.out == Path("outputs/ablations_30games_2seeds")
     assert quick.plan.runs_root == Path("outputs/ablations_30games_2seeds/runs")
-    part = ab.prepare(["--experiments", "3v3_sarsa"], trainer=FAKE_TRAINER, variants=two)
+    part = prepare("experiments=[3v3_sarsa]", every, variants=two)
     assert part.out == Path("outputs/ablations_20000games_3seeds")  # a partial table never replaces the full one
     assert part.plan.runs_root == Path("outputs/ablations/runs")  # the same runs as the full plan's
     assert {c.experiment.name for c in part.plan.cells} == {"3v3_sarsa"}
-    with pytest.raises(ab.SweepUsageError, match="inside results"):
-        ab.prepare(["--runs", "results/ablations/runs"], trainer=FAKE_TRAINER, variants=two)
-    with pytest.raises(ab.SweepUsageError, match="--variants nope: not one of default"):
-        ab.prepare(["--variants", "nope"], trainer=FAKE_TRAINER, variants=two)
+    with pytest.raises(UsageError, match="inside results"):
+        prepare("runs=results/ablations/runs", every, variants=two)
+    with pytest.raises(UsageError, match=r"variants=\[nope\]: not one of default"):
+        prepare("variants=[nope]", variants=two)
+    with pytest.raises(UsageError, match="experiments='6v6_incremental_nfs' is not one of"):
+        prepare("experiments=[6v6_incremental_nfs]", variants=two)
     assert not Path("results").exists() and not Path("outputs").exists()
 
 
@@ -193,9 +243,9 @@ def test_an_unfinished_run_is_left_out_and_named(tmp_path):
 
 
 def test_the_machinery_runs_skips_finished_runs_and_refuses_another_games_count(tmp_path, capsys):
-    argv = ["--games", "40", "--seeds", "2", "--workers", "2", "--out", str(tmp_path / "out"),
-            "--experiments", "3v3_sarsa", "6v6_nfs", "--variants", "nfs_window_200"]
-    assert ab.main(argv, trainer=FAKE_TRAINER, variants=today()) == 0
+    argv = ["games=40", "seeds=2", "workers=2", f"out={tmp_path / 'out'}",
+            "experiments=[3v3_sarsa,6v6_nfs]", "variants=[nfs_window_200]"]
+    assert ablations(*argv, trainer=FAKE_TRAINER, variants=today()) == 0
     out = capsys.readouterr().out
     assert "6 runs (3 variant x experiment cells" in out
     runs = tmp_path / "out" / "runs"
@@ -208,18 +258,18 @@ def test_the_machinery_runs_skips_finished_runs_and_refuses_another_games_count(
     assert (tmp_path / "out" / "ablations.png").exists()
     # the sittings log beside the table, a copy of the runs root's
     assert (tmp_path / "out" / "sweep.json").read_bytes() == (runs / "sweep.json").read_bytes()
-    assert ab.main(argv, trainer=FAKE_TRAINER, variants=today()) == 0
+    assert ablations(*argv, trainer=FAKE_TRAINER, variants=today()) == 0
     assert "all 6 runs have finished" in capsys.readouterr().out
-    assert ab.main(["--games", "50", *argv[2:]], trainer=FAKE_TRAINER, variants=today()) == 2
+    assert ablations("games=50", *argv[1:], trainer=FAKE_TRAINER, variants=today()) == 2
     err = capsys.readouterr().err
     assert "holds a 6v6 nfs run of 40 games against builtin (and 5 more run folders)" in err
 
 
 def test_a_tiny_real_ablation_writes_its_table_and_figure(tmp_path, capsys):
     """scrl train for real: 2 variants x 1 experiment x 2 seeds x 30 games."""
-    argv = ["--games", "30", "--seeds", "2", "--workers", "2", "--out", str(tmp_path),
-            "--experiments", "3v3_sarsa", "--variants", "reward_scale_1"]
-    assert ab.main(argv, variants=today()) == 0
+    argv = ["games=30", "seeds=2", "workers=2", f"out={tmp_path}", "experiments=[3v3_sarsa]",
+            "variants=[reward_scale_1]"]
+    assert ablations(*argv) == 0
     assert "wrote table.md" in capsys.readouterr().out
     runs = rows_of(tmp_path / "runs.csv")
     assert [(r["variant"], r["seed"], r["games"]) for r in runs] == [

@@ -76,7 +76,8 @@ def test_duel_json_is_one_object_and_writes_nothing(tmp_path):
 def test_scrl_help_lists_every_command_with_an_example(tmp_path):
     result = scrl("--help", cwd=tmp_path)
     assert result.returncode == 0
-    for name in ("duel", "train", "evaluate", "inspect", "report", "replay"):
+    for name in ("duel", "train", "evaluate", "inspect", "report", "replay", "sweep", "ablations", "calibration",
+                 "publish"):
         assert f"\n  {name} " in result.stdout and f"e.g. scrl {name}" in result.stdout
 
 
@@ -264,9 +265,10 @@ def compose(command: str, overrides: list[str]):
 
 @pytest.mark.parametrize("command", sorted(cli.COMMANDS))
 def test_every_command_config_composes_into_its_dataclass(command, tmp_path):
-    overrides = {"evaluate": [f"run={finished_run(tmp_path)}"], "report": [f"runs={tmp_path}"]}.get(
-        command, []
-    )
+    overrides = {"evaluate": [f"run={finished_run(tmp_path)}"], "report": [f"runs={tmp_path}"],
+                 "publish": [f"runs={tmp_path}"],
+                 # its default out= is results/calibration.md, whose folder check() probes: not from a test
+                 "calibration": [f"out={tmp_path / 'calibration.md'}"]}.get(command, [])
     obj = compose(command, overrides)
     assert type(obj) is cli.COMMANDS[command].schema
     obj.check()  # the defaults are valid

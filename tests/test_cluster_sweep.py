@@ -8,7 +8,7 @@ import json
 import pytest
 from fakeruns import write_fake_run
 
-from starcraft_rl import sweep
+from starcraft_rl import cli, sweep
 
 SUBMITIT = importlib.util.find_spec("hydra_plugins.hydra_submitit_launcher") is not None
 
@@ -19,20 +19,14 @@ SUBMITIT = importlib.util.find_spec("hydra_plugins.hydra_submitit_launcher") is 
 def test_a_tiny_sweep_through_submitit_local(tmp_path, capsys):
     """Two multiruns, one after the other: 3v3 Sarsa (2 seeds), then 6v6 incremental Sarsa from them."""
     argv = [
-        "--launcher",
-        "submitit_local",
-        "--launcher-override",
-        "hydra.launcher.timeout_min=10",
-        "--experiments",
-        "6v6_incremental_sarsa",
-        "--seeds",
-        "2",
-        "--games",
-        "20",
-        "--out",
-        str(tmp_path),
+        "launcher=submitit_local",
+        'launcher_overrides=["hydra.launcher.timeout_min=10"]',
+        "experiments=[6v6_incremental_sarsa]",
+        "seeds=2",
+        "games=20",
+        f"out={tmp_path}",
     ]
-    assert sweep.main(argv) == 0, capsys.readouterr().out
+    assert cli.main(["sweep", *argv]) == 0, capsys.readouterr().out
     out = capsys.readouterr().out
     assert "hydra/launcher=submitit_local" in out
     for name in ("3v3_sarsa", "6v6_incremental_sarsa"):
@@ -48,7 +42,7 @@ def test_a_tiny_sweep_through_submitit_local(tmp_path, capsys):
     assert (tmp_path / "table2.md").exists()
 
     # everything finished: a rerun submits nothing
-    assert sweep.main([*argv, "--no-report"]) == 0
+    assert cli.main(["sweep", *argv, "report=false"]) == 0
     assert "nothing to train, all 4 runs have finished" in capsys.readouterr().out
 
 

@@ -77,9 +77,11 @@ def test_the_header_is_hydras_then_the_command_that_runs_it(path):
     first, second = path.read_text().splitlines()[:2]
     assert first == "# @package _global_"
     assert second == f"# scrl train experiment={path.stem} seed=0"
-    sweep_line = next(ln for ln in path.read_text().splitlines() if "python -m starcraft_rl.sweep" in ln)
-    argv = shlex.split(sweep_line.split("python -m starcraft_rl.sweep", 1)[1])
-    assert path.stem in sweep.parse_args(argv).experiments
+    sweep_line = next(ln for ln in path.read_text().splitlines() if "scrl sweep" in ln)
+    argv = shlex.split(sweep_line.split("scrl sweep", 1)[1])
+    cli.register_configs()
+    (job,) = cli.preflight("sweep", argv)
+    assert path.stem in job.config.experiments
 
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)

@@ -10,14 +10,14 @@ import subprocess
 import sys
 from pathlib import Path
 
-from starcraft_rl import sweep
+from starcraft_rl import cli
 
 GAMES = 60
 REPO = Path(__file__).parent.parent
 
 
 def test_the_whole_pipeline_on_a_tiny_budget(tmp_path, capsys):
-    code = sweep.main(["--games", str(GAMES), "--seeds", "1", "--workers", "2", "--out", str(tmp_path)])
+    code = cli.main(["sweep", f"games={GAMES}", "seeds=1", "workers=2", f"out={tmp_path}"])
     out = capsys.readouterr().out
     assert code == 0, out
     runs = tmp_path / "runs"
@@ -51,7 +51,7 @@ def test_the_whole_pipeline_on_a_tiny_budget(tmp_path, capsys):
     assert record["sittings"][0]["runs_trained"] == 6 and record["wall_time_s"] > 0
 
     # a rerun finds everything finished and trains nothing
-    assert sweep.main(["--games", str(GAMES), "--seeds", "1", "--out", str(tmp_path), "--no-report"]) == 0
+    assert cli.main(["sweep", f"games={GAMES}", "seeds=1", f"out={tmp_path}", "report=false"]) == 0
     assert "nothing to train, all 6 runs have finished" in capsys.readouterr().out
 
 

@@ -1,4 +1,4 @@
-"""Published runs keep games.csv.gz (run/publish.py): written deterministically, decompressed byte for
+"""Published runs keep games.csv.gz (run/publish.py, ``scrl publish``): written deterministically, decompressed byte for
 byte, and refused for a run that has not finished (one line, exit 2, nothing changed)."""
 
 from __future__ import annotations
@@ -52,8 +52,9 @@ def test_readers_take_either_file(tmp_path):
 
 
 def run_publish(root: Path, *more: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "starcraft_rl.run.publish", str(root), *more], capture_output=True,
-                          text=True, check=False, env={**os.environ, "PYTHONPATH": str(REPO)})
+    """``scrl publish runs=ROOT more...``, the real command."""
+    return subprocess.run([sys.executable, "-m", "starcraft_rl.cli", "publish", f"runs={root}", *more],
+                          capture_output=True, text=True, check=False, env={**os.environ, "PYTHONPATH": str(REPO)})
 
 
 def test_publish_compresses_every_finished_run_and_skips_compressed_ones(tmp_path):
@@ -99,10 +100,10 @@ def test_publish_keeps_the_networks_of_the_seeds_named_only(tmp_path):
     for seed in range(3):
         folder = write_fake_run(runs / "3v3_nfs" / f"seed{seed}", bernoulli_games(20, 0.5, seed), seed=seed)
         (folder / "weights.npz").write_bytes(b"nets")
-    result = run_publish(runs, "--weights-seeds", "0")
+    result = run_publish(runs, "weights_seeds=[0]")
     assert result.returncode == 0, result.stderr
     assert sorted(p.parent.name for p in runs.rglob("weights.npz")) == ["seed0"]
     assert result.stdout.splitlines()[-1] == "removed weights.npz from 2 runs (kept: seeds 0)"
-    bad = run_publish(runs, "--weights-seeds", "zero")
-    assert bad.returncode == 2 and bad.stderr.startswith("error: --weights-seeds='zero'")
+    bad = run_publish(runs, "weights_seeds=[zero]")
+    assert bad.returncode == 2 and bad.stderr.startswith("error: ") and "zero" in bad.stderr
     assert len(bad.stderr.splitlines()) == 1 and (runs / "3v3_nfs" / "seed0" / "weights.npz").exists()

@@ -18,16 +18,21 @@ from pathlib import Path
 import pytest
 from fakeruns import bernoulli_games, write_fake_run, write_fake_sweep
 
-from starcraft_rl import sweep
+from starcraft_rl import cli, sweep
 from starcraft_rl.run import layout
-from starcraft_rl.sweep.cli import FolderLock
 from starcraft_rl.sweep.display import LineDisplay, Tracker
+from starcraft_rl.sweep.plan import FolderLock
 from starcraft_rl.sweep.pool import SINGLE_THREAD_ENV
 
 TESTS = Path(__file__).parent
 FAKE_TRAINER = (sys.executable, str(TESTS / "fake_trainer.py"))
 FROM_SCRATCH = ["3v3_nfs", "3v3_sarsa", "6v6_nfs", "6v6_sarsa"]
 REPO = TESTS.parent
+
+
+def scrl_sweep(argv: list[str], **hooks) -> int:
+    """``scrl sweep argv`` in this process; ``hooks`` (a stand-in trainer, ...) go to run_sweep."""
+    return cli.main(["sweep", *argv], **hooks)
 
 
 @pytest.fixture(scope="module")
@@ -333,9 +338,8 @@ def test_the_children_run_with_one_thread_and_a_wide_log():
 
 def test_sweep_main_runs_the_subprocesses_logs_and_records_sittings(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("FAKE_TRAINER_FAIL", "3v3_sarsa/seed0")
-    argv = ["--experiments", "6v6_incremental_sarsa", "--games", "40", "--seeds", "2", "--workers", "2"]
-    argv += ["--out", str(tmp_path)]
-    assert sweep.main(argv, trainer=FAKE_TRAINER) == 1
+    argv = ["experiments=[6v6_incremental_sarsa]", "games=40", "seeds=2", "workers=2", f"out={tmp_path}"]
+    assert scrl_sweep(argv, trainer=FAKE_TRAINER) == 1
     out = capsys.readouterr().out
     assert out.index("Plan") < out.index("1. ") < out.index("done ")
     assert "FAILED 3v3_sarsa/seed0 (failed exit 3): RuntimeError: the fake trainer was told to fail" in out
@@ -347,7 +351,7 @@ def test_sweep_main_runs_the_subprocesses_logs_and_records_sittings(tmp_path, mo
 
     # second sitting: the failure is gone, finished runs are skipped, sweep.json keeps both sittings
     monkeypatch.delenv("FAKE_TRAINER_FAIL")
-    assert sweep.main([*argv, "--no-report"], trainer=FAKE_TRAINER) == 0
+    assert scrl_sweep([*argv, "report=false"], trainer=FAKE_TRAINER) == 0
     out = capsys.readouterr().out
     assert "2 trained, 2 finished before, 0 failed" in out
     record = json.loads((tmp_path / "sweep.json").read_text())
@@ -359,13 +363,13 @@ def test_sweep_main_runs_the_subprocesses_logs_and_records_sittings(tmp_path, mo
 
     # third: nothing to train, so nothing is written
     before = snapshot(tmp_path)
-    assert sweep.main(argv, trainer=FAKE_TRAINER) == 0
+    assert scrl_sweep(argv, trainer=FAKE_TRAINER) == 0
     assert "nothing to train" in capsys.readouterr().out and snapshot(tmp_path) == before
 
 
 def test_dry_run_prints_the_plan_and_runs_nothing(tmp_path, capsys):
-    argv = ["--dry-run", "--seeds", "1", "--games", "100", "--out", str(tmp_path / "o")]
-    assert sweep.main(argv, trainer=("scrl",)) == 0
+    argv = ["dry_run=true", "seeds=1", "games=100", f"out={tmp_path / 'o'}"]
+    assert scrl_sweep(argv, trainer=("scrl",)) == 0
     out = capsys.readouterr().out
     assert "6 runs" in out
     assert f"scrl train experiment=6v6_incremental_sarsa seed=0 games=100 runs={tmp_path}/o/runs" in out
@@ -385,26 +389,29 @@ def bad_out(tmp_path: Path, kind: str) -> str:
 @pytest.mark.parametrize(
     ("argv", "named"),
     [
-        (["--games", "0"], "--games: 0"),
-        (["--games", "many"], "'many'"),
-        (["--seeds", "-1"], "--seeds: -1"),
-        (["--workers", "0"], "--workers: 0"),
-        (["--workers", "two"], "'two'"),
-        (["--opponent", "nobody"], "'nobody'"),
-        (["--experiments", "7v7_sarsa"], "7v7_sarsa"),
-        (["--launcher", "nowhere"], "'nowhere'"),
+        (["games=0"], "games=0"),
+        (["games=many"], "'many'"),
+        (["seeds=-1"], "seeds=-1"),
+        (["workers=0"], "workers=0"),
+        (["workers=two"], "'two'"),
+        (["opponent=nobody"], "'nobody'"),
+        (["experiments=[7v7_sarsa]"], "7v7_sarsa"),
+        (["experiments=6v6_nfs"], "experiments"),
+        (["launcher=nowhere"], "'nowhere'"),
+        (["frobnicate=1"], "frobnicate"),
         (["--frobnicate"], "--frobnicate"),
-        (["--out", "empty"], "--out=''"),
-        (["--out", "a file"], "is a file"),
-        (["--out", "through a file"], "is a file"),
+        (["-m", "seeds=1,2"], "--multirun"),
+        (["out", "empty"], "out=''"),
+        (["out", "a file"], "is a file"),
+        (["out", "through a file"], "is a file"),
     ],
 )
 def test_bad_input_is_one_line_exit_2_and_nothing_written(argv, named, tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
-    if argv[0] == "--out":
-        argv = ["--out", bad_out(tmp_path, argv[1]), "--games", "10"]
+    if argv[0] == "out":
+        argv = [f"out='{bad_out(tmp_path, argv[1])}'", "games=10"]
     before = snapshot(tmp_path)
-    assert sweep.main(argv, trainer=FAKE_TRAINER) == 2
+    assert scrl_sweep(argv, trainer=FAKE_TRAINER) == 2
     out, err = capsys.readouterr()
     assert out == "" and len(err.splitlines()) == 1 and err.startswith("error: ") and named in err, err
     assert snapshot(tmp_path) == before and not any(p.is_dir() for p in tmp_path.iterdir())
@@ -414,7 +421,7 @@ def test_bad_input_is_one_line_exit_2_and_nothing_written(argv, named, tmp_path,
 def test_a_read_only_out_is_refused(tmp_path, capsys):
     (tmp_path / "ro").mkdir()
     (tmp_path / "ro").chmod(0o555)
-    assert sweep.main(["--out", str(tmp_path / "ro" / "o"), "--games", "10"], trainer=FAKE_TRAINER) == 2
+    assert scrl_sweep([f"out={tmp_path / 'ro' / 'o'}", "games=10"], trainer=FAKE_TRAINER) == 2
     assert "cannot be written" in capsys.readouterr().err
 
 
@@ -429,10 +436,10 @@ def fake_published(folder: Path, games: int = 50) -> dict[str, str]:
 def test_a_quick_sweep_pointed_at_published_results_changes_nothing(tmp_path, capsys):
     published = tmp_path / "results"
     before = fake_published(published)
-    argv = ["--games", "20", "--seeds", "1", "--out", str(published)]
-    assert sweep.main(argv, trainer=FAKE_TRAINER) == 2
+    argv = ["games=20", "seeds=1", f"out={published}"]
+    assert scrl_sweep(argv, trainer=FAKE_TRAINER) == 2
     err = capsys.readouterr().err
-    assert len(err.splitlines()) == 1 and "holds a 3v3 nfs run of 50 games" in err and "--replace" in err
+    assert len(err.splitlines()) == 1 and "holds a 3v3 nfs run of 50 games" in err and "replace=true" in err
     assert snapshot(published) == before
 
 
@@ -440,8 +447,8 @@ def test_the_quick_version_of_the_makefile_goes_elsewhere_by_default(tmp_path, m
     """make reproduce-table2 GAMES=20 SEEDS=1 (no OUT=) beside a published results/: results/ stays as it was."""
     monkeypatch.chdir(tmp_path)
     before = fake_published(tmp_path / "results")
-    argv = ["--games", "20", "--seeds", "1", "--experiments", "3v3_sarsa", "--no-report"]
-    assert sweep.main(argv, trainer=FAKE_TRAINER) == 0
+    argv = ["games=20", "seeds=1", "experiments=[3v3_sarsa]", "report=false"]
+    assert scrl_sweep(argv, trainer=FAKE_TRAINER) == 0
     assert "into outputs/sweep_20games_1seeds" in capsys.readouterr().out
     assert layout.is_finished(tmp_path / "outputs/sweep_20games_1seeds/runs/3v3_sarsa/seed0", 20)
     assert snapshot(tmp_path / "results") == before
@@ -450,8 +457,8 @@ def test_the_quick_version_of_the_makefile_goes_elsewhere_by_default(tmp_path, m
 def test_replace_starts_runs_of_another_games_count_over_never_cutting_them(tmp_path, capsys):
     out = tmp_path / "o"
     write_fake_run(out / "runs/3v3_sarsa/seed0", bernoulli_games(50, 0.5, 9), "3v3", "sarsa")
-    argv = ["--games", "20", "--seeds", "1", "--experiments", "3v3_sarsa", "--out", str(out), "--no-report"]
-    assert sweep.main([*argv, "--replace"], trainer=FAKE_TRAINER) == 0
+    argv = ["games=20", "seeds=1", "experiments=[3v3_sarsa]", f"out={out}", "report=false"]
+    assert scrl_sweep([*argv, "replace=true"], trainer=FAKE_TRAINER) == 0
     assert "deleted and trained again" in capsys.readouterr().out
     folder = out / "runs/3v3_sarsa/seed0"
     assert layout.games_written(folder) == 20 and layout.is_finished(folder, 20)
@@ -465,8 +472,8 @@ def test_a_second_sweep_into_the_same_folder_is_refused(tmp_path, capsys):
     out = tmp_path / "o"
     lock = FolderLock(out)
     try:
-        argv = ["--games", "20", "--seeds", "1", "--experiments", "3v3_sarsa", "--out", str(out)]
-        assert sweep.main(argv, trainer=FAKE_TRAINER) == 2
+        argv = ["games=20", "seeds=1", "experiments=[3v3_sarsa]", f"out={out}"]
+        assert scrl_sweep(argv, trainer=FAKE_TRAINER) == 2
         assert "another sweep is running" in capsys.readouterr().err
         assert not (out / "runs").exists()
     finally:
@@ -478,8 +485,8 @@ def test_a_second_sweep_into_the_same_folder_is_refused(tmp_path, capsys):
 
 def start_sweep(out: Path, argv: list[str], env: dict) -> subprocess.Popen:
     code = (
-        "import sys; from starcraft_rl.sweep import main; "
-        f"sys.exit(main({['--out', str(out), *argv]!r}, trainer={FAKE_TRAINER!r}, status_every_s=0.5))"
+        "import sys; from starcraft_rl.cli import main; "
+        f"sys.exit(main({['sweep', f'out={out}', *argv]!r}, trainer={FAKE_TRAINER!r}, status_every_s=0.5))"
     )
     return subprocess.Popen(
         [sys.executable, "-c", code],
@@ -506,7 +513,7 @@ def alive(pid: int) -> bool:
     return state not in ("Z", "X")
 
 
-ARGV = ["--experiments", "3v3_nfs", "--games", "600", "--seeds", "3", "--workers", "2", "--no-report"]
+ARGV = ["experiments=[3v3_nfs]", "games=600", "seeds=3", "workers=2", "report=false"]
 
 
 def test_ctrl_c_stops_the_runs_records_the_sitting_and_a_rerun_resumes(tmp_path):

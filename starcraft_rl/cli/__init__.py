@@ -8,6 +8,11 @@ writable, the same run, consistent, not in use), so bad input gives one line on 
 status 2, and nothing is written. ``train`` then holds the run folder's lock while Hydra and the run
 write there. Each command function converts its DictConfig to the dataclass once and calls a plain
 function that tests call too.
+
+The studies (``sweep``, ``ablations``, ``calibration``, ``publish``) run many runs or games and write
+nothing through Hydra: each is called on the config that the preflight composed and checked, outside
+a Hydra app (the sweep and the ablations compose ``scrl train``'s config for every run themselves),
+and its return value is the exit status (1: a run failed; 128 + a signal's number when one stopped it).
 """
 
 from __future__ import annotations
@@ -37,6 +42,8 @@ class Command:
     schema: type
     summary: str
     example: str
+    study: bool = False
+    """called on the preflight's checked config, not inside a Hydra app; returns the exit status"""
 
 
 COMMANDS: dict[str, Command] = {
@@ -69,6 +76,30 @@ COMMANDS: dict[str, Command] = {
         config.ReplayConfig,
         "record one game and render it",
         "scrl replay scenario=3v3 blue=focus_fire red=builtin seed=0 game=0 out=replay.gif",
+    ),
+    "sweep": Command(
+        config.SweepConfig,
+        "the paper's experiments x seeds as scrl train runs, then Table II (make reproduce-table2)",
+        "scrl sweep games=3000 seeds=2 workers=2   (-> outputs/sweep_3000games_2seeds)",
+        study=True,
+    ),
+    "ablations": Command(
+        config.AblationsConfig,
+        "our free choices changed one at a time (conf/ablation/), a table of their effects (make ablations)",
+        "scrl ablations games=30 seeds=2 experiments=[3v3_sarsa] variants=[reward_scale_1]",
+        study=True,
+    ),
+    "calibration": Command(
+        config.CalibrationConfig,
+        "every scripted player against builtin, a markdown table (make calibration)",
+        "scrl calibration games=200 out=/tmp/calibration.md",
+        study=True,
+    ),
+    "publish": Command(
+        config.PublishConfig,
+        "store a sweep's finished runs as published: games.csv.gz, networks of some seeds (make publish)",
+        "scrl publish runs=results/runs weights_seeds=[0]",
+        study=True,
     ),
 }
 
@@ -147,6 +178,23 @@ def replay_command(cfg) -> None:
     print(_user_errors(replay, _to_object(cfg)))
 
 
+# the studies: called on the checked dataclass itself; ``hooks`` are tests' stand-ins (trainer, start, ...)
+def sweep_command(cfg: config.SweepConfig, **hooks) -> int:
+    return _entry_point("starcraft_rl.sweep.cli", "run_sweep")(cfg, **hooks)
+
+
+def ablations_command(cfg: config.AblationsConfig, **hooks) -> int:
+    return _entry_point("starcraft_rl.sweep.ablations", "run_ablations")(cfg, **hooks)
+
+
+def calibration_command(cfg: config.CalibrationConfig) -> int:
+    return _entry_point("starcraft_rl.run.calibration", "calibrate")(cfg)
+
+
+def publish_command(cfg: config.PublishConfig) -> int:
+    return _entry_point("starcraft_rl.run.publish", "publish_runs")(cfg)
+
+
 TASKS: dict[str, Callable] = {
     "duel": duel_command,
     "train": train_command,
@@ -154,6 +202,10 @@ TASKS: dict[str, Callable] = {
     "inspect": inspect_command,
     "report": report_command,
     "replay": replay_command,
+    "sweep": sweep_command,
+    "ablations": ablations_command,
+    "calibration": calibration_command,
+    "publish": publish_command,
 }
 
 
@@ -374,7 +426,9 @@ def run_hydra(command: str, argv: list[str]) -> None:
         sys.argv = saved
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, **hooks) -> int:
+    """``scrl argv``; returns the exit status. ``hooks``: keyword arguments for a study's plain function
+    (tests: a stand-in trainer, in-process runs)."""
     argv = sys.argv[1:] if argv is None else list(argv)
     if not argv:
         return fail(f"no command given; commands: {', '.join(COMMANDS)} (scrl --help for examples)")
@@ -396,7 +450,12 @@ def main(argv: list[str] | None = None) -> int:
     try:
         register_configs()
         jobs = preflight(command, rest)
-        multirun = bool(parse_hydra_args(rest).multirun)
+        args = parse_hydra_args(rest)
+        multirun = bool(args.multirun)
+        if COMMANDS[command].study and jobs and args.cfg is None:
+            if multirun:
+                raise UsageError(f"scrl {command} runs once: --multirun (-m) is not for it")
+            return TASKS[command](jobs[0].config, **hooks)
         with claim_run_folder(jobs if command == "train" else [], multirun) as state:
             if state is not None and state.status == "complete":
                 # a finished run is left as it is: Hydra does not even rewrite its .hydra/

@@ -1,7 +1,7 @@
-"""Calibration (``make calibration``): every scripted player, and the evader, as blue against red =
-``builtin`` at 3v3, 6v6 and 15v16, as one markdown table beside the real game's figures.
+"""Calibration (``scrl calibration``, ``make calibration``): every scripted player, and the evader, as
+blue against red = ``builtin`` at 3v3, 6v6 and 15v16, as one markdown table beside the real game's figures.
 
-    python -m starcraft_rl.run.calibration [--games 2000] [--seed 0] [--workers N] [--out results/calibration.md]
+    scrl calibration [games=2000] [seed=0] [workers=N] [out=results/calibration.md]   (config.CalibrationConfig)
 
 Each cell is a duel (run/duel.py ``duel_results`` and ``summarize``: the same games, the same
 numbers, as ``scrl duel``): games 0..games-1 of the seed, on ``workers`` processes (the results do
@@ -13,20 +13,20 @@ for 15 vs 16 marines against the real game's built-in AI. The file depends only 
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
-from collections.abc import Sequence
-from pathlib import Path
 
-from starcraft_rl.config import MAX_GAMES, MAX_WORKERS, DuelConfig, UsageError, count, output_file, seed
+from starcraft_rl.config import CalibrationConfig, DuelConfig, output_file
 
 RED = "builtin"
 SCENARIOS = ("3v3", "6v6", "15v16")
-GAMES = 2000
-OUT = Path("results/calibration.md")
-TIME_LIMIT = 2400  # frames: scrl duel's default (100 s at Fastest)
+GAMES = CalibrationConfig().games
+TIME_LIMIT = DuelConfig().time_limit
+"""frames: scrl duel's default (100 s at Fastest)"""
+MADE_BY = "`python -m starcraft_rl.run.calibration --games {games} --seed {seed}` (`make calibration`)"
+"""the command named in the table: kept as results/calibration.md has it, so that a rerun gives the same
+bytes (``scrl calibration games=... seed=...`` runs it today)"""
 EXCLUDED = ("legacy_builtin", "builtin_nochase")
 """variants of the opponent itself, calibrated where they are defined, not players for blue"""
 USUNIER_15V16 = {"attack_closest": 0.81, "weakest_closest": 0.10, "no_overkill": 0.68}
@@ -72,8 +72,8 @@ def format_table(rows: list[dict], games: int, run_seed: int) -> str:
         f"# Calibration: scripted players against `{RED}`",
         "",
         (f"Blue player against red = `{RED}`, {games:,} games a row (games 0..{games - 1} of seed {run_seed}), "
-        f"time limit {TIME_LIMIT} frames. Made by `python -m starcraft_rl.run.calibration --games {games} "
-        f"--seed {run_seed}` (`make calibration`). Win, draw and loss are ratios of the games (a draw: both sides "
+        f"time limit {TIME_LIMIT} frames. Made by {MADE_BY.format(games=games, seed=run_seed)}. "
+        "Win, draw and loss are ratios of the games (a draw: both sides "
         "emptied in one frame, or the time limit); the interval is the 95% Wilson interval of the win ratio. "
         "The last column is Usunier et al. 2016 (Table 1), 15 vs 16 marines against the real game's built-in "
         "AI, where they report the player."),
@@ -105,50 +105,17 @@ def format_table(rows: list[dict], games: int, run_seed: int) -> str:
     return "\n".join(lines)
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, not argparse's usage block
-        raise UsageError(message)
-
-
-def _whole(text: str) -> int:
-    try:
-        return int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-
-
-def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
-    p = _Parser(prog="python -m starcraft_rl.run.calibration", description=__doc__.split("\n\n")[0])
-    p.add_argument("--games", type=_whole, default=GAMES, help=f"games a row (default {GAMES})")
-    p.add_argument("--seed", type=_whole, default=0, help="run seed of every duel (default 0)")
-    p.add_argument("--workers", type=_whole, default=os.cpu_count() or 1, help="processes (default: all cores)")
-    p.add_argument("--out", default=str(OUT), help=f"the markdown file to write (default {OUT})")
-    args = p.parse_args(argv)
-    # the duel's own bounds (config.DuelConfig.check), under the flags' names
-    count("--games", args.games, 1, MAX_GAMES, "a count of games")
-    seed("--seed", args.seed)
-    count("--workers", args.workers, 1, MAX_WORKERS)
-    args.out = output_file("--out", args.out, (".md",), "a file name ending in .md")
-    return args
-
-
-def main(argv: Sequence[str] | None = None) -> int:
+def calibrate(cfg: CalibrationConfig) -> int:
     """Play the calibration and write its table (written under a temporary name, then renamed, so a
-    failure leaves nothing half-written). Bad input: one line, exit status 2."""
-    try:
-        args = parse_args(argv)
-    except UsageError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    rows = run_calibration(args.games, args.seed, args.workers, log=sys.stderr)
-    text = format_table(rows, args.games, args.seed)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.out.with_name(f".{args.out.name}.tmp")
+    failure leaves nothing half-written); returns 0. Bad input raises UsageError before any game."""
+    cfg.check()
+    out = output_file("out", cfg.out, (".md",), "a file name ending in .md")
+    workers = cfg.workers if cfg.workers is not None else os.cpu_count() or 1
+    rows = run_calibration(cfg.games, cfg.seed, workers, log=sys.stderr)
+    text = format_table(rows, cfg.games, cfg.seed)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.tmp")
     tmp.write_text(text)
-    tmp.replace(args.out)
-    print(f"wrote {args.out}", file=sys.stderr)
+    tmp.replace(out)
+    print(f"wrote {out}", file=sys.stderr)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,4 +1,4 @@
-"""Published run folders keep their games compressed: ``python -m starcraft_rl.run.publish RUNS``.
+"""Published run folders keep their games compressed: ``scrl publish runs=RUNS`` (make publish).
 
 A run writes ``games.csv`` (run/folder.py). A finished run (its ``summary.json`` says complete, and
 its games.csv holds exactly the summary's games) is published with ``games.csv.gz`` in its place:
@@ -12,9 +12,10 @@ and display (run/layout.py), ``check_run`` (a published folder with only games.c
 so a sweep over ``results/`` skips it), and ``train``, which decompresses it back to games.csv,
 byte for byte, before it resumes or extends the run (``decompress``). pandas reads .csv.gz itself.
 
-``python -m starcraft_rl.run.publish RUNS`` compresses every run folder under RUNS (any folder that
-run/layout.py's ``find_runs`` accepts); a run that has not finished, or is being written, is refused
-in one line (exit 2) and nothing is changed. Runs already compressed are left as they are.
+``scrl publish runs=RUNS`` compresses every run folder under RUNS (any folder that run/layout.py's
+``find_runs`` accepts); a run that has not finished, or is being written, is refused in one line
+(exit 2) and nothing is changed. Runs already compressed are left as they are. ``weights_seeds=[0]``
+then removes weights.npz from the runs of every other seed.
 """
 
 from __future__ import annotations
@@ -22,10 +23,9 @@ from __future__ import annotations
 import gzip
 import os
 import shutil
-import sys
-from collections.abc import Sequence
 from pathlib import Path
 
+from starcraft_rl.config import PublishConfig, UsageError
 from starcraft_rl.run import layout
 
 GAMES_FILE = "games.csv"
@@ -183,44 +183,21 @@ def drop_weights(runs: str | Path, keep_seeds: set[int]) -> list[Path]:
     return removed
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    import argparse
-
-    parser = argparse.ArgumentParser(prog="python -m starcraft_rl.run.publish",
-                                     description="compress every finished run's games.csv under RUNS")
-    parser.add_argument("runs", metavar="RUNS", help="a folder of run folders, e.g. results/runs")
-    parser.add_argument("--weights-seeds", default=None, metavar="K,K",
-                        help="keep weights.npz only in the runs of these seeds (e.g. 0); default: keep all")
-    try:
-        args = parser.parse_args(sys.argv[1:] if argv is None else argv)
-    except SystemExit as e:
-        return int(e.code or 0)
-    keep = None
-    if args.weights_seeds is not None:
-        try:
-            keep = {int(k) for k in args.weights_seeds.split(",")}
-            assert all(k >= 0 for k in keep)
-        except (ValueError, AssertionError):
-            print(f"error: --weights-seeds={args.weights_seeds!r}: must be seeds >= 0 separated by commas, "
-                  "e.g. 0 or 0,1", file=sys.stderr)
-            return 2
-    runs = Path(args.runs)
-    if not runs.is_dir():
-        print(f"error: runs={args.runs!r}: no such folder (the folder holding run folders)", file=sys.stderr)
-        return 2
+def publish_runs(cfg: PublishConfig) -> int:
+    """``scrl publish``: compress every finished run under ``cfg.runs``, then drop the networks of the
+    seeds not kept; returns 0. Bad input (no runs there, a run not finished) raises UsageError with
+    nothing changed."""
+    cfg.check()
+    runs = Path(cfg.runs)
     if not layout.find_runs(runs):
-        print(f"error: runs={args.runs!r} holds no run folders (<experiment>/seed<k>)", file=sys.stderr)
-        return 2
+        raise UsageError(f"runs={cfg.runs!r} holds no run folders (<experiment>/seed<k>)")
     try:
         todo, done = publish(runs)
     except PublishError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+        raise UsageError(str(e)) from None
     print(f"compressed {len(todo)} runs' games.csv into {GAMES_GZ}; {len(done)} were already compressed")
-    if keep is not None:
+    if cfg.weights_seeds is not None:
+        keep = set(cfg.weights_seeds)
         removed = drop_weights(runs, keep)
         print(f"removed weights.npz from {len(removed)} runs (kept: seeds {','.join(map(str, sorted(keep)))})")
     return 0
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,10 +1,10 @@
-"""``python -m starcraft_rl.sweep.ablations`` (``make ablations``): which of our free choices move the result.
+"""``scrl ablations`` (``make ablations``): which of our free choices move the result.
 
 The paper leaves many choices open (README: each is a config value saying it is ours). This command trains
 the four base experiments (3v3 and 6v6, online Sarsa and NFS) against ``builtin`` with today's defaults
-and with one choice changed at a time (``VARIANTS``: each a set of ``scrl train`` overrides), several
-seeds each, and writes how far each variant moves the last-1000-game win and draw ratios from the
-default, with a 95 % Welch interval over seeds (report/stats.py ``welch_difference``).
+and with one choice changed at a time (a variant: one file of ``conf/ablation/``, its ``scrl train``
+overrides), several seeds each, and writes how far each variant moves the last-1000-game win and draw
+ratios from the default, with a 95 % Welch interval over seeds (report/ablations.py).
 
 Every run is the by-hand command ``scrl train experiment=<exp> seed=<k> games=<n> opponent=builtin
 <overrides> runs=<runs>/<variant>``, so it lives in ``<runs>/<variant>/<exp>/seed<k>`` (run/layout.py).
@@ -22,64 +22,54 @@ never writes ``results/``. A runs folder inside ``results/`` is refused.
 
 from __future__ import annotations
 
-import argparse
-import csv
-import math
+import json
 import os
-import re
-import shutil
-import sys
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 from rich.console import Console
 from rich.markup import escape
 
-from starcraft_rl.report.stats import WINDOW, Difference, welch_difference
-from starcraft_rl.run import layout
-from starcraft_rl.sweep.cli import (
-    USAGE_EXIT,
-    FolderLock,
-    SweepUsageError,
-    _count,
-    _counts,
-    _Parser,
-    refuse_others,
-    shown,
+from starcraft_rl.config import (
+    ABLATION_EXPERIMENTS,
+    PUBLISHED_ABLATION_GAMES,
+    PUBLISHED_ABLATION_SEEDS,
+    AblationsConfig,
+    AblationVariant,
+    UsageError,
+    file_names,
 )
-from starcraft_rl.sweep.display import STATUS_EVERY_S, Tracker, fmt_seconds, make_display
+from starcraft_rl.report import ablations as report
+from starcraft_rl.run import layout
+from starcraft_rl.sweep.display import STATUS_EVERY_S, Tracker, fmt_seconds, make_display, print_runs
 from starcraft_rl.sweep.experiments import Experiment, load_experiments
-from starcraft_rl.sweep.plan import FolderState, Run, default_trainer, folder_state
+from starcraft_rl.sweep.plan import FolderLock, FolderState, Run, default_trainer, folder_state, refuse_others
 from starcraft_rl.sweep.pool import GRACE_S, Start, StopSignals, TrainProcess, execute
-from starcraft_rl.sweep.sittings import Sitting, SittingLog, now_utc
+from starcraft_rl.sweep.sittings import Sitting, SittingLog, now_utc, outcome_counts
 
-BASE_EXPERIMENTS = ("3v3_sarsa", "3v3_nfs", "6v6_sarsa", "6v6_nfs")
-"""the experiment files (conf/experiment) every variant is run on; not the incremental ones, whose start
-would itself be an ablated run"""
+BASE_EXPERIMENTS = ABLATION_EXPERIMENTS
 OPPONENT = "builtin"
 """every run's opponent (StarCraft's own AI is the paper's; a variant may change it)"""
-PUBLISHED_GAMES = 20_000
-PUBLISHED_SEEDS = 3
+PUBLISHED_GAMES = PUBLISHED_ABLATION_GAMES
+PUBLISHED_SEEDS = PUBLISHED_ABLATION_SEEDS
 PUBLISHED_OUT = Path("results/ablations")
 """the table, the figure and runs.csv of the published settings"""
 PUBLISHED_RUNS = Path("outputs/ablations/runs")
 """the run folders of the published settings (outputs/ is git-ignored: ~120 games.csv files)"""
 RESULTS = Path("results")
 """no runs folder may lie inside it"""
-DEFAULT = "default"
+DEFAULT = report.BASELINE
 """the name of the baseline: today's defaults, no override"""
-FIGURE = "ablations.png"
+FIGURE = report.FIGURE
 SITTINGS = "sweep.json"
 """the runs root's sittings log (sweep/sittings.py), copied beside the table"""
-_NAME = re.compile(r"^[a-z0-9_]+$")
 
 
 @dataclass(frozen=True)
 class Variant:
-    """One choice changed from the default: what it changes and the ``scrl train`` overrides that do it."""
+    """One choice changed from the default: what it changes and the ``scrl train`` overrides that do it
+    (conf/ablation/<name>.yaml, config.py AblationVariant)."""
 
     name: str
     """its runs' folder under the runs root, and its row in the table"""
@@ -94,43 +84,42 @@ class Variant:
         return tuple(o.format(games=games) for o in self.overrides)
 
 
-VARIANTS: tuple[Variant, ...] = (
-    Variant(DEFAULT, "today's defaults (end reward to the living, reward scale 1/60, raw temperature, "
-            "NFS window 50, action limit 48 frames, timeout reward -60, latency 2, builtin chases, "
-            "zero output layer)", ()),
-    Variant("end_reward_all", "end-of-game reward to every unit that decided, dead or alive (the "
-            "earlier rule), not only the living", ("agent.end_reward=all",)),
-    Variant("reward_scale_1", "rewards unscaled (reward_scale 1, a kill is worth 60) instead of 1/60",
-            ("agent.reward_scale=1.0",)),
-    Variant("temperature_scaled", "eq. 4's temperature divides Q as the networks hold it (scaled), not "
-            "in the paper's raw reward units", ("agent.temperature_units=scaled",)),
-    # nfs_window counts games and the store keeps at most that many (run/train.py drop_games_before).
-    # "All games" (algo.nfs_window={games}) is possible but its cost grows with the square of the games:
-    # measured on the 2-core machine under load, a 3000-game 3v3 NFS run took 226 s of CPU with every
-    # game kept against about 5 s with 50 (and its checkpoint held 92 MB of transitions at game 2000), so
-    # 20,000 games would take hours a run and ~1-2 GB checkpoints. A fit's cost grows with its window
-    # (five passes over every transition in it): a 6v6 NFS run against builtin spends about 70 % of its
-    # time in fits at a window of 50 (about 10 us a transition and pass), so by that share 500 games would
-    # make each of its runs about 7x longer (estimated: half an hour a run, most of the whole study), 200 about 3x.
-    # Four fits' worth of games: the largest window the study's budget holds.
-    Variant("nfs_window_200", "NFS fits on the transitions of the last 200 games, not the last 50 (all "
-            "games costs quadratically: see VARIANTS' comment)", ("algo.nfs_window=200",), ("nfs",)),
-    Variant("action_time_limit_24", "an unfinished action is cancelled after 24 frames (1 s), not 48",
-            ("agent.action_time_limit=24",)),
-    Variant("timeout_reward_0", "a game stopped by the time limit ends with reward 0, not -60 "
-            "(a draw is neither won nor lost)", ("agent.timeout_reward=0.0",)),
-    Variant("latency_0", "commands act on the next frame (latency 0), not 2 frames later",
-            ("latency=0",)),
-    Variant("builtin_nochase", "the opponent does not chase units that leave its reach "
-            "(builtin_nochase)", ("opponent=builtin_nochase",)),
-    Variant("output_init_random", "output weights start uniform in +-1/sqrt(hidden), not at 0",
-            ("algo.output_init_scale=1.0",)),
-)
-"""the default first, then one choice changed at a time (the integrator's keys ``agent.timeout_reward``,
-``latency`` and ``builtin_nochase`` are checked like every other before any run starts)"""
+def variant_dir() -> Path:
+    """conf/ablation/: one file a variant."""
+    from starcraft_rl import cli
+
+    return cli.conf_dir() / "ablation"
 
 
-def variant_names(variants: Sequence[Variant] = VARIANTS) -> tuple[str, ...]:
+def load_variant(path: Path) -> Variant:
+    """One variant file, its keys and types checked against config.py AblationVariant; UsageError in one
+    line naming the file."""
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
+
+    from starcraft_rl.cli.validate import one_line
+
+    path = Path(path)
+    file_names("variant", [path.stem], f"a variant's name ({path})")
+    try:
+        spec = OmegaConf.merge(OmegaConf.structured(AblationVariant), OmegaConf.load(path))
+        spec = OmegaConf.to_object(spec)
+    except OmegaConfBaseException as e:
+        raise UsageError(f"ablation variant {path}: {one_line(e)}") from None
+    try:
+        spec.check()
+    except UsageError as e:
+        raise UsageError(f"ablation variant {path}: {e}") from None
+    return Variant(path.stem, spec.changes, tuple(spec.overrides), tuple(spec.learners))
+
+
+def load_variants(folder: Path | None = None) -> dict[str, Variant]:
+    """Every variant of ``folder`` (default: conf/ablation/), by name, sorted by name."""
+    folder = variant_dir() if folder is None else Path(folder)
+    return {p.stem: load_variant(p) for p in sorted(folder.glob("*.yaml"))}
+
+
+def variant_names(variants: Sequence[Variant]) -> tuple[str, ...]:
     return tuple(v.name for v in variants)
 
 
@@ -184,9 +173,6 @@ def plan(
     variant, experiment and bad value. Launch order: seed by seed (an interrupted sitting has whole seeds),
     the slowest runs of a seed first (6v6 before 3v3), so the last runs of the sitting are short."""
     names = [v.name for v in variants]
-    for v in variants:
-        if not _NAME.match(v.name):
-            raise ValueError(f"variant name {v.name!r}: use lower-case letters, digits and _")
     if len(set(names)) != len(names):
         raise ValueError(f"variant names must differ: {', '.join(names)}")
     root = Path(runs_root)
@@ -224,258 +210,35 @@ def plan(
     return Plan(cells, runs, root, games, seeds)
 
 
-# ---------------------------------------------------------------- the numbers
-
-
-@dataclass(frozen=True)
-class SeedResult:
-    variant: str
-    experiment: str
-    seed: int
-    games: int
-    win_ratio: float
-    """over the last WINDOW games (all of them if fewer)"""
-    draw_ratio: float
-
-
-@dataclass(frozen=True)
-class Row:
-    """One (experiment, variant) of the table."""
-
-    experiment: str
-    variant: str
-    changes: str
-    seeds: int
-    win_ratio: float
-    """mean over seeds"""
-    draw_ratio: float
-    win_diff: Difference | None
-    """mean(variant) - mean(default), None for the default's own row"""
-    draw_diff: Difference | None
-
-
-def read_last_window(folder: Path, window: int = WINDOW) -> tuple[int, float, float]:
-    """(games, win ratio, draw ratio) over the last ``window`` games of a run's games.csv, rows that cannot
-    be read left out as the report leaves them out (report/runs.py)."""
-    import pandas as pd
-
-    games = pd.read_csv(Path(folder) / "games.csv", usecols=["game", "won", "draw"], dtype=str,
-                        on_bad_lines="skip", skip_blank_lines=True)
-    number = games.apply(pd.to_numeric, errors="coerce")
-    good = number["game"].notna() & number["won"].isin([0, 1]) & number["draw"].isin([0, 1])
-    number = number[good]
-    number = number[~number["game"].duplicated(keep="first")].sort_values("game")
-    last = number.iloc[-window:]
-    if not len(last):
-        return 0, math.nan, math.nan
-    return len(number), float(last["won"].mean()), float(last["draw"].mean())
-
-
-def collect(p: Plan) -> tuple[list[SeedResult], list[str]]:
-    """The finished runs of the plan (summary.json complete at the plan's games) and a line for each
-    planned run that has not finished (left out of the table)."""
-    results, missing = [], []
-    for run in p.runs:
-        variant, experiment = run.experiment.split("/", 1)
-        if not layout.is_finished(run.folder, run.games):
-            missing.append(run.name)
-            continue
-        n, win, draw = read_last_window(run.folder)
-        results.append(SeedResult(variant, experiment, run.seed, n, win, draw))
-    return results, missing
-
-
-def table_rows(cells: Sequence[Cell], results: Sequence[SeedResult], confidence: float = 0.95) -> list[Row]:
-    """Per cell, the seeds' mean win and draw ratios and (for a variant) their difference from the default's
-    cell of the same experiment, with a Welch interval over seeds. Rows by experiment, variants in order."""
-    by_cell: dict[tuple[str, str], list[SeedResult]] = {}
-    for r in results:
-        by_cell.setdefault((r.variant, r.experiment), []).append(r)
-
-    def values(variant: str, experiment: str, what: str) -> np.ndarray:
-        return np.array([getattr(r, what) for r in sorted(by_cell.get((variant, experiment), []),
-                                                          key=lambda r: r.seed)], dtype=float)
-
-    experiments = list(dict.fromkeys(c.experiment.name for c in cells))
-    rows = []
-    for exp in experiments:
-        for cell in (c for c in cells if c.experiment.name == exp):
-            v = cell.variant.name
-            win, draw = values(v, exp, "win_ratio"), values(v, exp, "draw_ratio")
-            if v == DEFAULT:
-                wd = dd = None
-            else:
-                wd = welch_difference(win, values(DEFAULT, exp, "win_ratio"), confidence)
-                dd = welch_difference(draw, values(DEFAULT, exp, "draw_ratio"), confidence)
-            rows.append(Row(exp, v, cell.variant.changes, len(win),
-                            float(win.mean()) if len(win) else math.nan,
-                            float(draw.mean()) if len(draw) else math.nan, wd, dd))
-    return rows
-
-
-def _f(x: float, digits: int = 3, sign: bool = False) -> str:
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "n/a"
-    return f"{x:+.{digits}f}" if sign else f"{x:.{digits}f}"
-
-
-def _interval(d: Difference | None) -> str:
-    if d is None:
-        return ""
-    if math.isnan(d.low):
-        return f"{_f(d.diff, sign=True)} (no interval: fewer than 2 seeds a side)"
-    mark = " *" if d.excludes_zero else ""
-    return f"{_f(d.diff, sign=True)} [{_f(d.low, sign=True)}, {_f(d.high, sign=True)}]{mark}"
-
-
-def write_runs_csv(results: Sequence[SeedResult], path: Path) -> None:
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["variant", "experiment", "seed", "games", "win_ratio_last_1000", "draw_ratio_last_1000"])
-        for r in results:
-            w.writerow([r.variant, r.experiment, r.seed, r.games, f"{r.win_ratio:.6f}", f"{r.draw_ratio:.6f}"])
-
-
-def write_table_csv(rows: Sequence[Row], path: Path) -> None:
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["experiment", "variant", "seeds", "win_ratio", "draw_ratio", "win_diff", "win_low",
-                    "win_high", "draw_diff", "draw_low", "draw_high", "changes"])
-        for r in rows:
-            diffs = []
-            for d in (r.win_diff, r.draw_diff):
-                diffs += ["", "", ""] if d is None else [f"{d.diff:.6f}", f"{d.low:.6f}", f"{d.high:.6f}"]
-            w.writerow([r.experiment, r.variant, r.seeds, f"{r.win_ratio:.6f}", f"{r.draw_ratio:.6f}",
-                        *diffs[:3], *diffs[3:], r.changes])
-
-
-def write_table_md(
-    rows: Sequence[Row], path: Path, games: int, seeds: int, missing: Sequence[str], wall_time_s: float | None = None
-) -> None:
-    lines = [
-        "# Ablations: one choice changed at a time",
-        "",
-        (f"Each run: {games:,} games against `{OPPONENT}`, seeds 0-{seeds - 1}; per seed the win and draw ratios "
-        f"over its last {WINDOW:,} games (all of them if fewer), then the mean over seeds. Difference: "
-        "mean(variant) - mean(default) of the same experiment, with a 95 % Welch interval over seeds "
-        "(starcraft_rl/report/stats.py); `*` marks an interval that excludes 0. "
-        "Made by `python -m starcraft_rl.sweep.ablations` (`make ablations`)."),
-        "",
-        "| experiment | variant | seeds | win ratio | win − default [95 %] | draw ratio | draw − default [95 %] |",
-        "|---|---|---:|---:|---|---:|---|",
-    ]
-    for r in rows:
-        lines.append(f"| {r.experiment} | {r.variant} | {r.seeds} | {_f(r.win_ratio)} | {_interval(r.win_diff)} | "
-                     f"{_f(r.draw_ratio)} | {_interval(r.draw_diff)} |")
-    lines += ["", "What each variant changes:", ""]
-    for name, changes in dict.fromkeys((r.variant, r.changes) for r in rows):
-        lines.append(f"- `{name}`: {changes}")
-    if wall_time_s is not None:
-        lines += ["", f"Wall time of the runs (all sittings, sweep.json beside them): {fmt_seconds(wall_time_s)}."]
-    if missing:
-        lines += ["", f"Not finished, left out ({len(missing)}): {', '.join(missing)}."]
-    path.write_text("\n".join(lines) + "\n")
-
-
-def write_figure(rows: Sequence[Row], path: Path) -> None:
-    """One row per variant, one panel per experiment: the difference from the default in last-1000 win
-    ratio, a dot and its 95 % interval, a line at 0."""
-    from matplotlib.figure import Figure
-
-    experiments = list(dict.fromkeys(r.experiment for r in rows))
-    variants = list(dict.fromkeys(r.variant for r in rows if r.variant != DEFAULT))
-    fig = Figure(figsize=(3.2 * max(len(experiments), 1) + 1.6, 0.42 * max(len(variants), 1) + 1.4),
-                 layout="constrained")
-    axes = fig.subplots(1, max(len(experiments), 1), sharex=True, sharey=True, squeeze=False)[0]
-    y = {v: i for i, v in enumerate(reversed(variants))}
-    for ax, exp in zip(axes, experiments):
-        default = next((r for r in rows if r.experiment == exp and r.variant == DEFAULT), None)
-        for r in rows:
-            if r.experiment != exp or r.win_diff is None or math.isnan(r.win_diff.diff):
-                continue
-            d = r.win_diff
-            colour = "tab:red" if d.excludes_zero else "tab:blue"
-            if not math.isnan(d.low):
-                ax.errorbar([d.diff], [y[r.variant]], xerr=[[d.diff - d.low], [d.high - d.diff]], fmt="o",
-                            color=colour, capsize=3, markersize=4)
-            else:
-                ax.plot([d.diff], [y[r.variant]], "o", color=colour, markersize=4)
-        ax.axvline(0.0, color="black", linewidth=0.8)
-        base = f" (default {_f(default.win_ratio)})" if default is not None else ""
-        ax.set_title(f"{exp}{base}", fontsize=10)
-        ax.set_xlabel("win ratio − default")
-        ax.grid(True, axis="x", alpha=0.3)
-    axes[0].set_yticks(list(y.values()), list(y.keys()))
-    axes[0].set_ylim(-0.7, len(variants) - 0.3)
-    fig.suptitle("One choice at a time: last-1000 win ratio minus the default's, 95 % Welch interval over seeds",
-                 fontsize=11)
-    fig.savefig(path, dpi=130)
-
-
 def _wall_time(runs_root: Path) -> float | None:
     """The sittings' total wall time from ``<runs>/sweep.json`` (sweep/sittings.py), None without one."""
-    import json
-
     try:
         return float(json.loads((Path(runs_root) / SITTINGS).read_text())["wall_time_s"])
     except (OSError, ValueError, KeyError, TypeError):
         return None
 
 
-def write_outputs(p: Plan, out: Path) -> tuple[list[Row], list[str]]:
+def write_outputs(p: Plan, out: Path) -> tuple[list[report.Row], list[str]]:
     """table.md, table.csv, runs.csv and the figure of the plan's finished runs, and a copy of the runs'
     sittings log (``<runs>/sweep.json``: when, how long, on what machine; if there is one), into ``out``
-    (made in a temporary folder there and moved into place, so a failure leaves the old files)."""
-    results, missing = collect(p)
-    rows = table_rows(p.cells, results)
-    out.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=".ablations-", dir=out))
-    try:
-        write_runs_csv(results, staging / "runs.csv")
-        write_table_csv(rows, staging / "table.csv")
-        write_table_md(rows, staging / "table.md", p.games, p.seeds, missing, _wall_time(p.runs_root))
-        write_figure(rows, staging / FIGURE)
-        names = ["runs.csv", "table.csv", "table.md", FIGURE]
-        sittings = Path(p.runs_root) / SITTINGS
-        if sittings.is_file():
-            shutil.copyfile(sittings, staging / SITTINGS)
-            names.append(SITTINGS)
-        for name in names:
-            os.replace(staging / name, out / name)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
-    return rows, missing
+    (report/ablations.py write_outputs)."""
+    cells = [report.Cell(c.experiment.name, c.variant.name, c.variant.changes) for c in p.cells]
+    wall = _wall_time(p.runs_root)
+    return report.write_outputs(cells, p.runs, Path(out), p.games, p.seeds, OPPONENT,
+                                None if wall is None else fmt_seconds(wall), [Path(p.runs_root) / SITTINGS])
 
 
-# ---------------------------------------------------------------- the command line
-
-
-def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
-    p = _Parser(prog="python -m starcraft_rl.sweep.ablations", description=__doc__.split("\n\n")[0])
-    p.add_argument("--games", type=_count(1, 10**7), default=PUBLISHED_GAMES, help="games a run (20000)")
-    p.add_argument("--seeds", type=_count(1, 1000), default=PUBLISHED_SEEDS, help="seeds 0..N-1 (3)")
-    p.add_argument("--workers", type=_count(1, 256), default=os.cpu_count() or 1,
-                   help="runs at once (default: all cores)")
-    p.add_argument("--out", default=None, help="table.md, table.csv, runs.csv and the figure (default: "
-                   f"{PUBLISHED_OUT} for the published settings, else outputs/ablations_<games>games_<seeds>seeds)")
-    p.add_argument("--runs", default=None, help=f"the runs root (default: {PUBLISHED_RUNS} for "
-                   f"{PUBLISHED_GAMES} games, else OUT/runs); never inside results/")
-    p.add_argument("--variants", nargs="+", default=None, metavar="NAME",
-                   help="only these variants (the default is always run); default: all")
-    p.add_argument("--experiments", nargs="+", default=None, metavar="NAME",
-                   help=f"only these of {', '.join(BASE_EXPERIMENTS)}")
-    p.add_argument("--replace", action="store_true", help="delete run folders that hold a run of another "
-                   "games count, opponent or learner and train them again (without it: refused)")
-    p.add_argument("--dry-run", action="store_true", help="print the plan and stop")
-    return p.parse_args(argv)
+# ---------------------------------------------------------------- the command
 
 
 @dataclass
 class Setup:
-    args: argparse.Namespace
+    config: AblationsConfig
     out: Path
     plan: Plan
     states: dict[str, FolderState]
+    workers: int
+    """runs at once (config.workers, or every core)"""
 
     @property
     def others(self) -> list[Run]:
@@ -486,62 +249,58 @@ class Setup:
         return [r for r in self.plan.runs if self.states[r.name].kind != "finished"]
 
 
-def _chosen(kind: str, names: Sequence[str] | None, known: Sequence[str]) -> list[str]:
-    if not names:
-        return list(known)
-    unknown = [n for n in names if n not in known]
-    if unknown:
-        raise SweepUsageError(f"--{kind} {' '.join(unknown)}: not one of {', '.join(known)}")
-    return [n for n in known if n in names]
-
-
 def prepare(
-    argv: Sequence[str] | None,
+    cfg: AblationsConfig,
     trainer: Sequence[str] | None = None,
-    variants: Sequence[Variant] = VARIANTS,
+    known: Sequence[Variant] | None = None,
 ) -> Setup:
-    """Parse and check everything (every run's overrides composed as scrl train composes them), plan the
-    runs and look at their folders; SweepUsageError (one line) if anything is wrong."""
-    args = parse_args(argv)
-    known = variant_names(variants)
-    if DEFAULT not in known:
-        raise SweepUsageError(f"the variants must include {DEFAULT!r}, the baseline of every difference")
-    names = _chosen("variants", args.variants, known)
-    if DEFAULT not in names:
-        names = [DEFAULT, *names]
-    names = [n for n in known if n in names]
-    experiments = _chosen("experiments", args.experiments, BASE_EXPERIMENTS)
-    published = (args.games == PUBLISHED_GAMES and args.seeds == PUBLISHED_SEEDS
-                 and len(names) == len(known) and len(experiments) == len(BASE_EXPERIMENTS))
-    if args.out is not None:
-        out = Path(args.out)
+    """Check what the config names (every run's overrides composed as scrl train composes them, the
+    folders), plan the runs and look at their folders; UsageError (one line) if anything is wrong.
+    ``known``: the variants to choose from (default: conf/ablation/); ``trainer``: scrl (tests)."""
+    cfg.check()
+    known = list(load_variants().values()) if known is None else list(known)
+    by_name = {v.name: v for v in known}
+    if DEFAULT not in by_name:
+        raise UsageError(f"the variants must include {DEFAULT!r}, the baseline of every difference")
+    names = list(by_name) if cfg.variants is None else list(cfg.variants)
+    unknown = [n for n in names if n not in by_name]
+    if unknown:
+        raise UsageError(f"variants=[{','.join(unknown)}]: not one of {', '.join(by_name)}")
+    names = [DEFAULT, *(n for n in names if n != DEFAULT)]
+    experiments = list(BASE_EXPERIMENTS if cfg.experiments is None else
+                       [e for e in BASE_EXPERIMENTS if e in cfg.experiments])
+    published = (cfg.games == PUBLISHED_GAMES and cfg.seeds == PUBLISHED_SEEDS
+                 and set(names) == set(by_name) and len(experiments) == len(BASE_EXPERIMENTS))
+    if cfg.out is not None:
+        out = Path(cfg.out)
     elif published:
         out = PUBLISHED_OUT
     else:
-        out = Path("outputs") / f"ablations_{args.games}games_{args.seeds}seeds"
-    if args.runs is not None:
-        runs_root = Path(args.runs)
-    elif args.games == PUBLISHED_GAMES and args.out is None:
+        out = Path("outputs") / f"ablations_{cfg.games}games_{cfg.seeds}seeds"
+    if cfg.runs is not None:
+        runs_root = Path(cfg.runs)
+    elif cfg.games == PUBLISHED_GAMES and cfg.out is None:
         runs_root = PUBLISHED_RUNS  # the same runs, whatever subset of them is asked for
     else:
         runs_root = out / "runs"
     if runs_root.resolve().is_relative_to(RESULTS.resolve()):
-        raise SweepUsageError(f"--runs {runs_root}: the run folders do not go inside {RESULTS}/ (too big to "
-                              "publish); choose a folder elsewhere, e.g. under outputs/")
+        raise UsageError(f"runs={runs_root}: the run folders do not go inside {RESULTS}/ (too big to "
+                         "publish); choose a folder elsewhere, e.g. under outputs/")
     try:
-        layout.check_output_folder("--out", out)
-        layout.check_output_folder("--runs", runs_root)
+        layout.check_output_folder("out", out)
+        layout.check_output_folder("runs", runs_root)
     except ValueError as e:
-        raise SweepUsageError(str(e)) from None
-    chosen = [v for v in variants if v.name in names]
+        raise UsageError(str(e)) from None
+    chosen = [by_name[n] for n in names]
     trainer = tuple(trainer) if trainer is not None else default_trainer()
     try:
-        p = plan(chosen, experiments, args.seeds, args.games, runs_root, trainer)
+        p = plan(chosen, experiments, cfg.seeds, cfg.games, runs_root, trainer)
     except ValueError as e:
-        raise SweepUsageError(str(e)) from None
-    setup = Setup(args, out, p, {r.name: folder_state(r) for r in p.runs})
-    if not args.replace:
-        refuse_others(setup.others, setup.states, f"--runs {runs_root}", "this trains", "--runs")
+        raise UsageError(str(e)) from None
+    workers = cfg.workers if cfg.workers is not None else os.cpu_count() or 1
+    setup = Setup(cfg, out, p, {r.name: folder_state(r) for r in p.runs}, workers)
+    if not cfg.replace:
+        refuse_others(setup.others, setup.states, f"runs={runs_root}", "this trains", "runs")
     return setup
 
 
@@ -551,7 +310,7 @@ def print_plan(console: Console, setup: Setup) -> None:
     console.print(
         f"[bold]Ablations[/]: {len(p.runs)} runs ({len(p.cells)} variant x experiment cells, {n_variants} "
         f"variants with the default, x {p.seeds} seeds, {p.games:,} games each against {OPPONENT}) into "
-        f"{escape(str(p.runs_root))}, {setup.args.workers} at a time; table and figure to "
+        f"{escape(str(p.runs_root))}, {setup.workers} at a time; table and figure to "
         f"{escape(str(setup.out))}",
         soft_wrap=True,
     )
@@ -559,42 +318,29 @@ def print_plan(console: Console, setup: Setup) -> None:
         over = " ".join(v.overrides_for(p.games)) or "(no override)"
         only = "" if set(v.learners) >= {"sarsa", "nfs"} else f"  [dim]({'/'.join(v.learners)} only)[/]"
         console.print(f"  {v.name:22s} {escape(over)}{only}", soft_wrap=True)
-    for i, run in enumerate(p.runs, 1):
-        state = setup.states[run.name]
-        mark = {
-            "finished": "  [dim](finished: skipped)[/]",
-            "partial": f"  [dim](resumes from its last checkpoint; {state.games} games in games.csv)[/]",
-            "other": f"  [yellow](holds {escape(state.holds)}: deleted and trained again)[/]",
-        }.get(state.kind, "")
-        console.print(f"{i:4d}. {escape(shown(run.command))}{mark}", soft_wrap=True)
+    print_runs(console, p.runs, setup.states)
 
 
-def main(
-    argv: Sequence[str] | None = None,
+def run_ablations(
+    cfg: AblationsConfig,
     trainer: Sequence[str] | None = None,
     start: Start = TrainProcess,
-    variants: Sequence[Variant] = VARIANTS,
+    variants: Sequence[Variant] | None = None,
     status_every_s: float = STATUS_EVERY_S,
     grace_s: float = GRACE_S,
 ) -> int:
-    """The ablations; returns 0, 1 if a run failed, 2 for bad input, 128 + the signal that stopped it."""
+    """The ablations; returns 0, 1 if a run failed, 128 + the signal that stopped it; bad input raises
+    UsageError before anything is written. ``variants`` (default: conf/ablation/), ``trainer`` and
+    ``start`` are stand-ins for tests."""
     console = Console(highlight=False)
-    try:
-        setup = prepare(argv, trainer, variants)
-    except SweepUsageError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return USAGE_EXIT
+    setup = prepare(cfg, trainer, variants)
     print_plan(console, setup)
-    if setup.args.dry_run:
+    if cfg.dry_run:
         return 0
     p, out = setup.plan, setup.out
     failed: list = []
     if setup.todo:
-        try:
-            lock = FolderLock(p.runs_root)
-        except SweepUsageError as e:
-            print(f"error: {e}", file=sys.stderr)
-            return USAGE_EXIT
+        lock = FolderLock(p.runs_root, "runs")
         try:
             code, failed = _train(console, setup, start, status_every_s, grace_s)
         finally:
@@ -611,24 +357,24 @@ def main(
 
 def _train(console: Console, setup: Setup, start: Start, status_every_s: float, grace_s: float):
     """Train what is not finished through the sweep's pool; (exit code if stopped by a signal, failures)."""
-    args, p = setup.args, setup.plan
-    log = SittingLog(p.runs_root, Sitting(started=now_utc(), games=p.games, seeds=p.seeds, workers=args.workers,
+    p = setup.plan
+    log = SittingLog(p.runs_root, Sitting(started=now_utc(), games=p.games, seeds=p.seeds, workers=setup.workers,
                                           opponent=OPPONENT, launcher="local", runs_planned=len(p.runs)))
     ended = []
 
     def on_outcome(o) -> None:
         ended.append(o)
-        log.update(**_counts(ended))
+        log.update(**outcome_counts(ended))
 
     with StopSignals() as signals:
-        tracker = Tracker(setup.todo, args.workers)
+        tracker = Tracker(setup.todo, setup.workers)
         display = make_display(console, tracker, status_every_s)
         try:
-            result = execute(p.runs, args.workers, start, display, tracker, on_outcome,
+            result = execute(p.runs, setup.workers, start, display, tracker, on_outcome,
                              frozenset(r.name for r in setup.others), grace_s=grace_s, stop=signals)
         finally:
             display.close()
-    counts = _counts(result.outcomes)
+    counts = outcome_counts(result.outcomes)
     record = log.update(**counts, interrupted=result.signum is not None)
     failed = [o for o in result.outcomes if o.status in ("failed", "blocked")]
     console.print(
@@ -644,11 +390,3 @@ def _train(console: Console, setup: Setup, start: Start, status_every_s: float, 
         console.print("Stopped; rerun the same command to resume (finished runs are skipped).", soft_wrap=True)
         return 128 + result.signum, failed
     return None, failed
-
-
-if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        sys.exit(130)

@@ -7,16 +7,42 @@ On a terminal, rich bars (redrawn by the sweep's loop, no thread of their own); 
 
 from __future__ import annotations
 
+import os
+import shlex
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from rich.console import Console
 from rich.markup import escape
 
-from starcraft_rl.sweep.plan import Run
+from starcraft_rl.sweep.plan import FolderState, Run
 
 STATUS_EVERY_S = 60.0
+
+
+def shown(command: Sequence[str]) -> str:
+    """A command as it is printed: the trainer relative to the current folder when it is inside it."""
+    head = command[0]
+    if os.path.isabs(head) and Path(head).resolve().is_relative_to(Path.cwd().resolve()):
+        head = os.path.relpath(head)
+    return shlex.join([head, *command[1:]])
+
+
+def print_runs(console: Console, runs: Sequence[Run], states: Mapping[str, FolderState]) -> None:
+    """The plan's runs, numbered in launch order: each one's command, the run it waits for, and what its
+    folder holds (finished: skipped; partial: resumed; another run: deleted and trained again)."""
+    width = max(3, len(str(len(runs))))
+    for i, run in enumerate(runs, 1):
+        state = states[run.name]
+        mark = {
+            "finished": "  [dim](finished: skipped)[/]",
+            "partial": f"  [dim](resumes from its last checkpoint; {state.games} games in games.csv)[/]",
+            "other": f"  [yellow](holds {escape(state.holds)}: deleted and trained again)[/]",
+        }.get(state.kind, "")
+        after = f"  [dim](after {run.after})[/]" if run.after else ""
+        console.print(f"{i:{width}d}. {escape(shown(run.command))}{after}{mark}", soft_wrap=True)
 
 
 def fmt_seconds(s: float) -> str:

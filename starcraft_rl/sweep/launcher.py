@@ -1,4 +1,4 @@
-"""The same runs through a Hydra launcher (``--launcher submitit_slurm``, docs/cluster.md): one
+"""The same runs through a Hydra launcher (``scrl sweep launcher=submitit_slurm``, docs/cluster.md): one
 ``scrl train --multirun`` per experiment with its seeds swept, in two stages (the experiments that start
 from scratch, then those that start from their runs). Outcomes are read back from the run folders.
 """

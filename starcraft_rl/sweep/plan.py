@@ -9,12 +9,15 @@ the by-hand command of its experiment file with the sweep's knobs; Hydra puts it
 from __future__ import annotations
 
 import dataclasses
+import fcntl
+import os
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from starcraft_rl.config import UsageError
 from starcraft_rl.run import layout
 from starcraft_rl.sweep.experiments import Experiment
 
@@ -145,3 +148,36 @@ def folder_state(run: Run) -> FolderState:
     if written or recorded is not None or (run.folder / "checkpoints").is_dir():
         return FolderState("partial", written)
     return FolderState("new", written)
+
+
+def refuse_others(others: Sequence[Run], states: dict, where: str, what: str, key: str) -> None:
+    """UsageError (one line) naming the first of ``others``, folders holding other runs than those
+    planned, unless there are none (the sweep's and the ablations' check before any work)."""
+    if not others:
+        return
+    first = others[0]
+    more = f" (and {len(others) - 1} more run folders)" if len(others) > 1 else ""
+    raise UsageError(
+        f"{where}: {first.folder} holds {states[first.name].holds}{more}, but {what} "
+        f"{first.games} games against {first.opponent}: choose another {key}=, or add replace=true to delete "
+        "those runs and train them again"
+    )
+
+
+class FolderLock:
+    """An exclusive lock on the sweep's output folder (flock, released when the process ends however it
+    ends): a second sweep into the same folder would train the same runs twice."""
+
+    def __init__(self, folder: Path, key: str = "out"):
+        folder.mkdir(parents=True, exist_ok=True)
+        self.fd = os.open(folder, os.O_RDONLY)
+        try:
+            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(self.fd)
+            raise UsageError(
+                f"{key}={folder}: another sweep is running into this folder; wait for it or stop it"
+            ) from None
+
+    def release(self) -> None:
+        os.close(self.fd)

@@ -11,6 +11,7 @@ import json
 import os
 import platform
 import time
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from datetime import datetime, timezone
 from importlib import metadata
@@ -107,3 +108,13 @@ class SittingLog:
         tmp.write_text(json.dumps(self.record, indent=2) + "\n")
         os.replace(tmp, self.path)
         return self.record
+
+
+def outcome_counts(outcomes: Sequence) -> dict:
+    """What the sitting's entry records of the runs that ended (sweep/pool.py Outcome)."""
+    return {
+        "runs_trained": sum(o.status == "done" for o in outcomes),
+        "runs_skipped": sum(o.status == "finished" for o in outcomes),
+        "runs_failed": [o.run.name for o in outcomes if o.status in ("failed", "blocked")],
+        "runs_interrupted": [o.run.name for o in outcomes if o.status == "interrupted"],
+    }
