@@ -4,6 +4,7 @@ configs import nothing above them."""
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import starcraft_rl
@@ -17,8 +18,10 @@ def _module_name(path: Path) -> str:
 
 
 def import_graph() -> dict[str, set[str]]:
-    """module -> the package's modules it imports anywhere in its file (functions included); an
-    import of ``a.b.c`` counts as one of the deepest module of the package that exists."""
+    """module -> the package's modules it imports anywhere in its file (functions included), and those
+    it names for importlib (``_entry_point("starcraft_rl.run.train", ...)``,
+    ``"starcraft_rl.run.evaluate:check_paths"``: cli/ imports its commands so); an import of ``a.b.c`` counts as one of the deepest module of the package that
+    exists."""
     files = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
     graph: dict[str, set[str]] = {name: set() for name in files}
     for name, path in files.items():
@@ -32,6 +35,12 @@ def import_graph() -> dict[str, set[str]]:
                 if node.level:
                     base = ".".join(package.split(".")[: len(package.split(".")) - node.level + 1] + ([base] if base else []))
                 targets = [f"{base}.{alias.name}" for alias in node.names] + [base]
+            elif isinstance(node, ast.Constant) and isinstance(node.value, str):
+                if re.fullmatch(r"starcraft_rl(\.\w+)+:\w+", node.value):  # "module:function"
+                    targets = [node.value.partition(":")[0]]
+            elif isinstance(node, ast.Call) and getattr(node.func, "id", getattr(node.func, "attr", "")) in (
+                    "_entry_point", "import_module") and node.args and isinstance(node.args[0], ast.Constant):
+                targets = [str(node.args[0].value)]
             for target in targets:
                 while target and target not in files:
                     target = target.rpartition(".")[0]

@@ -12,6 +12,11 @@ function that tests call too.
 Imports of Hydra, OmegaConf and the commands' own modules are inside the functions that need them, to
 keep them lazy: ``scrl --help`` and a misspelt command answer without them, and a command imports only
 its own module (numba, torch and matplotlib are what the commands' modules bring).
+
+The studies (``sweep``, ``ablations``, ``calibration``, ``publish``) run many runs or games and write
+nothing through Hydra: each is called on the config that the preflight composed and checked, outside
+a Hydra app (the sweep and the ablations compose ``scrl train``'s config for every run themselves),
+and its return value is the exit status (1: a run failed; 128 + a signal's number when one stopped it).
 """
 
 from __future__ import annotations
@@ -25,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from starcraft_rl import config
+from starcraft_rl import conf, config
 from starcraft_rl.config import UsageError
 from starcraft_rl.run import layout
 
@@ -44,42 +49,70 @@ class Command:
     paths: str = ""
     """``module:function`` that checks the command's paths (starcraft_rl/paths.py), called with the
     checked config before Hydra runs; imported then, since it imports the command's own module"""
+    study: bool = False
+    """called on the preflight's checked config, not inside a Hydra app; returns the exit status"""
 
 
 COMMANDS: dict[str, Command] = {
     "duel": Command(
-        config.DuelConfig,
+        conf.SCHEMAS["duel"],
         "play scripted players against each other; win rate with a 95% interval, games per second",
         "scrl duel scenario=3v3 blue=attack_closest red=focus_fire games=10000 seed=0",
     ),
     "train": Command(
-        config.TrainConfig,
+        conf.SCHEMAS["train"],
         "train the agent with online Sarsa or neural-fitted Sarsa (run folder: runs/EXPERIMENT/seedN)",
         "scrl train algo=nfs scenario=3v3 seed=0   (or experiment=3v3_nfs)",
     ),
     "evaluate": Command(
-        config.EvaluateConfig,
+        conf.SCHEMAS["evaluate"],
         "play a trained run's greedy agent against a scripted player; win rate with a 95% interval",
         "scrl evaluate run=runs/3v3_nfs/seed0 games=1000 opponent=builtin",
         "starcraft_rl.run.evaluate:check_paths",
     ),
     "inspect": Command(
-        config.InspectConfig,
+        conf.SCHEMAS["inspect"],
         "draw one unit's vision grids at one frame of a scripted game",
         "scrl inspect scenario=3v3 seed=0 frame=40 unit=0 out=grids.png",
         "starcraft_rl.viz.inspect:check_paths",
     ),
     "report": Command(
-        config.ReportConfig,
+        conf.SCHEMAS["report"],
         "tables and figures from finished runs",
         "scrl report runs=runs   (writes beside the runs; out=... for another folder)",
         "starcraft_rl.report:check_paths",
     ),
     "replay": Command(
-        config.ReplayConfig,
+        conf.SCHEMAS["replay"],
         "record one game and render it",
         "scrl replay scenario=3v3 blue=focus_fire red=builtin seed=0 game=0 out=replay.gif",
         "starcraft_rl.viz.replay:check_paths",
+    ),
+    "sweep": Command(
+        conf.SCHEMAS["sweep"],
+        "the paper's experiments x seeds as scrl train runs, then Table II (make reproduce-table2)",
+        "scrl sweep games=3000 seeds=2 workers=2   (-> outputs/sweep_3000games_2seeds)",
+        study=True,
+    ),
+    "ablations": Command(
+        conf.SCHEMAS["ablations"],
+        "our free choices changed one at a time (conf/ablation/), a table of their effects (make ablations)",
+        "scrl ablations games=30 seeds=2 experiments=[3v3_sarsa] variants=[reward_scale_1]",
+        study=True,
+    ),
+    "calibration": Command(
+        conf.SCHEMAS["calibration"],
+        "every scripted player against builtin, a markdown table (make calibration)",
+        "scrl calibration games=200 out=/tmp/calibration.md",
+        "starcraft_rl.run.calibration:check_paths",
+        study=True,
+    ),
+    "publish": Command(
+        conf.SCHEMAS["publish"],
+        "store a sweep's finished runs as published: games.csv.gz, networks of some seeds (make publish)",
+        "scrl publish runs=results/runs weights_seeds=[0]",
+        "starcraft_rl.run.publish:check_paths",
+        study=True,
     ),
 }
 
@@ -162,6 +195,23 @@ def replay_command(cfg) -> None:
     print(_user_errors(replay, _to_object(cfg), _say))
 
 
+# the studies: called on the checked dataclass itself; ``hooks`` are tests' stand-ins (trainer, start, ...)
+def sweep_command(cfg: config.SweepConfig, **hooks) -> int:
+    return _entry_point("starcraft_rl.sweep.cli", "run_sweep")(cfg, **hooks)
+
+
+def ablations_command(cfg: config.AblationsConfig, **hooks) -> int:
+    return _entry_point("starcraft_rl.sweep.ablations", "run_ablations")(cfg, **hooks)
+
+
+def calibration_command(cfg: config.CalibrationConfig) -> int:
+    return _entry_point("starcraft_rl.run.calibration", "calibrate")(cfg)
+
+
+def publish_command(cfg: config.PublishConfig) -> int:
+    return _entry_point("starcraft_rl.run.publish", "publish_runs")(cfg)
+
+
 TASKS: dict[str, Callable] = {
     "duel": duel_command,
     "train": train_command,
@@ -169,43 +219,21 @@ TASKS: dict[str, Callable] = {
     "inspect": inspect_command,
     "report": report_command,
     "replay": replay_command,
+    "sweep": sweep_command,
+    "ablations": ablations_command,
+    "calibration": calibration_command,
+    "publish": publish_command,
 }
 
 
-# --- configuration ------------------------------------------------------------------------------
-def conf_dir() -> Path:
-    """The ``conf/`` folder: beside the package in a checkout or an editable install."""
-    here = Path(__file__).resolve().parent.parent  # the package folder
-    for candidate in (here.parent / "conf", here / "conf"):
-        if (candidate / "duel.yaml").is_file():
-            return candidate
-    raise UsageError(
-        f"cannot find the config folder conf/ beside {here}: run from a checkout (pip install -e .)"
-    )
-
-
-def algo_choices() -> tuple[str, ...]:
-    """The learners (learn/__init__.py LEARNERS), each selected by its conf/algo/<name>.yaml."""
-    from starcraft_rl.learn import LEARNERS
-
-    return tuple(sorted(LEARNERS))
-
-
-def register_configs() -> None:
-    from hydra.core.config_store import ConfigStore
-
-    store = ConfigStore.instance()
-    for name, command in COMMANDS.items():
-        store.store(name=f"{name}_schema", node=command.schema)
-
-
-def experiment_choices() -> tuple[str, ...]:
-    """The experiments: one file each in conf/experiment/ (the repository's experiments/ folder)."""
-    return tuple(sorted(p.stem for p in (conf_dir() / "experiment").glob("*.yaml")))
+# --- configuration: starcraft_rl/conf.py ------------------------------------------------------------
+conf_dir = conf.conf_dir
+experiment_choices = conf.experiment_choices
+register_configs = conf.register_configs
 
 
 def groups_of(command: str) -> dict[str, tuple[str, ...]]:
-    return {"algo": algo_choices(), "experiment": experiment_choices()} if command == "train" else {}
+    return {"algo": conf.algo_choices(), "experiment": conf.experiment_choices()} if command == "train" else {}
 
 
 # --- checking the command line before Hydra runs ----------------------------------------------
@@ -246,7 +274,8 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
     from omegaconf import OmegaConf
     from omegaconf.errors import MissingMandatoryValue, OmegaConfBaseException
 
-    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_override, one_line
+    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_override
+    from starcraft_rl.conf import one_line
 
     args = parse_hydra_args(argv)
     if args.help or args.hydra_help or args.shell_completion or args.info:
@@ -392,7 +421,9 @@ def run_hydra(command: str, argv: list[str]) -> None:
         sys.argv = saved
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, **hooks) -> int:
+    """``scrl argv``; returns the exit status. ``hooks``: keyword arguments for a study's plain function
+    (tests: a stand-in trainer, in-process runs)."""
     argv = sys.argv[1:] if argv is None else list(argv)
     if not argv:
         return fail(f"no command given; commands: {', '.join(COMMANDS)} (scrl --help for examples)")
@@ -409,12 +440,17 @@ def main(argv: list[str] | None = None) -> int:
     from hydra.errors import HydraException
     from omegaconf.errors import OmegaConfBaseException
 
-    from starcraft_rl.cli.validate import one_line
+    from starcraft_rl.conf import one_line
 
     try:
         register_configs()
         jobs = preflight(command, rest)
-        multirun = bool(parse_hydra_args(rest).multirun)
+        args = parse_hydra_args(rest)
+        multirun = bool(args.multirun)
+        if COMMANDS[command].study and jobs and args.cfg is None:
+            if multirun:
+                raise UsageError(f"scrl {command} runs once: --multirun (-m) is not for it")
+            return TASKS[command](jobs[0].config, **hooks)
         with claim_run_folder(jobs if command == "train" else [], multirun) as state:
             if state is not None and state.status == "complete":
                 # a finished run is left as it is: Hydra does not even rewrite its .hydra/

@@ -1,6 +1,7 @@
 """The command line's overrides: their keys and the types of their values, checked against a
 command's structured config before Hydra runs, and Hydra's and OmegaConf's errors condensed to
-one line. The values themselves are checked by each config's own ``check()`` (config.py).
+one line (starcraft_rl/conf.py ``one_line``). The values themselves are checked by each config's own
+``check()`` (config.py).
 
 A problem is raised as ``UsageError`` whose message is one line naming the bad key or value and
 what is allowed; ``scrl`` prints it as ``error: <message>`` and exits with status 2.
@@ -15,7 +16,7 @@ from typing import Any
 
 from starcraft_rl.config import UsageError, one_of
 
-__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_override", "one_line"]
+__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_override"]
 
 MAX_SWEEP_JOBS = 200  # a multirun sweep larger than this is checked only for its first jobs
 
@@ -91,22 +92,3 @@ def check_override(command: str, schema: type, groups: dict[str, tuple[str, ...]
         raise UsageError(f"'{key}' is a group of settings; set one of {allowed}")
     for value in _values(override):
         _check_type(key, value, tp)
-
-
-def one_line(ex: BaseException) -> str:
-    """Condense a Hydra/OmegaConf exception (and its cause) to one line without Hydra's boilerplate."""
-    parts: list[str] = []
-    seen: BaseException | None = ex
-    while seen is not None and len(parts) < 3:
-        for line in str(seen).splitlines():
-            line = line.strip()
-            if line and not line.startswith(("See https://", "Set the environment variable")):
-                if line not in parts:
-                    parts.append(line)
-                break
-        seen = seen.__cause__
-    full_key = getattr(ex.__cause__, "full_key", None) or getattr(ex, "full_key", None)
-    text = ": ".join(parts) or type(ex).__name__
-    if full_key and str(full_key) not in text:
-        text += f" (key '{full_key}')"
-    return text

@@ -65,10 +65,8 @@ def run_time_limit(folder: Path) -> int:
     """A run's time limit in frames, from its identity (run/folder.py ``recorded_identity``:
     identity.json, else a published run's .hydra/config.yaml, a setting the folder predates taking
     its default); TrainConfig's default where neither says (a folder of summary.json alone)."""
-    from starcraft_rl.run.folder import (  # torch (checkpoints): only if asked
-        RunFolderError,
-        recorded_identity,
-    )
+    # torch (run/checkpoint.py): only when a run's time limit is asked for
+    from starcraft_rl.run.folder import RunFolderError, recorded_identity
 
     try:
         ident, _ = recorded_identity(Path(folder))

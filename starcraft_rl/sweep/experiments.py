@@ -14,6 +14,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from starcraft_rl.conf import conf_dir, experiment_choices, one_line, register_configs
+
 _ROOT = "@runs"
 """a stand-in runs root, so that an ``init`` under the real one can be told from any other path"""
 
@@ -39,9 +41,7 @@ class Experiment:
 
 def experiment_names() -> tuple[str, ...]:
     """Every experiment file's name (conf/experiment/*.yaml)."""
-    from starcraft_rl import cli
-
-    return cli.experiment_choices()
+    return experiment_choices()
 
 
 def _init_run(init: str | None, seed: int) -> tuple[str | None, str | None]:
@@ -66,19 +66,16 @@ def load_experiments(
     from omegaconf import OmegaConf
     from omegaconf.errors import OmegaConfBaseException
 
-    from starcraft_rl import cli
-    from starcraft_rl.cli.validate import one_line
-
     known = experiment_names()
     names = list(known if names is None else names)
     unknown = [n for n in names if n not in known]
     if unknown:
         raise ValueError(f"unknown experiments {', '.join(unknown)}; known: {', '.join(known)}")
-    cli.register_configs()
+    register_configs()
     found: dict[str, Experiment] = {}
     GlobalHydra.instance().clear()
     try:
-        with initialize_config_dir(config_dir=str(cli.conf_dir()), version_base="1.3"):
+        with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3"):
             for name in names:
                 try:
                     cfg = compose("train", overrides=[f"experiment={name}", f"runs={_ROOT}", *overrides])

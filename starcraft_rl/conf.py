@@ -1,0 +1,80 @@
+"""Where the Hydra configs live, and how Hydra knows the structured configs behind them.
+
+``conf/`` (beside the package in a checkout or an editable install) holds one ``<command>.yaml`` per
+command over the dataclass ``SCHEMAS`` names (registered in Hydra's ConfigStore as
+``<command>_schema``), the learner files ``conf/algo/``, the experiments ``conf/experiment`` (a link to
+the repository's ``experiments/``) and the ablation variants ``conf/ablation/``. The command line
+(cli/) and the studies that compose ``scrl train``'s config for their runs (sweep/) both read them
+from here; ``one_line`` condenses Hydra's and OmegaConf's errors for both.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from starcraft_rl import config
+from starcraft_rl.config import UsageError
+from starcraft_rl.registry import LEARNERS
+
+SCHEMAS: dict[str, type] = {
+    "duel": config.DuelConfig,
+    "train": config.TrainConfig,
+    "evaluate": config.EvaluateConfig,
+    "inspect": config.InspectConfig,
+    "report": config.ReportConfig,
+    "replay": config.ReplayConfig,
+    "sweep": config.SweepConfig,
+    "ablations": config.AblationsConfig,
+    "calibration": config.CalibrationConfig,
+    "publish": config.PublishConfig,
+}
+"""each command's structured config: conf/<command>.yaml's defaults name ``<command>_schema``"""
+
+
+def conf_dir() -> Path:
+    """The ``conf/`` folder: beside the package in a checkout or an editable install."""
+    here = Path(__file__).resolve().parent  # the package folder
+    for candidate in (here.parent / "conf", here / "conf"):
+        if (candidate / "duel.yaml").is_file():
+            return candidate
+    raise UsageError(
+        f"cannot find the config folder conf/ beside {here}: run from a checkout (pip install -e .)"
+    )
+
+
+def algo_choices() -> tuple[str, ...]:
+    """The learners (registry.LEARNERS), each selected by its conf/algo/<name>.yaml."""
+    return tuple(sorted(LEARNERS))
+
+
+def register_configs() -> None:
+    """Every command's structured config in Hydra's ConfigStore (``<command>_schema``)."""
+    from hydra.core.config_store import ConfigStore  # hydra: only when a config is composed
+
+    store = ConfigStore.instance()
+    for name, schema in SCHEMAS.items():
+        store.store(name=f"{name}_schema", node=schema)
+
+
+def experiment_choices() -> tuple[str, ...]:
+    """The experiments: one file each in conf/experiment/ (the repository's experiments/ folder)."""
+    return tuple(sorted(p.stem for p in (conf_dir() / "experiment").glob("*.yaml")))
+
+
+def one_line(ex: BaseException) -> str:
+    """Condense a Hydra/OmegaConf exception (and its cause) to one line without Hydra's boilerplate."""
+    parts: list[str] = []
+    seen: BaseException | None = ex
+    while seen is not None and len(parts) < 3:
+        for line in str(seen).splitlines():
+            line = line.strip()
+            if line and not line.startswith(("See https://", "Set the environment variable")):
+                if line not in parts:
+                    parts.append(line)
+                break
+        seen = seen.__cause__
+    full_key = getattr(ex.__cause__, "full_key", None) or getattr(ex, "full_key", None)
+    text = ": ".join(parts) or type(ex).__name__
+    if full_key and str(full_key) not in text:
+        text += f" (key '{full_key}')"
+    return text
