@@ -15,6 +15,7 @@ from pathlib import Path
 from starcraft_rl import config
 from starcraft_rl.config import UsageError
 from starcraft_rl.registry import LEARNERS
+from starcraft_rl.run import layout
 
 SCHEMAS: dict[str, type] = {
     "duel": config.DuelConfig,
@@ -48,9 +49,11 @@ def algo_choices() -> tuple[str, ...]:
 
 
 def register_configs() -> None:
-    """Every command's structured config in Hydra's ConfigStore (``<command>_schema``)."""
+    """Every command's structured config in Hydra's ConfigStore (``<command>_schema``), and the
+    resolver conf/train.yaml names its run folder with (run/layout.py ``${scrl.experiment:...}``)."""
     from hydra.core.config_store import ConfigStore  # hydra: only when a config is composed
 
+    layout.register_resolvers()
     store = ConfigStore.instance()
     for name, schema in SCHEMAS.items():
         store.store(name=f"{name}_schema", node=schema)

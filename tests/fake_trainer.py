@@ -34,10 +34,10 @@ def compose(overrides: list[str]):
     from hydra import initialize_config_dir
     from omegaconf import OmegaConf, open_dict
 
-    from starcraft_rl import cli
+    from starcraft_rl import conf
 
-    cli.register_configs()
-    with initialize_config_dir(config_dir=str(cli.conf_dir()), version_base="1.3"):
+    conf.register_configs()
+    with initialize_config_dir(config_dir=str(conf.conf_dir()), version_base="1.3"):
         cfg = hydra_compose("train", overrides=overrides, return_hydra_config=True)
     folder = Path(OmegaConf.select(cfg, "hydra.run.dir"))
     with open_dict(cfg):

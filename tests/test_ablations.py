@@ -17,7 +17,7 @@ import pandas as pd
 import pytest
 from fakeruns import write_fake_run
 
-from starcraft_rl import cli
+from starcraft_rl import cli, conf
 from starcraft_rl.config import UsageError
 from starcraft_rl.sweep import ablations as ab
 
@@ -35,7 +35,7 @@ def rows_of(path: Path) -> list[dict]:
 
 def study() -> list[str]:
     """conf/ablations.yaml's variants: the published table's rows, in order."""
-    cli.register_configs()
+    conf.register_configs()
     (job,) = cli.preflight("ablations", [])
     return job.config.variants
 
@@ -55,7 +55,7 @@ def ablations(*overrides: str, **hooks) -> int:
 
 
 def prepare(*overrides: str, variants) -> ab.Setup:
-    cli.register_configs()
+    conf.register_configs()
     (job,) = cli.preflight("ablations", list(overrides))
     return ab.prepare(job.config, trainer=FAKE_TRAINER, known=variants)
 

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 from omegaconf import OmegaConf
 
-from starcraft_rl import cli
+from starcraft_rl import cli, conf
 from starcraft_rl.config import DuelConfig, TrainConfig, UsageError
 from starcraft_rl.run.duel import SUMMARY_FIELDS, run_duel
 
@@ -149,7 +149,7 @@ def test_the_lists_of_allowed_names_are_the_registries():
     from starcraft_rl.sim.scripts import SCRIPTS
 
     assert config.OPPONENTS is SCRIPTS and config.ALGOS is LEARNERS
-    assert sorted(p.stem for p in (cli.conf_dir() / "algo").glob("*.yaml")) == sorted(LEARNERS)
+    assert sorted(p.stem for p in (conf.conf_dir() / "algo").glob("*.yaml")) == sorted(LEARNERS)
 
 
 def _unwritable(tmp_path):
@@ -269,9 +269,9 @@ def compose(command: str, overrides: list[str]):
     from hydra import initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
 
-    cli.register_configs()
+    conf.register_configs()
     GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(cli.conf_dir()), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(conf.conf_dir()), version_base="1.3"):
         return OmegaConf.to_object(hydra_compose(config_name=command, overrides=overrides))
 
 
@@ -286,7 +286,7 @@ def test_every_command_config_composes_into_its_dataclass(command, tmp_path):
     obj.check()  # the defaults are valid
 
 
-@pytest.mark.parametrize("algo", cli.algo_choices())
+@pytest.mark.parametrize("algo", conf.algo_choices())
 def test_every_algo_file_selects_its_learner(algo):
     cfg = compose("train", [f"algo={algo}"])
     assert isinstance(cfg, TrainConfig) and cfg.algo.name == algo

@@ -11,7 +11,7 @@ from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 from omegaconf import OmegaConf, open_dict
 
-from starcraft_rl import cli, config, sweep
+from starcraft_rl import cli, conf, config, sweep
 from starcraft_rl.sim.scenarios import parse_sides
 
 EXPERIMENTS = Path(__file__).parent.parent / "experiments"
@@ -26,9 +26,9 @@ def experiments():
 
 def composed(overrides: list[str]):
     """The config `scrl train *overrides` runs, and the run folder Hydra gives it."""
-    cli.register_configs()
+    conf.register_configs()
     GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(cli.conf_dir()), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(conf.conf_dir()), version_base="1.3"):
         cfg = compose("train", overrides=overrides, return_hydra_config=True)
     GlobalHydra.instance().clear()
     folder = Path(OmegaConf.select(cfg, "hydra.run.dir"))
@@ -38,8 +38,8 @@ def composed(overrides: list[str]):
 
 
 def test_the_experiments_folder_is_the_experiment_config_group():
-    assert (cli.conf_dir() / "experiment").resolve() == EXPERIMENTS.resolve()
-    assert {f.stem for f in FILES} == set(cli.experiment_choices()) >= PAPER_SIX
+    assert (conf.conf_dir() / "experiment").resolve() == EXPERIMENTS.resolve()
+    assert {f.stem for f in FILES} == set(conf.experiment_choices()) >= PAPER_SIX
 
 
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.stem)
@@ -79,7 +79,7 @@ def test_the_header_is_hydras_then_the_command_that_runs_it(path):
     assert second == f"# scrl train experiment={path.stem} seed=0"
     sweep_line = next(ln for ln in path.read_text().splitlines() if "scrl sweep" in ln)
     argv = shlex.split(sweep_line.split("scrl sweep", 1)[1])
-    cli.register_configs()
+    conf.register_configs()
     (job,) = cli.preflight("sweep", argv)
     assert path.stem in job.config.experiments
 

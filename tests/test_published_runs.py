@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from starcraft_rl import cli
+from starcraft_rl import conf
 from starcraft_rl.run.folder import FORMAT_1_OPPONENTS, own_rules
 from starcraft_rl.run.games import games_file, open_games
 from starcraft_rl.run.train import train
@@ -31,9 +31,9 @@ def compose_train(overrides: list[str]):
     from hydra.core.global_hydra import GlobalHydra
     from omegaconf import OmegaConf
 
-    cli.register_configs()
+    conf.register_configs()
     GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(cli.conf_dir()), version_base="1.3"):
+    with initialize_config_dir(config_dir=str(conf.conf_dir()), version_base="1.3"):
         return OmegaConf.to_object(compose(config_name="train", overrides=overrides))
 
 

@@ -227,11 +227,6 @@ TASKS: dict[str, Callable] = {
 
 
 # --- configuration: starcraft_rl/conf.py ------------------------------------------------------------
-conf_dir = conf.conf_dir
-experiment_choices = conf.experiment_choices
-register_configs = conf.register_configs
-
-
 def groups_of(command: str) -> dict[str, tuple[str, ...]]:
     return {"algo": conf.algo_choices(), "experiment": conf.experiment_choices()} if command == "train" else {}
 
@@ -301,7 +296,7 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
     runs = command == "train" and args.cfg is None  # --cfg prints the config; nothing runs
     jobs = []
     GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(conf_dir()), version_base="1.3", job_name=command):
+    with initialize_config_dir(config_dir=str(conf.conf_dir()), version_base="1.3", job_name=command):
         for job in itertools.islice(itertools.product(*choices), MAX_SWEEP_JOBS):
             try:
                 cfg = compose(config_name=command, overrides=list(job), return_hydra_config=runs)
@@ -412,7 +407,7 @@ def run_hydra(command: str, argv: list[str]) -> None:
         except UsageError as e:
             raise _Abort(str(e)) from None
 
-    app = hydra.main(version_base="1.3", config_path=str(conf_dir()), config_name=command)(guarded)
+    app = hydra.main(version_base="1.3", config_path=str(conf.conf_dir()), config_name=command)(guarded)
     saved = sys.argv
     sys.argv = [f"scrl {command}", *argv]
     try:
@@ -443,7 +438,7 @@ def main(argv: list[str] | None = None, **hooks) -> int:
     from starcraft_rl.conf import one_line
 
     try:
-        register_configs()
+        conf.register_configs()
         jobs = preflight(command, rest)
         args = parse_hydra_args(rest)
         multirun = bool(args.multirun)
