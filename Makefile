@@ -1,4 +1,5 @@
-# make test        create .venv if missing, install the project (pinned deps), run the fast tests
+# make install     create .venv if missing, install the project (pinned deps), compile the commands' hot code once
+# make test        make install, then run the fast tests
 # make test-slow   every test, the slow ones too
 # make bench       simulator (and other) benchmarks, one core
 # make bench-ab    this checkout's speed against another commit's, interleaved in one sitting (BASE= ROUNDS=)
@@ -15,15 +16,22 @@ SCRL := $(VENV)/bin/scrl
 STAMP := $(VENV)/.installed
 PYTEST_ARGS ?=
 
-.PHONY: install test test-slow bench bench-ab lint
+.PHONY: install warm test test-slow bench bench-ab lint
 
 install: $(STAMP)
 
-# reinstall when pyproject.toml changes; torch stays pinned there (2.13.0, a CPU build on local disk)
+# reinstall when pyproject.toml changes; torch stays pinned there (2.13.0, a CPU build on local disk).
+# starcraft_rl.warm compiles every command's hot code once (numba's cache, keyed by the package's
+# source), so that the first command plays within seconds and the tests load what it compiled
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --no-input -e '.[dev]'
+	$(PY) -m starcraft_rl.warm
 	touch $@
+
+# the same compile again, after an edit of the package (a new source is a new cache folder)
+warm: $(STAMP)
+	$(PY) -m starcraft_rl.warm
 
 # pytest exits 5 when it collected no tests: say so, and fail
 test: $(STAMP)

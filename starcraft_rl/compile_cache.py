@@ -20,13 +20,16 @@ and worker processes inherit it) and, when numba is already imported, ``numba.co
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 import re
 import shutil
 import sys
 import tempfile
+import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 
 PACKAGE_ROOT = Path(__file__).resolve().parent
@@ -113,3 +116,39 @@ def configure() -> Path:
     if numba is not None:
         numba.config.CACHE_DIR = folder
     return Path(folder)
+
+
+NOTICE_AFTER_S = 2.0
+"""seconds a first call may take before the command says that it is compiling"""
+notices = True
+"""whether ``compiling`` speaks (starcraft_rl.warm, which says what it compiles itself, turns it off)"""
+
+
+@contextlib.contextmanager
+def compiling(what: str, after_s: float = NOTICE_AFTER_S, file=None) -> Iterator[None]:
+    """Around a command's first call of compiled code: if it has not returned after ``after_s``
+    seconds, one line on stderr says that ``what`` is being compiled (numba compiles on first use;
+    the result is cached, so this happens once after an install or an edit of the package), and a
+    second line when it is done. A call that is quick (its code already cached) prints nothing."""
+    if not notices:
+        yield
+        return
+    out = file or sys.stderr
+    started = time.perf_counter()
+    said = threading.Event()
+
+    def say() -> None:
+        said.set()
+        print(f"compiling {what} (numba, first use after an install or an edit of the package; cached "
+              f"in {os.environ.get('NUMBA_CACHE_DIR', 'numba cache')}); this takes a minute or more...",
+              file=out, flush=True)
+
+    timer = threading.Timer(after_s, say)
+    timer.daemon = True
+    timer.start()
+    try:
+        yield
+    finally:
+        timer.cancel()
+        if said.is_set():
+            print(f"compiled {what} in {time.perf_counter() - started:.0f} s", file=out, flush=True)

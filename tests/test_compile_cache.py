@@ -196,3 +196,32 @@ def test_numba_still_honours_the_private_nrt_flag():
     with pytest.raises(NumbaError):  # without it, numba refuses: the runtime really is off
         njit(_nrt=False)(allocates)(3)
     assert game_result.targetoptions["_nrt"] is False  # and the simulator's kernels are built so
+
+
+def test_a_slow_first_call_says_it_compiles_and_a_quick_one_says_nothing():
+    import io
+    import time as _time
+
+    from starcraft_rl.compile_cache import compiling
+
+    out = io.StringIO()
+    with compiling("the simulator", after_s=0.05, file=out):
+        _time.sleep(0.3)
+    lines = out.getvalue().splitlines()
+    assert len(lines) == 2 and lines[0].startswith("compiling the simulator (numba")
+    assert lines[1].startswith("compiled the simulator in ")
+    quick = io.StringIO()
+    with compiling("the simulator", after_s=5.0, file=quick):
+        pass
+    assert quick.getvalue() == ""
+
+
+def test_the_warm_up_covers_every_command_that_plays_games(tmp_path):
+    """starcraft_rl.warm compiles each command's path (the commands are named in its steps)."""
+    from starcraft_rl.warm import steps
+
+    named = " ".join(what for what, _ in steps(tmp_path))
+    for command in ("scrl duel", "blue=evader", "algo=sarsa algo.precision=float32", "algo=sarsa algo.precision=float64",
+                    "algo=nfs algo.precision=float32", "algo=nfs algo.precision=float64", "scrl evaluate",
+                    "scrl replay", "scrl replay run=", "scrl inspect"):
+        assert command in named, command

@@ -244,7 +244,7 @@ def test_damaged_or_mismatched_checkpoint_gives_a_clear_error(tmp_path):
     # a folder with its games but not its networks (a run published before weights.npz was kept)
     (tmp_path / "published").mkdir()
     (tmp_path / "published" / "games.csv").write_bytes((tmp_path / "r3" / "games.csv").read_bytes())
-    with pytest.raises(checkpoint.CheckpointError, match="holds the run's games .* but not its networks"):
+    with pytest.raises(checkpoint.CheckpointError, match="holds the run's games but not its networks"):
         Trainer(dataclasses.replace(_cfg(games=10), init=str(tmp_path / "published")), tmp_path / "z")
 
 

@@ -91,6 +91,7 @@ from starcraft_rl.agent.controller import (
     start_agents,
 )
 from starcraft_rl.agent.params import agent_params
+from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import AgentConfig, count, game_limits, one_of, scenario_sides, script
 from starcraft_rl.config import seed as check_seed
 from starcraft_rl.envs.observe import observe
@@ -176,15 +177,16 @@ class MarineParallelEnv(ParallelEnv):
         self._actions = np.full(n_b, -1, dtype=np.int64)
         # the compiled steps, bound to this env's argument types once: numba's per-call dispatch on
         # the bundles (named tuples) would cost more than the frames of a step
-        self._start_game = _bound(start_game, 0, 0, game, self._b)
-        self._start_agents = _bound(start_agents, self._ag)
-        self._issue = _bound(issue_actions, self._setup, self._b, self._ag, self._actions, 0)
-        self._advance_bound = _bound(advance, self._setup, self._b, self._ag, self._store, self._decider, None, 0, 0,
-                                     self._result)
-        self._observe_bound = _bound(observe, self._b.u, game.table, self._ap, game.sc,
-                                     self._setup.diag, self._ag.prev_target, np.zeros(n_b, dtype=np.bool_),
-                                     np.zeros((n_b, self._n_actions, self._d), dtype=np.float32),
-                                     np.zeros((n_b, self._n_actions), dtype=np.int8), self._decider.scratch)
+        with compiling("the environment's steps"):
+            self._start_game = _bound(start_game, 0, 0, game, self._b)
+            self._start_agents = _bound(start_agents, self._ag)
+            self._issue = _bound(issue_actions, self._setup, self._b, self._ag, self._actions, 0)
+            self._advance_bound = _bound(advance, self._setup, self._b, self._ag, self._store, self._decider, None, 0, 0,
+                                         self._result)
+            self._observe_bound = _bound(observe, self._b.u, game.table, self._ap, game.sc,
+                                         self._setup.diag, self._ag.prev_target, np.zeros(n_b, dtype=np.bool_),
+                                         np.zeros((n_b, self._n_actions, self._d), dtype=np.float32),
+                                         np.zeros((n_b, self._n_actions), dtype=np.int8), self._decider.scratch)
 
         self.possible_agents = [f"marine_{i}" for i in range(n_b)]
         self.agents: list[str] = []

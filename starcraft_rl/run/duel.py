@@ -15,6 +15,7 @@ import time
 
 import numpy as np
 
+from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import DuelConfig
 from starcraft_rl.registry import AGENT_PLAYERS
 from starcraft_rl.report.stats import wilson_interval
@@ -99,7 +100,8 @@ def duel_results(cfg: DuelConfig) -> tuple[np.ndarray, float]:
     with progress_bar("duel", cfg.progress) as progress:
         bar = progress.add_task("duel", total=cfg.games, rate="compiling the simulator")
         # compile (or load from numba's cache) in this process, so that forked workers inherit it
-        _play_chunk((cfg.seed, np.zeros(0, dtype=np.int64), game, blue, red))
+        with compiling("the simulator"):
+            _play_chunk((cfg.seed, np.zeros(0, dtype=np.int64), game, blue, red))
         start = time.perf_counter()
 
         def advance(result: np.ndarray) -> None:

@@ -18,6 +18,7 @@ import numpy as np
 
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
+from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import AgentConfig, EvaluateConfig, UsageError
 from starcraft_rl.learn.exploration import POLICY_GREEDY, POLICY_UNIFORM
 from starcraft_rl.learn.qnet import Weights
@@ -100,7 +101,8 @@ def evaluate(cfg: EvaluateConfig, log=None) -> dict:
         raise checkpoint.CheckpointError(f"networks in '{run}' do not fit the run's own agent settings")
     (log or (lambda line: print(line, file=sys.stderr)))(what_is_evaluated(cfg, nets, own, settings))
     weights = nets.weights
-    play_policy(weights, agent, settings, cfg.opponent, 1, cfg.seed, "greedy", 1)  # compile
+    with compiling("the agent's game"):
+        play_policy(weights, agent, settings, cfg.opponent, 1, cfg.seed, "greedy", 1)
     t0 = time.perf_counter()
     with progress_bar("evaluate", cfg.progress) as bar:
         task = bar.add_task("evaluate", total=cfg.games, rate="")

@@ -23,6 +23,7 @@ import numpy as np
 from starcraft_rl import __version__
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
+from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import TrainConfig
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
@@ -84,6 +85,8 @@ class Trainer:
         self.ap = agent_params(cfg.agent)
         self.setup = make_setup(game_of(self.settings), self.ap, script_index(cfg.opponent))
         self.store = new_store()
+        self.compiled = False
+        """the first game (and, for NFS, the first fit) of this sitting has been played"""
         self.next_game = 0
         self.wall_before = 0.0
         """seconds spent on the games before this sitting (from the checkpoint)"""
@@ -127,7 +130,16 @@ class Trainer:
         return temperature(game, a.temperature_start, a.temperature_decay, a.temperature_every)
 
     def play_one(self, game: int) -> GameRow:
-        """Play and learn from one game; returns its games.csv row."""
+        """Play and learn from one game; returns its games.csv row. The first game of a sitting, and
+        its first NFS fit, say so if they compile (compile_cache.compiling)."""
+        if self.compiled:
+            return self._play_one(game)
+        with compiling(f"the {self.cfg.algo.name} training game ({self.cfg.algo.precision})"):
+            row = self._play_one(game)
+        self.compiled = self.cfg.algo.name == "sarsa" or (game + 1) % self.cfg.algo.nfs_every == 0
+        return row
+
+    def _play_one(self, game: int) -> GameRow:
         a = self.cfg.algo
         tau = self.temperature(game)
         w1, b1, w2, b2 = self.weights

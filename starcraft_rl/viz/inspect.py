@@ -10,6 +10,7 @@ import numpy as np
 from starcraft_rl.agent.layout import GRID_NAMES, N_GRIDS
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.agent.sensing import sense_dense
+from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import AgentConfig, InspectConfig, UsageError
 from starcraft_rl.paths import image_suffixes, output_file
 from starcraft_rl.sim.battle import (
@@ -93,7 +94,8 @@ def inspect(cfg: InspectConfig) -> Path:
 
     cfg.check()
     check_paths(cfg)
-    u, scn, table, f = battle_at(cfg.game_settings(), cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red)
+    with compiling("the simulator"):
+        u, scn, table, f = battle_at(cfg.game_settings(), cfg.seed, cfg.game, cfg.frame, cfg.blue, cfg.red)
     game = f"game {cfg.game} of seed {cfg.seed} ({cfg.blue} vs {cfg.red})"
     if f < cfg.frame:
         raise UsageError(f"frame={cfg.frame}: {game} ends at frame {f}; give frame=0 to {f}")

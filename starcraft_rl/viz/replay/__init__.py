@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import AgentConfig, ReplayConfig
 from starcraft_rl.paths import existing_file, existing_folder, output_file, replay_suffixes
 from starcraft_rl.run.checkpoint import final_networks, networks_file
@@ -45,8 +46,10 @@ def make_recording(cfg: ReplayConfig, log=None) -> Recording:
         if log is not None:
             same = "the run's own" if settings == own else f"the run's own: {own.described()}"
             log(f"replaying {cfg.run}: {settings.described()} ({same})")
-        return record.record_agent(nets.weights, agent, settings, red, cfg.seed, cfg.game, run_label=str(cfg.run))
-    return record.record_scripted(cfg.game_settings(None), cfg.blue_script(), red, cfg.seed, cfg.game)
+        with compiling("the agent's game"):
+            return record.record_agent(nets.weights, agent, settings, red, cfg.seed, cfg.game, run_label=str(cfg.run))
+    with compiling("the simulator"):
+        return record.record_scripted(cfg.game_settings(None), cfg.blue_script(), red, cfg.seed, cfg.game)
 
 
 def replay(cfg: ReplayConfig, log=None) -> Path:
