@@ -94,3 +94,15 @@ def test_the_command_line_refuses_a_replay_setting_it_would_ignore(tmp_path, cap
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "blue='kiter'" in err
     assert not (tmp_path / "r.gif").exists()
+
+
+def test_the_recording_size_check_counts_the_recorded_columns():
+    """config.py checks a replay's memory without importing the simulator: its count of numbers a unit
+    and frame is the battle matrix's and the events' columns."""
+    from starcraft_rl.config import RECORDED_NUMBERS
+    from starcraft_rl.sim.battle import N_EVENTS, N_FIELDS
+
+    assert RECORDED_NUMBERS == N_FIELDS + N_EVENTS
+    with pytest.raises(UsageError, match=r"^time_limit=86400: a recording of 128 units that long needs 2.1 GiB"):
+        ReplayConfig(scenario="64v64", time_limit=86400).check()
+    ReplayConfig(scenario="64v64", time_limit=80000).check()  # 1.98 GiB: allowed
