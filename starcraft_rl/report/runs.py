@@ -9,7 +9,7 @@ neither a draw nor a timeout; so does every row of a file without those columns.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -38,10 +38,22 @@ class RunRecord:
     time_limit: int = TrainConfig.time_limit
     """the run's time limit in frames (``run_time_limit``): a game of ``frames >= time_limit`` was
     stopped by it (sim/game.py ``game_over``)"""
+    games_target: int | None = None
+    """the games the run was started for (summary.json ``games_target``, else its identity's
+    ``games``); None where neither says"""
 
     @property
     def n_games(self) -> int:
         return len(self.won)
+
+    def first(self, n: int) -> RunRecord:
+        """The same run cut to its first ``n`` games (all of them if it played fewer)."""
+        return replace(
+            self,
+            won=self.won[:n],
+            draw=None if self.draw is None else self.draw[:n],
+            frames=None if self.frames is None else self.frames[:n],
+        )
 
     @property
     def complete(self) -> bool:
@@ -61,19 +73,32 @@ class RunRecord:
         return self.frames >= self.time_limit
 
 
-def run_time_limit(folder: Path) -> int:
-    """A run's time limit in frames, from its identity (run/folder.py ``recorded_identity``:
-    identity.json, else a published run's .hydra/config.yaml, a setting the folder predates taking
-    its default); TrainConfig's default where neither says (a folder of summary.json alone)."""
-    # torch (run/checkpoint.py): only when a run's time limit is asked for
+def _identity(folder: Path) -> dict:
+    """A run's identity (run/folder.py ``recorded_identity``: identity.json, else a published run's
+    .hydra/config.yaml); {} where there is none or it is damaged."""
+    # torch (run/checkpoint.py): only when a run's identity is asked for
     from starcraft_rl.run.folder import RunFolderError, recorded_identity
 
     try:
         ident, _ = recorded_identity(Path(folder))
     except RunFolderError:  # a damaged identity: the run's games are still worth reporting
         ident = None
-    value = (ident or {}).get("time_limit")
-    return int(value) if isinstance(value, int | float) and value > 0 else TrainConfig.time_limit
+    return ident or {}
+
+
+def _positive(value) -> int | None:
+    return int(value) if isinstance(value, int | float) and not isinstance(value, bool) and value > 0 else None
+
+
+def run_time_limit(folder: Path) -> int:
+    """A run's time limit in frames, from its identity (``_identity``; a setting the folder predates
+    taking its default); TrainConfig's default where neither says (a folder of summary.json alone)."""
+    return _positive(_identity(folder).get("time_limit")) or TrainConfig.time_limit
+
+
+def run_games_target(folder: Path, summary: dict | None) -> int | None:
+    """The games a run was started for: summary.json's ``games_target``, else its identity's ``games``."""
+    return _positive((summary or {}).get("games_target")) or _positive(_identity(folder).get("games"))
 
 
 def _data_lines(path: Path) -> int:
@@ -111,15 +136,17 @@ def load_run(folder: Path, experiment: str, seed: int) -> tuple[RunRecord, str |
             f"{path}: {damaged} damaged row{'s' * (damaged != 1)} left out of {lines} (unreadable, out of "
             "range, or a game seen twice)"
         )
+    summary = layout.read_summary(folder)
     record = RunRecord(
         experiment,
         seed,
         Path(folder),
         number["won"].to_numpy(dtype=np.int8),
-        layout.read_summary(folder),
+        summary,
         (number["draw"] == 1).to_numpy(dtype=np.int8),
         number["frames"].fillna(-1).to_numpy(dtype=np.int64),
         run_time_limit(folder),
+        run_games_target(folder, summary),
     )
     return record, warning
 
