@@ -1,5 +1,6 @@
 # scrl report runs=runs                     (the figures and Table II go beside the runs)
 # scrl report runs=results/runs out=results  (redraw the published report)
+# scrl report runs=runs games=2000          (every run over its first 2000 games: seeds of different lengths)
 # Keys and types: starcraft_rl.config.ReportConfig.
 defaults:
   - report_schema

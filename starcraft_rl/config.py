@@ -506,10 +506,15 @@ class ReportConfig:
     """the folder holding `scrl train` run folders"""
     out: str = "results"
     """where the tables and figures go"""
+    games: Optional[int] = None
+    """compare every finished run over its first ``games`` games (runs with fewer are refused);
+    null: each run's own games, refused where an experiment's finished seeds played different numbers"""
 
     def check(self) -> None:
         non_empty("runs", self.runs, "the folder holding `scrl train` runs")
         non_empty("out", self.out, "a folder for the tables and figures")
+        if self.games is not None:
+            count("games", self.games, 1, MAX_GAMES, "the games of each run to compare over")
 
 
 REPLAY_SCENARIO = "3v3"

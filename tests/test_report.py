@@ -274,11 +274,11 @@ def test_a_missing_experiment_is_reported_not_a_crash(tmp_path, capsys):
     report(str(tmp_path / "runs"), str(tmp_path / "out"))
     assert (tmp_path / "out" / "fig5.png").exists()
     md = (tmp_path / "out" / "table2.md").read_text()
-    assert "Missing (no runs yet): `6v6_incremental_sarsa`, `6v6_incremental_nfs`" in md
+    assert "Missing (no finished runs yet): `6v6_incremental_sarsa`, `6v6_incremental_nfs`" in md
     assert "| 6v6 Incremental NFS | 0 | \u2013 |" in md
     assert "240-game blocks" in md  # 1200 games: too short for five 500-game blocks
     assert "No `sweep.json`" in md
-    assert "missing (no runs yet)" in capsys.readouterr().out
+    assert "missing (no finished runs yet)" in capsys.readouterr().out
 
 
 def snapshot(folder: Path) -> dict[str, bytes]:
@@ -292,7 +292,7 @@ def test_a_report_with_no_finished_runs_writes_nothing(tmp_path):
     with pytest.raises(ReportError, match="no finished runs.*nothing written"):
         report(str(tmp_path / "runs"), str(tmp_path / "out"))
     write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", [1] * 30, complete=False)  # still going
-    with pytest.raises(ReportError, match="1 run there ha"):
+    with pytest.raises(ReportError, match=r"1 run there has not finished yet: 3v3_nfs seed 0 \(30 of \? games\)"):
         report(str(tmp_path / "runs"), str(tmp_path / "out"))
     assert not (tmp_path / "out").exists()
     with pytest.raises(ReportError, match="no such folder"):
@@ -344,15 +344,58 @@ def test_a_damaged_games_csv_is_warned_about_and_its_rows_left_out(tmp_path, cap
     assert (tmp_path / "out" / "table2.csv").read_text() == (tmp_path / "clean" / "table2.csv").read_text()
 
 
-def test_seeds_with_different_numbers_of_games_are_pointed_out(tmp_path, capsys):
-    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", [1] * 1000)
-    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed1", [1] * 50)
-    report(str(tmp_path / "runs"), str(tmp_path / "out"))
-    assert "3v3_nfs: its seeds played different numbers of games (50, 1000)" in capsys.readouterr().err
-    assert (
-        "The seeds of `3v3_nfs` played different numbers of games (50, 1000)."
-        in (tmp_path / "out" / "table2.md").read_text()
-    )
+def test_seeds_with_different_numbers_of_games_are_refused_unless_games_is_named(tmp_path, capsys):
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", np.r_[np.zeros(50, int), np.ones(950, int)])
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed1", [1] * 50, seed=1)
+    with pytest.raises(ReportError, match=r"^3v3_nfs: .*different numbers of games \(50 and 1000\).*games=<n>"):
+        report(str(tmp_path / "runs"), str(tmp_path / "out"))
+    assert not (tmp_path / "out").exists()
+    with pytest.raises(ReportError, match="games=100: 3v3_nfs seed 1 finished at 50 games"):
+        report(str(tmp_path / "runs"), str(tmp_path / "out"), games=100)
+    assert not (tmp_path / "out").exists()
+    report(str(tmp_path / "runs"), str(tmp_path / "out"), games=50)  # each seed's first 50 games
+    rows = csv.DictReader((tmp_path / "out" / "table2.csv").read_text().splitlines())
+    row = next(r for r in rows if r["experiment"] == "3v3_nfs")
+    assert (row["seeds"], row["games_min"], row["games_max"], row["mean"]) == ("2", "50", "50", "0.5000")
+    assert "first 50 games (`games=50`)" in (tmp_path / "out" / "table2.md").read_text()
+
+
+def test_report_games_key_is_checked():
+    from starcraft_rl.config import ReportConfig, UsageError
+
+    ReportConfig(games=None).check()
+    ReportConfig(games=7).check()
+    for bad in (0, -3, 1.5, True):
+        with pytest.raises(UsageError, match="games="):
+            ReportConfig(games=bad).check()
+
+
+def test_unfinished_runs_are_listed_apart_and_left_out_of_table_and_figures(tmp_path, capsys):
+    write_fake_sweep(tmp_path / "done" / "runs", games=3000, seeds=2)
+    import shutil
+
+    mixed = Path(shutil.copytree(tmp_path / "done", tmp_path / "mixed"))
+    # one interrupted seed of 3v3_nfs, 10 games into 40,000, and an experiment with no finished seed
+    run = write_fake_run(mixed / "runs" / "3v3_nfs" / "seed2", [0] * 10, algo="nfs", seed=2, complete=False,
+                         time_limit=2400)
+    ident = json.loads((run / "identity.json").read_text())
+    (run / "identity.json").write_text(json.dumps({**ident, "games": 40000}))
+    write_fake_run(mixed / "runs" / "6v6_extra" / "seed0", [1] * 7, scenario="6v6", complete=False)
+    report(str(tmp_path / "done" / "runs"), str(tmp_path / "done"))
+    capsys.readouterr()
+    report(str(mixed / "runs"), str(mixed))
+    out = capsys.readouterr().out
+    # the table, the comparisons, the figures and their 500-game blocks are those of the finished runs
+    for name in ("fig3.png", "fig4.png", "fig5.png", "table2.csv"):
+        assert (mixed / name).read_bytes() == (tmp_path / "done" / name).read_bytes(), name
+    md = (mixed / "table2.md").read_text()
+    assert md.replace(md[md.index("## Unfinished runs"):md.index("## The paper's")], "") == (
+        tmp_path / "done" / "table2.md"
+    ).read_text()
+    assert "| `3v3_nfs` | 2 | 10 of 40000 |" in md and "| `6v6_extra` | 0 | 7 of ? |" in md
+    assert "finished" not in md.split("## Unfinished runs")[0]  # no "3 (2 finished)" rows
+    assert "not finished, left out of Table II and the figures (2)" in out
+    assert "3v3_nfs seed 2 (10 of 40000 games)" in out and "6v6_extra seed 0 (7 of ? games)" in out
 
 
 def test_scrl_report_of_no_runs_is_one_line_exit_2(tmp_path):
@@ -371,6 +414,31 @@ def test_scrl_report_of_no_runs_is_one_line_exit_2(tmp_path):
         and len(result.stderr.splitlines()) == 1
     )
     assert [p.name for p in tmp_path.iterdir()] == ["runs"] and not any((tmp_path / "runs").iterdir())
+
+
+@pytest.mark.parametrize(
+    ("key", "message"),
+    [
+        ("", "error: 3v3_nfs: its finished seeds played different numbers of games (20 and 30)"),
+        ("games=0", "error: games=0: must be an integer in [1, "),
+        ("games=25", "error: games=25: 3v3_nfs seed 1 finished at 20 games"),
+    ],
+)
+def test_scrl_report_of_seeds_that_cannot_be_compared_is_one_line_exit_2(tmp_path, key, message):
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed0", [1] * 30)
+    write_fake_run(tmp_path / "runs" / "3v3_nfs" / "seed1", [1] * 20, seed=1)
+    before = snapshot(tmp_path)
+    result = subprocess.run(
+        [sys.executable, "-m", "starcraft_rl.cli", "report", "runs=runs", *([key] if key else [])],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        check=False,
+        env={**os.environ, "PYTHONPATH": str(Path(__file__).parent.parent)},
+    )
+    assert result.returncode == 2 and result.stdout == "", result.stderr
+    assert result.stderr.startswith(message) and len(result.stderr.splitlines()) == 1, result.stderr
+    assert snapshot(tmp_path) == before
 
 
 @pytest.mark.slow
@@ -416,20 +484,21 @@ def test_plot_functions_take_an_ax_and_return_it():
 def write_drawn_runs(runs: Path) -> None:
     """Three seeds of 3v3_sarsa whose numbers are worked out by hand in the test below.
 
-    seed0 (time_limit=100 in its identity): 200 wins, then 950 draws at 100 frames (timeouts) and 50
-    losses; seed1 (the default 2400): 500 wins, 300 draws at 900 frames (both sides emptied, not
-    timeouts), 100 draws at 2400 frames (timeouts), 100 losses; seed2: 100 wins, 900 draws at 900 frames.
+    1200 games each (seeds of different lengths are not compared). seed0 (time_limit=100 in its
+    identity): 200 wins, then 950 draws at 100 frames (timeouts) and 50 losses; seed1 (the default
+    2400): 200 losses, 500 wins, 300 draws at 900 frames (both sides emptied, not timeouts), 100 draws
+    at 2400 frames (timeouts), 100 losses; seed2: 300 wins, 900 draws at 900 frames.
     """
     won = np.r_[np.ones(200), np.zeros(1000)]
     draw = np.r_[np.zeros(200), np.ones(950), np.zeros(50)]
     frames = np.r_[np.full(200, 50), np.full(950, 100), np.full(50, 40)]
     write_fake_run(runs / "3v3_sarsa" / "seed0", won, draw=draw, frames=frames, time_limit=100)
-    won = np.r_[np.ones(500), np.zeros(500)]
-    draw = np.r_[np.zeros(500), np.ones(400), np.zeros(100)]
-    frames = np.r_[np.full(800, 900), np.full(100, 2400), np.full(100, 700)]
+    won = np.r_[np.zeros(200), np.ones(500), np.zeros(500)]
+    draw = np.r_[np.zeros(700), np.ones(400), np.zeros(100)]
+    frames = np.r_[np.full(200, 700), np.full(800, 900), np.full(100, 2400), np.full(100, 700)]
     write_fake_run(runs / "3v3_sarsa" / "seed1", won, seed=1, draw=draw, frames=frames)
-    won = np.r_[np.ones(100), np.zeros(900)]
-    write_fake_run(runs / "3v3_sarsa" / "seed2", won, seed=2, draw=1 - won)
+    won = np.r_[np.ones(300), np.zeros(900)]
+    write_fake_run(runs / "3v3_sarsa" / "seed2", won, seed=2, draw=np.r_[np.zeros(200), 1 - won[200:]])
 
 
 def test_table2_counts_draws_trapped_seeds_and_time_limit_games_by_hand(tmp_path):
@@ -440,13 +509,13 @@ def test_table2_counts_draws_trapped_seeds_and_time_limit_games_by_hand(tmp_path
     row = next(csv.DictReader((tmp_path / "out" / "table2.csv").read_text().splitlines()))
     assert row["experiment"] == "3v3_sarsa" and row["mean"] == "0.2000"  # (0 + 0.5 + 0.1) / 3
     # draws over the last 1000: 0.95, 0.40, 0.90 (exactly 0.9 is not over it: one trapped seed);
-    # time limit: (950 + 100 + 0) of 3200 games
-    assert (row["draw_mean"], row["trapped_seeds"], row["timeout_share"]) == ("0.7500", "1", "0.3281")
+    # time limit: (950 + 100 + 0) of 3600 games
+    assert (row["draw_mean"], row["trapped_seeds"], row["timeout_share"]) == ("0.7500", "1", "0.2917")
     md = (tmp_path / "out" / "table2.md").read_text()
-    assert "| -0.30 | 0.75 | 1 | 32.8% |" in md  # best - paper (0.50 - 0.80), then the draw columns
+    assert "| -0.30 | 0.75 | 1 | 29.2% |" in md  # best - paper (0.50 - 0.80), then the draw columns
     assert "| 3v3 Online Sarsa | 0 | 1200 | 0.00 | 0.95 (trapped) | 950 (79.2%) |" in md
-    assert "| 3v3 Online Sarsa | 1 | 1000 | 0.50 | 0.40 | 100 (10.0%) |" in md
-    assert "| 3v3 Online Sarsa | 2 | 1000 | 0.10 | 0.90 | 0 (0.0%) |" in md
+    assert "| 3v3 Online Sarsa | 1 | 1200 | 0.50 | 0.40 | 100 (8.3%) |" in md
+    assert "| 3v3 Online Sarsa | 2 | 1200 | 0.10 | 0.90 | 0 (0.0%) |" in md
 
 
 def test_trapped_seeds_are_those_over_the_threshold():
@@ -494,3 +563,4 @@ def test_figures_draw_the_draw_ratio_in_a_panel_under_each_learner():
     assert low_left.get_ylabel() == "draw ratio" and not low_right.axison  # 3v3_nfs: no runs
     assert top_left.get_ylabel() == "win ratio per 500-game block"
     assert len(figures.learning_figure(spec, {"3v3_sarsa": won}, {}).axes) == 2  # without draws: one row
+

@@ -186,7 +186,7 @@ def report_command(cfg) -> None:
     report = _entry_point("starcraft_rl.report", "report")
 
     report_cfg = _to_object(cfg)
-    _user_errors(report, report_cfg.runs, report_cfg.out)
+    _user_errors(report, report_cfg.runs, report_cfg.out, report_cfg.games)
 
 
 def replay_command(cfg) -> None:

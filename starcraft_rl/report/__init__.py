@@ -4,8 +4,19 @@
 starcraft_rl/run/layout.py that ``scrl train`` and the sweep write; games.csv or a published run's
 games.csv.gz, summary.json, the time limit from the run's identity) and writes
 ``fig3.png``, ``fig4.png``, ``fig5.png``, ``table2.csv`` and ``table2.md`` to ``out``. Experiments with
-no runs are reported as missing; figures and tables show what exists. With no finished run at all it
-writes nothing and raises ReportError (``scrl report``: one line, exit 2).
+no finished run are reported as missing; figures and tables show what exists.
+
+Only finished runs (a complete summary.json) are reported: they alone enter Table II, the comparisons,
+the figures and the choice of block size. A run still going, or interrupted, is listed apart (experiment,
+seed, games played of its target) and never averaged. The rule is the same whatever else the folder
+holds: beside finished runs the list is printed and written into table2.md; with no finished run there
+is no report to write, as for an empty folder, so the list goes into the one-line ReportError instead
+(``scrl report``: exit 2, nothing written).
+
+The seeds of an experiment are averaged only over the same games: where its finished seeds played
+different numbers of games the report is refused (ReportError naming the experiment and the counts)
+unless ``games=n`` names the games to compare over, each run's first ``n`` (a finished run with fewer is
+refused).
 """
 
 from __future__ import annotations
@@ -96,23 +107,74 @@ def check_paths(cfg) -> None:
         raise UsageError(str(e)) from None
 
 
-def _no_runs_message(runs: Path, records: dict[str, dict[int, RunRecord]]) -> str:
-    started = sum(len(seeds) for seeds in records.values())
+def _runs_list(runs: list[RunRecord], most: int = 3) -> str:
+    """``3v3_nfs seed 1 (120 of 40000 games), ...``: at most ``most`` of them, then how many more."""
+    named = ", ".join(table2.unfinished_text(r) for r in runs[:most])
+    return named + (f" and {len(runs) - most} more" if len(runs) > most else "")
+
+
+def _no_runs_message(runs: Path, unfinished: list[RunRecord]) -> str:
     message = (
         f"runs={str(runs)!r}: no finished runs (<experiment>/seed<k> folders with a complete summary.json)"
     )
-    if started:
-        return message + f"; {started} run{'s' * (started != 1)} there have not finished yet; nothing written"
+    if unfinished:
+        n = len(unfinished)
+        return message + (
+            f"; {n} run{'s' * (n != 1)} there ha{'ve' if n != 1 else 's'} not finished yet: "
+            f"{_runs_list(unfinished)}; nothing written"
+        )
     if (runs / "runs").is_dir():
         return message + f"; did you mean runs={runs / 'runs'}? nothing written"
     return message + "; nothing written"
 
 
-def report(runs: str, out: str) -> None:
-    """Write the figures and Table II for the run folders under ``runs`` to ``out``; print Table II.
+def finished_runs(
+    records: dict[str, dict[int, RunRecord]], games: int | None = None
+) -> tuple[dict[str, dict[int, RunRecord]], list[RunRecord]]:
+    """``(finished, unfinished)``: the finished runs ``{experiment: {seed: run}}``, each cut to its first
+    ``games`` games if given, and the others in experiment and seed order.
 
-    Checks first (check_report), then reads; with no finished run it raises ReportError and writes
-    nothing. The files are made in a temporary folder inside ``out`` and moved into place at the end.
+    ReportError where an experiment's finished seeds played different numbers of games and ``games``
+    is not given, or where a finished run played fewer than ``games``.
+    """
+    finished: dict[str, dict[int, RunRecord]] = {}
+    unfinished: list[RunRecord] = []
+    for name in sorted(records):
+        for seed in sorted(records[name]):
+            r = records[name][seed]
+            if r.complete:
+                finished.setdefault(name, {})[seed] = r
+            else:
+                unfinished.append(r)
+    if games is None:
+        for name, seeds in finished.items():
+            counts = sorted({r.n_games for r in seeds.values()})
+            if len(counts) > 1:
+                raise ReportError(
+                    f"{name}: its finished seeds played different numbers of games "
+                    f"({', '.join(map(str, counts[:-1]))} and {counts[-1]}); name the games to compare over "
+                    f"with games=<n> (at most {counts[0]}); nothing written"
+                )
+        return finished, unfinished
+    short = [r for seeds in finished.values() for r in seeds.values() if r.n_games < games]
+    if short:
+        fewest = min(short, key=lambda r: r.n_games)
+        raise ReportError(
+            f"games={games}: {fewest.experiment} seed {fewest.seed} finished at {fewest.n_games} games, "
+            f"fewer than {games} ({len(short)} finished run{'s' * (len(short) != 1)} too short); "
+            "choose a smaller games=; nothing written"
+        )
+    return {name: {k: r.first(games) for k, r in seeds.items()} for name, seeds in finished.items()}, unfinished
+
+
+def report(runs: str, out: str, games: int | None = None) -> None:
+    """Write the figures and Table II for the finished runs under ``runs`` to ``out``; print Table II
+    and the unfinished runs.
+
+    Checks first (check_report), then reads; with no finished run, or seeds that cannot be compared
+    (finished_runs), it raises ReportError and writes nothing. ``games``: compare every finished run
+    over its first ``games`` games. The files are made in a temporary folder inside ``out`` and moved
+    into place at the end.
     """
     from rich.console import Console
 
@@ -122,34 +184,32 @@ def report(runs: str, out: str) -> None:
         console.width = 120
     errors = Console(stderr=True, highlight=False)
     records, warnings = load_runs(Path(runs))
-    if not any(r.complete for seeds in records.values() for r in seeds.values()):
-        raise ReportError(_no_runs_message(Path(runs), records))
+    finished, unfinished = finished_runs(records, games)
+    if not finished:
+        raise ReportError(_no_runs_message(Path(runs), unfinished))
     for w in warnings:
         errors.print(f"[yellow]warning[/]: {escape(w)}", soft_wrap=True)
 
-    bands, last = experiment_numbers(records)
+    bands, last = experiment_numbers(finished)
     paper = table2.paper_table2()
-    missing = [name for name in paper if name not in records]
-    games = {name: [r.n_games for r in seeds.values()] for name, seeds in records.items()}
-    complete = {name: sum(r.complete for r in seeds.values()) for name, seeds in records.items()}
-    seeds = {name: table2.seed_rows(s) for name, s in records.items()}
-    rows = table2.table_rows(last, games, complete, seeds)
+    missing = [name for name in paper if name not in finished]
+    counts = {name: [r.n_games for r in seeds.values()] for name, seeds in finished.items()}
+    complete = {name: len(seeds) for name, seeds in finished.items()}
+    seeds = {name: table2.seed_rows(s) for name, s in finished.items()}
+    rows = table2.table_rows(last, counts, complete, seeds)
     comps = table2.comparisons(last)
     notes = []
+    if games is not None:
+        notes.append(f"Every run is compared over its first {games} games (`games={games}`).")
     if any(b.block != stats.BLOCK for b in bands.values()):
         notes.append(
             f"Runs were too short for 500-game blocks: the figures use {next(iter(bands.values())).block}-game blocks."
         )
-    short = sorted(name for name, g in games.items() if g and min(g) < stats.WINDOW)
+    short = sorted(name for name, g in counts.items() if g and min(g) < stats.WINDOW)
     if short:
         notes.append(
             f"Fewer than {stats.WINDOW} games in some runs of {', '.join(short)}: their win ratio is over all their games."
         )
-    mixed = sorted(name for name, g in games.items() if len(set(g)) > 1)
-    for name in mixed:
-        counts = ", ".join(str(g) for g in sorted(set(games[name])))
-        errors.print(f"[yellow]warning[/]: {name}: its seeds played different numbers of games ({counts})")
-        notes.append(f"The seeds of `{name}` played different numbers of games ({counts}).")
 
     out_dir.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=".report-", dir=out_dir))
@@ -159,12 +219,18 @@ def report(runs: str, out: str) -> None:
             bands,
             {k: v.mean for k, v in paper.items()},
             staging,
-            {m: "no runs yet" for m in missing},
-            draw_bands(records),
+            {m: "no finished runs yet" for m in missing},
+            draw_bands(finished),
         )
         table2.write_csv(rows, staging / "table2.csv")
         table2.write_markdown(
-            rows, comps, table2.read_sweep(out_dir, Path(runs)), staging / "table2.md", missing, notes
+            rows,
+            comps,
+            table2.read_sweep(out_dir, Path(runs)),
+            staging / "table2.md",
+            missing,
+            notes,
+            unfinished,
         )
         for name in names:
             os.replace(staging / name, out_dir / name)
@@ -173,5 +239,11 @@ def report(runs: str, out: str) -> None:
 
     console.print(table2.rich_table(rows))
     if missing:
-        console.print(f"missing (no runs yet): {', '.join(missing)}")
-    console.print(f"wrote {', '.join(names[:-1])} and {names[-1]} to {out_dir}")
+        console.print(f"missing (no finished runs yet): {', '.join(missing)}", soft_wrap=True)
+    if unfinished:
+        console.print(
+            f"not finished, left out of Table II and the figures ({len(unfinished)}):", soft_wrap=True
+        )
+        for r in unfinished:
+            console.print(f"  {escape(table2.unfinished_text(r))}", soft_wrap=True)
+    console.print(f"wrote {', '.join(names[:-1])} and {names[-1]} to {escape(str(out_dir))}", soft_wrap=True)

@@ -1,8 +1,8 @@
 """Table II beside the paper's, the comparisons the paper draws (Sec. IV), and the sweep's wall time.
 
-Writes ``table2.csv`` (one row per experiment) and ``table2.md`` (the table, every seed, the
-comparisons with 95% intervals, and the wall time and machine from ``sweep.json``); prints the table
-with rich. Beside the paper's columns, each experiment's draws: the mean over seeds of the last-1000
+Writes ``table2.csv`` (one row per experiment) and ``table2.md`` (the table, the runs left out because
+they have not finished, every seed, the comparisons with 95% intervals, and the wall time and machine
+from ``sweep.json``); prints the table with rich. Beside the paper's columns, each experiment's draws: the mean over seeds of the last-1000
 draw ratio, the seeds trapped in draws (stats.TRAPPED_DRAW_RATIO) and the share of all its games
 stopped by the time limit.
 """
@@ -290,9 +290,8 @@ def markdown_table(rows: Sequence[Row]) -> str:
     ]
     for r in rows:
         p, s = r.paper, r.summary
-        seeds = f"{s.n}" if r.complete == s.n else f"{s.n} ({r.complete} finished)"
         lines.append(
-            f"| {r.label} | {seeds} | {_games(r.games)} | {_num(s.mean)} | {_num(s.std)} | {_num(s.best)} "
+            f"| {r.label} | {s.n} | {_games(r.games)} | {_num(s.mean)} | {_num(s.std)} | {_num(s.best)} "
             f"| {_num(p.mean if p else math.nan)} | {_num(p.std if p else math.nan)} | {_num(p.best if p else math.nan)} "
             f"| {_num(s.mean - p.mean if p else math.nan, True)} | {_num(s.best - p.best if p else math.nan, True)} "
             f"| {_num(r.draw_mean)} | {r.trapped if r.seeds else _num(math.nan)} | {_share(r.timeout_share)} |"
@@ -313,11 +312,25 @@ def markdown_seeds(rows: Sequence[Row]) -> str:
     for r in rows:
         for s in r.seeds:
             trapped = " (trapped)" if s.trapped else ""
-            games = f"{s.games}" if s.complete else f"{s.games} (not finished)"
             lines.append(
-                f"| {r.label} | {s.seed} | {games} | {_num(s.win)} | {_num(s.draw)}{trapped} "
+                f"| {r.label} | {s.seed} | {s.games} | {_num(s.win)} | {_num(s.draw)}{trapped} "
                 f"| {s.timeouts} ({_share(s.timeouts / s.games if s.games else math.nan)}) |"
             )
+    return "\n".join(lines)
+
+
+def unfinished_text(run) -> str:
+    """``3v3_nfs seed 1 (120 of 40000 games)`` of a report.runs.RunRecord that has not finished."""
+    target = "?" if run.games_target is None else str(run.games_target)
+    return f"{run.experiment} seed {run.seed} ({run.n_games} of {target} games)"
+
+
+def markdown_unfinished(runs: Sequence) -> str:
+    """The runs that have not finished (report.runs.RunRecord): experiment, seed, games played of target."""
+    lines = ["| experiment | seed | games played of target |", "|---|---:|---:|"]
+    for r in runs:
+        target = "?" if r.games_target is None else str(r.games_target)
+        lines.append(f"| `{r.experiment}` | {r.seed} | {r.n_games} of {target} |")
     return "\n".join(lines)
 
 
@@ -375,7 +388,10 @@ def write_markdown(
     path: Path,
     missing: Sequence[str] = (),
     notes: Sequence[str] = (),
+    unfinished: Sequence = (),
 ) -> None:
+    """table2.md; ``unfinished``: the runs left out because they have not finished
+    (report.runs.RunRecord), listed after the table."""
     parts = [
         "# Table II: win ratio against the scripted opponent over each run's last 1000 games",
         "",
@@ -391,7 +407,19 @@ def write_markdown(
         "",
     ]
     if missing:
-        parts += [f"Missing (no runs yet): {', '.join(f'`{m}`' for m in missing)}.", ""]
+        parts += [f"Missing (no finished runs yet): {', '.join(f'`{m}`' for m in missing)}.", ""]
+    if unfinished:
+        parts += [
+            "## Unfinished runs",
+            "",
+            (
+                "Not in the table, the comparisons or the figures: these runs have not finished (no complete "
+                "`summary.json`); rerun their `scrl train` command to finish them."
+            ),
+            "",
+            markdown_unfinished(unfinished),
+            "",
+        ]
     parts += [
         "## The paper's comparisons",
         "",
