@@ -564,3 +564,53 @@ def test_figures_draw_the_draw_ratio_in_a_panel_under_each_learner():
     assert top_left.get_ylabel() == "win ratio per 500-game block"
     assert len(figures.learning_figure(spec, {"3v3_sarsa": won}, {}).axes) == 2  # without draws: one row
 
+
+# ---------------------------------------------------------------- Table II on a terminal
+
+
+def _printed_rows(text: str) -> list[list[str]]:
+    """The cells of each line of a printed rich table."""
+    return [[c.strip() for c in line.split("\u2502")[1:-1]] for line in text.splitlines() if "\u2502" in line]
+
+
+@pytest.mark.parametrize("width", [80, 120])
+def test_table2_on_a_terminal_of_80_or_120_columns_cuts_no_cell_short(tmp_path, capsys, monkeypatch, width):
+    write_fake_sweep(tmp_path / "runs", games=3000, seeds=2, skip=("6v6_nfs",))
+    monkeypatch.setenv("COLUMNS", str(width))
+    report(str(tmp_path / "runs"), str(tmp_path / "out"))
+    out = capsys.readouterr().out.split("\nwrote ")[0]  # the table and what follows it, not the paths
+    assert "\u2026" not in out and max(len(line) for line in out.splitlines()) <= width
+    printed = _printed_rows(out)
+    csv_rows = list(csv.DictReader((tmp_path / "out" / "table2.csv").read_text().splitlines()))
+    for r in csv_rows:
+        # the key columns: seeds, mean, std, best, the paper's mean and our mean minus it
+        def fmt(x, signed=False):
+            return "\u2013" if x == "" else f"{float(x):+.2f}" if signed else f"{float(x):.2f}"
+
+        key = [r["seeds"], fmt(r["mean"]), fmt(r["std"]), fmt(r["best"]), fmt(r["paper_mean"]),
+               fmt(r["mean_minus_paper"], True)]
+        first_word = r["paper_label"].split()[0]
+        lines = [cells for cells in printed if cells and cells[0].startswith(first_word)]
+        assert any(all(k in cells for k in key) and cells.index(key[0]) < cells.index(key[-1])
+                   for cells in lines), (r["experiment"], key)
+    if width >= 120:  # every column
+        assert "\u2503 trapped \u2503" in out and "\u2503 draws \u2503" in out
+
+
+def test_rich_table_takes_the_narrow_layout_only_where_the_wide_one_does_not_fit(tmp_path):
+    from rich.console import Console
+
+    write_fake_sweep(tmp_path / "runs", games=1200, seeds=2)
+    records, _ = load_runs(tmp_path / "runs")
+    _, last = experiment_numbers(records)
+    rows = table2.table_rows(last, {n: [r.n_games for r in s.values()] for n, s in records.items()},
+                             {n: len(s) for n, s in records.items()},
+                             {n: table2.seed_rows(s) for n, s in records.items()})
+    headers = {}
+    for width in (80, 100, 120, 200):
+        console = Console(width=width, record=True)
+        console.print(table2.rich_table(rows, width))
+        text = console.export_text()
+        assert "\u2026" not in text, width
+        headers[width] = next(line for line in text.splitlines() if "\u2533" in line).count("\u2533") + 1
+    assert headers == {80: 8, 100: 8, 120: 12, 200: 12}  # table2.NARROW_COLUMNS, WIDE_COLUMNS

@@ -167,9 +167,20 @@ def finished_runs(
     return {name: {k: r.first(games) for k, r in seeds.items()} for name, seeds in finished.items()}, unfinished
 
 
+def _console():
+    """The terminal's width where it is one, else that of ``COLUMNS``, else 120 (a log file or a pipe:
+    room for the whole table rather than 80 columns); Table II takes its layout from it."""
+    from rich.console import Console
+
+    console = Console(highlight=False)
+    if not console.is_terminal and not os.environ.get("COLUMNS", "").strip().isdigit():
+        console.width = 120
+    return console
+
+
 def report(runs: str, out: str, games: int | None = None) -> None:
     """Write the figures and Table II for the finished runs under ``runs`` to ``out``; print Table II
-    and the unfinished runs.
+    (a narrower layout on a narrow terminal, table2.rich_table) and the unfinished runs.
 
     Checks first (check_report), then reads; with no finished run, or seeds that cannot be compared
     (finished_runs), it raises ReportError and writes nothing. ``games``: compare every finished run
@@ -179,9 +190,7 @@ def report(runs: str, out: str, games: int | None = None) -> None:
     from rich.console import Console
 
     out_dir = check_report(runs, out)
-    console = Console(highlight=False)
-    if not console.is_terminal:  # a log file or a pipe: room for the whole table rather than 80 columns
-        console.width = 120
+    console = _console()
     errors = Console(stderr=True, highlight=False)
     records, warnings = load_runs(Path(runs))
     finished, unfinished = finished_runs(records, games)
@@ -237,7 +246,7 @@ def report(runs: str, out: str, games: int | None = None) -> None:
     finally:
         shutil.rmtree(staging, ignore_errors=True)
 
-    console.print(table2.rich_table(rows))
+    console.print(table2.rich_table(rows, console.width))
     if missing:
         console.print(f"missing (no finished runs yet): {', '.join(missing)}", soft_wrap=True)
     if unfinished:

@@ -450,43 +450,71 @@ def write_markdown(
     Path(path).write_text("\n".join(parts))
 
 
-def rich_table(rows: Sequence[Row]):
-    """Table II as a rich Table for the terminal."""
+WIDE_COLUMNS = (
+    # (header, justify): the terminal's Table II; two-line headers, so that it fits 120 columns
+    ("experiment", "left"),
+    ("seeds", "right"),
+    ("games", "right"),
+    ("mean", "right"),
+    ("std", "right"),
+    ("best", "right"),
+    ("paper\nmean", "right"),
+    ("paper\nstd", "right"),
+    ("paper\nbest", "right"),
+    ("mean \u2212\npaper", "right"),
+    ("draws", "right"),
+    ("trapped", "right"),
+)
+NARROW_COLUMNS = ("experiment", "seeds", "games", "mean", "std", "best", "paper\nmean", "mean \u2212\npaper")
+"""the columns left on a terminal too narrow for WIDE_COLUMNS (80 columns): ours, the paper's mean and
+the difference; the rest is in table2.md"""
+
+
+def _cells(r: Row) -> dict[str, str]:
+    p, s = r.paper, r.summary
+    return {
+        "experiment": r.label,
+        "seeds": str(s.n),
+        "games": _games(r.games),
+        "mean": _num(s.mean),
+        "std": _num(s.std),
+        "best": _num(s.best),
+        "paper\nmean": _num(p.mean if p else math.nan),
+        "paper\nstd": _num(p.std if p else math.nan),
+        "paper\nbest": _num(p.best if p else math.nan),
+        "mean \u2212\npaper": _num(s.mean - p.mean if p else math.nan, True),
+        "draws": _num(r.draw_mean),
+        "trapped": str(r.trapped) if r.seeds else _num(math.nan),
+    }
+
+
+def rich_table(rows: Sequence[Row], width: int | None = None):
+    """Table II as a rich Table for a terminal ``width`` columns wide (None: any width): every column
+    (WIDE_COLUMNS) where they fit unwrapped, else NARROW_COLUMNS, whose experiment names may wrap onto
+    two lines; no cell is ever cut short."""
+    from rich.console import Console
+    from rich.measure import Measurement
     from rich.table import Table
 
-    t = Table(title=f"Table II: win ratio over the last {WINDOW} games (ours vs the paper)")
-    for col, justify in (
-        ("experiment", "left"),
-        ("seeds", "right"),
-        ("games", "right"),
-        ("mean", "right"),
-        ("std", "right"),
-        ("best", "right"),
-        ("paper mean", "right"),
-        ("paper std", "right"),
-        ("paper best", "right"),
-        ("mean \u2212 paper", "right"),
-        ("draws", "right"),
-        ("trapped", "right"),
-    ):
-        t.add_column(col, justify=justify, no_wrap=col == "experiment")  # the other columns make room
+    title = f"Table II: win ratio over the last {WINDOW} games (ours vs the paper)"
+    wide = Table(title=title)
+    for col, justify in WIDE_COLUMNS:
+        wide.add_column(col, justify=justify, no_wrap=True)
     for r in rows:
-        p, s = r.paper, r.summary
-        t.add_row(
-            r.label,
-            str(s.n),
-            _games(r.games),
-            _num(s.mean),
-            _num(s.std),
-            _num(s.best),
-            _num(p.mean if p else math.nan),
-            _num(p.std if p else math.nan),
-            _num(p.best if p else math.nan),
-            _num(s.mean - p.mean if p else math.nan, True),
-            _num(r.draw_mean),
-            str(r.trapped) if r.seeds else _num(math.nan),
-        )
-    return t
+        wide.add_row(*_cells(r).values())
+    if width is None:
+        return wide
+    console = Console(width=10_000)  # to measure the whole width the table would take
+    if Measurement.get(console, console.options, wide).maximum <= width:
+        return wide
+    narrow = Table(title=title, caption="paper std and best, draws and trapped seeds: table2.md")
+    for col in NARROW_COLUMNS:
+        # an experiment name may wrap at its spaces; numbers never do, so never shrink
+        narrow.add_column(col, justify="left" if col == "experiment" else "right", no_wrap=col != "experiment")
+    for r in rows:
+        cells = _cells(r)
+        narrow.add_row(*(cells[c] for c in NARROW_COLUMNS))
+    return narrow
 
 
 def read_sweep(out: Path, runs: Path) -> dict | None:
