@@ -1,8 +1,8 @@
 """Table II beside the paper's, the comparisons the paper draws (Sec. IV), and the sweep's wall time.
 
-Writes ``table2.csv`` (one row per experiment) and ``table2.md`` (the table, every seed, the
-comparisons with 95% intervals, and the wall time and machine from ``sweep.json``); prints the table
-with rich. Beside the paper's columns, each experiment's draws: the mean over seeds of the last-1000
+Writes ``table2.csv`` (one row per experiment) and ``table2.md`` (the table, the runs left out because
+they have not finished, every seed, the comparisons with 95% intervals, and the wall time and machine
+from ``sweep.json``); prints the table with rich. Beside the paper's columns, each experiment's draws: the mean over seeds of the last-1000
 draw ratio, the seeds trapped in draws (stats.TRAPPED_DRAW_RATIO) and the share of all its games
 stopped by the time limit.
 """
@@ -290,9 +290,8 @@ def markdown_table(rows: Sequence[Row]) -> str:
     ]
     for r in rows:
         p, s = r.paper, r.summary
-        seeds = f"{s.n}" if r.complete == s.n else f"{s.n} ({r.complete} finished)"
         lines.append(
-            f"| {r.label} | {seeds} | {_games(r.games)} | {_num(s.mean)} | {_num(s.std)} | {_num(s.best)} "
+            f"| {r.label} | {s.n} | {_games(r.games)} | {_num(s.mean)} | {_num(s.std)} | {_num(s.best)} "
             f"| {_num(p.mean if p else math.nan)} | {_num(p.std if p else math.nan)} | {_num(p.best if p else math.nan)} "
             f"| {_num(s.mean - p.mean if p else math.nan, True)} | {_num(s.best - p.best if p else math.nan, True)} "
             f"| {_num(r.draw_mean)} | {r.trapped if r.seeds else _num(math.nan)} | {_share(r.timeout_share)} |"
@@ -313,11 +312,25 @@ def markdown_seeds(rows: Sequence[Row]) -> str:
     for r in rows:
         for s in r.seeds:
             trapped = " (trapped)" if s.trapped else ""
-            games = f"{s.games}" if s.complete else f"{s.games} (not finished)"
             lines.append(
-                f"| {r.label} | {s.seed} | {games} | {_num(s.win)} | {_num(s.draw)}{trapped} "
+                f"| {r.label} | {s.seed} | {s.games} | {_num(s.win)} | {_num(s.draw)}{trapped} "
                 f"| {s.timeouts} ({_share(s.timeouts / s.games if s.games else math.nan)}) |"
             )
+    return "\n".join(lines)
+
+
+def unfinished_text(run) -> str:
+    """``3v3_nfs seed 1 (120 of 40000 games)`` of a report.runs.RunRecord that has not finished."""
+    target = "?" if run.games_target is None else str(run.games_target)
+    return f"{run.experiment} seed {run.seed} ({run.n_games} of {target} games)"
+
+
+def markdown_unfinished(runs: Sequence) -> str:
+    """The runs that have not finished (report.runs.RunRecord): experiment, seed, games played of target."""
+    lines = ["| experiment | seed | games played of target |", "|---|---:|---:|"]
+    for r in runs:
+        target = "?" if r.games_target is None else str(r.games_target)
+        lines.append(f"| `{r.experiment}` | {r.seed} | {r.n_games} of {target} |")
     return "\n".join(lines)
 
 
@@ -375,7 +388,10 @@ def write_markdown(
     path: Path,
     missing: Sequence[str] = (),
     notes: Sequence[str] = (),
+    unfinished: Sequence = (),
 ) -> None:
+    """table2.md; ``unfinished``: the runs left out because they have not finished
+    (report.runs.RunRecord), listed after the table."""
     parts = [
         "# Table II: win ratio against the scripted opponent over each run's last 1000 games",
         "",
@@ -391,7 +407,19 @@ def write_markdown(
         "",
     ]
     if missing:
-        parts += [f"Missing (no runs yet): {', '.join(f'`{m}`' for m in missing)}.", ""]
+        parts += [f"Missing (no finished runs yet): {', '.join(f'`{m}`' for m in missing)}.", ""]
+    if unfinished:
+        parts += [
+            "## Unfinished runs",
+            "",
+            (
+                "Not in the table, the comparisons or the figures: these runs have not finished (no complete "
+                "`summary.json`); rerun their `scrl train` command to finish them."
+            ),
+            "",
+            markdown_unfinished(unfinished),
+            "",
+        ]
     parts += [
         "## The paper's comparisons",
         "",
@@ -422,43 +450,71 @@ def write_markdown(
     Path(path).write_text("\n".join(parts))
 
 
-def rich_table(rows: Sequence[Row]):
-    """Table II as a rich Table for the terminal."""
+WIDE_COLUMNS = (
+    # (header, justify): the terminal's Table II; two-line headers, so that it fits 120 columns
+    ("experiment", "left"),
+    ("seeds", "right"),
+    ("games", "right"),
+    ("mean", "right"),
+    ("std", "right"),
+    ("best", "right"),
+    ("paper\nmean", "right"),
+    ("paper\nstd", "right"),
+    ("paper\nbest", "right"),
+    ("mean \u2212\npaper", "right"),
+    ("draws", "right"),
+    ("trapped", "right"),
+)
+NARROW_COLUMNS = ("experiment", "seeds", "games", "mean", "std", "best", "paper\nmean", "mean \u2212\npaper")
+"""the columns left on a terminal too narrow for WIDE_COLUMNS (80 columns): ours, the paper's mean and
+the difference; the rest is in table2.md"""
+
+
+def _cells(r: Row) -> dict[str, str]:
+    p, s = r.paper, r.summary
+    return {
+        "experiment": r.label,
+        "seeds": str(s.n),
+        "games": _games(r.games),
+        "mean": _num(s.mean),
+        "std": _num(s.std),
+        "best": _num(s.best),
+        "paper\nmean": _num(p.mean if p else math.nan),
+        "paper\nstd": _num(p.std if p else math.nan),
+        "paper\nbest": _num(p.best if p else math.nan),
+        "mean \u2212\npaper": _num(s.mean - p.mean if p else math.nan, True),
+        "draws": _num(r.draw_mean),
+        "trapped": str(r.trapped) if r.seeds else _num(math.nan),
+    }
+
+
+def rich_table(rows: Sequence[Row], width: int | None = None):
+    """Table II as a rich Table for a terminal ``width`` columns wide (None: any width): every column
+    (WIDE_COLUMNS) where they fit unwrapped, else NARROW_COLUMNS, whose experiment names may wrap onto
+    two lines; no cell is ever cut short."""
+    from rich.console import Console
+    from rich.measure import Measurement
     from rich.table import Table
 
-    t = Table(title=f"Table II: win ratio over the last {WINDOW} games (ours vs the paper)")
-    for col, justify in (
-        ("experiment", "left"),
-        ("seeds", "right"),
-        ("games", "right"),
-        ("mean", "right"),
-        ("std", "right"),
-        ("best", "right"),
-        ("paper mean", "right"),
-        ("paper std", "right"),
-        ("paper best", "right"),
-        ("mean \u2212 paper", "right"),
-        ("draws", "right"),
-        ("trapped", "right"),
-    ):
-        t.add_column(col, justify=justify, no_wrap=col == "experiment")  # the other columns make room
+    title = f"Table II: win ratio over the last {WINDOW} games (ours vs the paper)"
+    wide = Table(title=title)
+    for col, justify in WIDE_COLUMNS:
+        wide.add_column(col, justify=justify, no_wrap=True)
     for r in rows:
-        p, s = r.paper, r.summary
-        t.add_row(
-            r.label,
-            str(s.n),
-            _games(r.games),
-            _num(s.mean),
-            _num(s.std),
-            _num(s.best),
-            _num(p.mean if p else math.nan),
-            _num(p.std if p else math.nan),
-            _num(p.best if p else math.nan),
-            _num(s.mean - p.mean if p else math.nan, True),
-            _num(r.draw_mean),
-            str(r.trapped) if r.seeds else _num(math.nan),
-        )
-    return t
+        wide.add_row(*_cells(r).values())
+    if width is None:
+        return wide
+    console = Console(width=10_000)  # to measure the whole width the table would take
+    if Measurement.get(console, console.options, wide).maximum <= width:
+        return wide
+    narrow = Table(title=title, caption="paper std and best, draws and trapped seeds: table2.md")
+    for col in NARROW_COLUMNS:
+        # an experiment name may wrap at its spaces; numbers never do, so never shrink
+        narrow.add_column(col, justify="left" if col == "experiment" else "right", no_wrap=col != "experiment")
+    for r in rows:
+        cells = _cells(r)
+        narrow.add_row(*(cells[c] for c in NARROW_COLUMNS))
+    return narrow
 
 
 def read_sweep(out: Path, runs: Path) -> dict | None:
