@@ -81,3 +81,47 @@ def one_line(ex: BaseException) -> str:
     if full_key and str(full_key) not in text:
         text += f" (key '{full_key}')"
     return text
+
+
+EXPERIMENT_FREE = ("games", "opponent", "seed", "runs", "algo.precision")
+"""keys an experiment file sets but leaves to the command line: the sweep's and the ablations' knobs
+(``games=``, ``opponent=``), which seed and where, and the networks' arithmetic (float32 to go faster)"""
+EXPERIMENT_NAMED_BY = ("scenario", "algo.name", "init")
+"""what an experiment's name stands for (run/layout.py ``experiment_name``: the scenario, the learner,
+and whether it starts from another run), fixed even where the file leaves a key at its default"""
+
+
+def experiment_fixes(name: str) -> dict[str, object]:
+    """``{key: value}`` that ``experiment=<name>`` fixes: every key its file sets (a group it overrides,
+    ``override /algo: nfs``, as the group's ``<group>.name``), less EXPERIMENT_FREE, and every key of
+    EXPERIMENT_NAMED_BY, at TrainConfig's default where the file does not set it (``init: null`` for
+    an experiment that starts from scratch). Values are as written (``init`` may be an interpolation)."""
+    import dataclasses
+
+    import yaml
+
+    data = yaml.safe_load((conf_dir() / "experiment" / f"{name}.yaml").read_text()) or {}
+    fixed: dict[str, object] = {}
+    for entry in data.pop("defaults", None) or []:
+        if isinstance(entry, dict):
+            for group, choice in entry.items():
+                group = group.split()[-1].lstrip("/")  # "override /algo" -> "algo"
+                if group != "_self_":
+                    fixed[f"{group}.name"] = choice
+
+    def flat(d: dict, prefix: str = "") -> None:
+        for key, value in d.items():
+            if isinstance(value, dict):
+                flat(value, f"{prefix}{key}.")
+            else:
+                fixed[prefix + str(key)] = value
+
+    flat(data)
+    defaults = dataclasses.asdict(config.TrainConfig())
+    for key in EXPERIMENT_NAMED_BY:
+        if key not in fixed:
+            value: object = defaults
+            for part in key.split("."):
+                value = value[part]  # type: ignore[index]
+            fixed[key] = value
+    return {key: value for key, value in fixed.items() if key not in EXPERIMENT_FREE}

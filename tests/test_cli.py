@@ -338,3 +338,43 @@ def test_an_input_error_inside_a_command_is_one_line_too(tmp_path, monkeypatch, 
         out == ""
         and err == "error: scenario '12v12' needs more unit slots than the run's networks have (6 a side)\n"
     )
+
+
+# --- experiment= fixes what its file fixes (issue 28) ------------------------------------------------
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        (["experiment=3v3_nfs", "scenario=6v6", "games=10"], "scenario=6v6: experiment=3v3_nfs fixes scenario=3v3"),
+        (["experiment=3v3_nfs", "algo=sarsa"], "algo=sarsa: experiment=3v3_nfs fixes algo.name=nfs"),
+        (["experiment=3v3_nfs", "algo.name=sarsa"], "experiment=3v3_nfs fixes algo.name=nfs"),
+        (["experiment=6v6_incremental_nfs", "init=null"], "init=null: experiment=6v6_incremental_nfs fixes init="),
+        (["experiment=3v3_sarsa", "init=/tmp"], "init=/tmp: experiment=3v3_sarsa fixes init=null"),
+        (["-m", "experiment=3v3_nfs,6v6_nfs", "scenario=6v6"], "experiment=3v3_nfs fixes scenario=3v3"),
+    ],
+)
+def test_an_override_that_contradicts_the_experiment_is_refused(tmp_path, monkeypatch, capsys, args, named):
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["train", *args]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.strip().splitlines()) == 1 and named in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_what_an_experiment_fixes_comes_from_its_file():
+    assert conf.experiment_fixes("3v3_nfs") == {"scenario": "3v3", "algo.name": "nfs", "init": None}
+    assert conf.experiment_fixes("6v6_incremental_sarsa")["init"] == "${runs}/3v3_sarsa/seed${seed}"
+    for name in conf.experiment_choices():
+        assert not set(conf.experiment_fixes(name)) & set(conf.EXPERIMENT_FREE)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["experiment=3v3_nfs", "scenario=3v3", "algo=nfs", "init=null"],  # the file's own values
+        ["experiment=3v3_nfs", "games=10", "opponent=builtin", "algo.precision=float32", "seed=3"],
+        ["experiment=3v3_sarsa", "agent.end_reward=all", "algo.nfs_window=200", "latency=0"],  # ablations
+        ["experiment=6v6_incremental_nfs", "init=runs/3v3_nfs/seed0/"],
+    ],
+)
+def test_the_free_keys_and_the_files_own_values_pass(capsys, args):
+    assert cli.main(["train", *args, "--cfg", "job"]) == 0, capsys.readouterr().err

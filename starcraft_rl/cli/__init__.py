@@ -269,7 +269,7 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
     from omegaconf import OmegaConf
     from omegaconf.errors import MissingMandatoryValue, OmegaConfBaseException
 
-    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_override
+    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_experiment, check_override
     from starcraft_rl.conf import one_line
 
     args = parse_hydra_args(argv)
@@ -300,6 +300,8 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
         for job in itertools.islice(itertools.product(*choices), MAX_SWEEP_JOBS):
             try:
                 cfg = compose(config_name=command, overrides=list(job), return_hydra_config=runs)
+                if command == "train":
+                    check_experiment(cfg, list(job))
                 run_dir = _run_dir(cfg, args.multirun) if runs else None
                 obj = OmegaConf.to_object(cfg)
             except MissingMandatoryValue as e:

@@ -11,12 +11,13 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import os
 import typing
 from typing import Any
 
 from starcraft_rl.config import UsageError, one_of
 
-__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_override"]
+__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_experiment", "check_override"]
 
 MAX_SWEEP_JOBS = 200  # a multirun sweep larger than this is checked only for its first jobs
 
@@ -92,3 +93,45 @@ def check_override(command: str, schema: type, groups: dict[str, tuple[str, ...]
         raise UsageError(f"'{key}' is a group of settings; set one of {allowed}")
     for value in _values(override):
         _check_type(key, value, tp)
+
+
+# --- what experiment= fixes ---------------------------------------------------------------------------
+def _typed(overrides: list[str], key: str) -> str:
+    """The override of ``overrides`` that set ``key`` (``algo=sarsa`` for ``algo.name``), as typed."""
+    group = key[: -len(".name")] if key.endswith(".name") else None
+    for text in reversed(overrides):
+        name = text.split("=", 1)[0].lstrip("+~")
+        if name == key or name == group:
+            return text
+    return ""
+
+
+def check_experiment(cfg: Any, overrides: list[str]) -> None:
+    """``scrl train experiment=<name> ...``: refuse an override that contradicts what the experiment's
+    file fixes (conf.py ``experiment_fixes``), naming the key and the experiment, so that no run is
+    filed under a name it is not. ``cfg``: the composed DictConfig; ``overrides``: the job's."""
+    from omegaconf import OmegaConf
+
+    from starcraft_rl.conf import experiment_fixes
+
+    chosen = [o.split("=", 1)[1] for o in overrides if o.split("=", 1)[0].lstrip("+") == "experiment"]
+    name = chosen[-1] if chosen else None
+    if name in (None, "", "null"):
+        return
+    plain = OmegaConf.to_container(cfg, resolve=False)
+    plain.pop("hydra", None)
+    for key, raw in experiment_fixes(name).items():
+        now = OmegaConf.select(cfg, key)
+        probe = OmegaConf.create(plain)
+        OmegaConf.update(probe, key, raw, force_add=True)
+        expected = OmegaConf.select(probe, key)  # the file's value, its ${runs} and ${seed} resolved
+        same = now == expected
+        if key == "init" and now is not None and expected is not None:
+            same = os.path.normpath(str(now)) == os.path.normpath(str(expected))
+        if not same:
+            typed = _typed(overrides, key) or f"{key}={now}"
+            fixed = "null" if expected is None else expected
+            raise UsageError(
+                f"{typed}: experiment={name} fixes {key}={fixed} (its runs are filed as {name}); "
+                f"leave {typed.split('=', 1)[0]} out, or leave out experiment= to file the run by its own settings"
+            )
