@@ -3,6 +3,7 @@ sweep runs it; its comments say how to run it; the paper's six keep their publis
 
 from __future__ import annotations
 
+import dataclasses
 import shlex
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from hydra.core.global_hydra import GlobalHydra
 from omegaconf import OmegaConf, open_dict
 
 from starcraft_rl import cli, conf, config, sweep
+from starcraft_rl.run import folder
 from starcraft_rl.sim.scenarios import parse_sides
 
 EXPERIMENTS = Path(__file__).parent.parent / "experiments"
@@ -113,8 +115,12 @@ def test_every_command_passes_scrl_trains_own_checks(path, experiments, tmp_path
     for run in sweep.plan(sweep.select(experiments, [path.stem]), seeds=2, out=tmp_path, games=100):
         if run.experiment != path.stem:
             continue
-        if run.after:  # its init folder must be there: its 3v3 run has finished
-            (tmp_path / "runs" / run.after).mkdir(parents=True, exist_ok=True)
+        if run.after:  # its init run must be there, finished: a stand-in of what its 3v3 run leaves
+            start = tmp_path / "runs" / run.after
+            start.mkdir(parents=True, exist_ok=True)
+            before = dataclasses.replace(experiments[run.after.split("/")[0]].config, seed=run.seed, games=100)
+            folder.write_json(start / folder.IDENTITY_FILE, folder.identity(before, start))
+            folder.write_json(start / "summary.json", {"games": 100, "games_target": 100, "complete": True})
         cli.preflight("train", list(run.command[2:]))
 
 

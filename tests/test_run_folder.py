@@ -357,3 +357,52 @@ def test_scrl_train_refuses_another_run_before_hydra_writes_anything(unfinished,
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "seed=9 (the folder's: 5)" in err
     assert snapshot(run) == before
+
+
+# --- init= is checked like a resume (issue 28) ---------------------------------------------------------
+def test_init_must_be_a_finished_run(unfinished, tmp_path):
+    start = Path(shutil.copytree(unfinished, tmp_path / "runs" / "3v3_nfs" / "seed5"))
+    six = tmp_path / "runs" / "6v6_incremental_nfs" / "seed5"
+    with pytest.raises(RunFolderError, match=r"init=.* is not a finished run \(20 of its 20 games played"):
+        train(cfg(scenario="6v6", init=str(start)), six)
+    assert not six.exists()
+
+
+@pytest.mark.parametrize(
+    ("change", "named"),
+    [
+        ({"algo": LearnerConfig(name="sarsa")}, "algo.name='nfs' (this run: 'sarsa')"),
+        ({"algo": LearnerConfig(name="nfs", nfs_every=10, nfs_window=20, precision="float64")},
+         "algo.precision='float32' (this run: 'float64')"),
+        ({"opponent": "builtin"}, "opponent='focus_fire' (this run: 'builtin')"),
+        ({"latency": 0}, "latency=2 (this run: 0)"),
+        ({"agent": AgentConfig(end_reward="all")}, "agent.end_reward='living' (this run: 'all')"),
+    ],
+)
+def test_init_must_be_the_run_this_one_starts_from(finished, tmp_path, change, named):
+    start = Path(shutil.copytree(finished, tmp_path / "runs" / "3v3_nfs" / "seed5"))
+    six = tmp_path / "runs" / "6v6_incremental_nfs" / "seed5"
+    with pytest.raises(RunFolderError, match="is another run than this one starts from") as e:
+        train(cfg(scenario="6v6", init=str(start), **change), six)
+    assert named in str(e.value) and "\n" not in str(e.value)
+    assert not six.exists()
+
+
+def test_init_named_for_an_experiment_must_hold_its_scenario(finished, tmp_path):
+    start = Path(shutil.copytree(finished, tmp_path / "runs" / "6v6_nfs" / "seed5"))  # a 3v3 run
+    with pytest.raises(RunFolderError, match=r"scenario='3v3' \(this run: '6v6'\)"):
+        folder.check_paths(cfg(scenario="12v12", agent=AgentConfig(max_units=12), init=str(start)),
+                           tmp_path / "other")
+    # a folder not named for an experiment: any scenario whose networks fit
+    elsewhere = Path(shutil.copytree(finished, tmp_path / "mine" / "seed5"))
+    folder.check_paths(cfg(scenario="6v6", init=str(elsewhere)), tmp_path / "other")
+
+
+def test_an_experiments_init_from_another_precision_is_refused_before_anything_runs(finished, tmp_path, capsys):
+    """The experiment files are float64; a float32 3v3 run is not the run they start from."""
+    runs = tmp_path / "runs"
+    shutil.copytree(finished, runs / "3v3_nfs" / "seed5")
+    assert cli.main(["train", "experiment=6v6_incremental_nfs", "seed=5", f"runs={runs}"]) == 2
+    err = capsys.readouterr().err
+    assert "algo.precision='float32' (this run: 'float64')" in err and err.count("\n") == 1, err
+    assert not (runs / "6v6_incremental_nfs").exists()

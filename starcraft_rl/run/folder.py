@@ -408,6 +408,58 @@ def check_paths(cfg: TrainConfig, run_dir: Path, key: str = "run folder") -> Non
     writable_folder(key, run_dir)
     if cfg.init is not None:
         existing_folder("init", cfg.init, "a run folder whose networks start this run")
+        check_init(cfg)
+
+
+INIT_KEYS = ("algo.name", "algo.precision", "opponent", "time_limit", "latency", "agent")
+"""what a run that starts from another (``init=``) must share with it: the learner, the networks'
+arithmetic, the opponent and the rules (every ``agent.*`` setting, the time limit and the latency;
+a folder of identity format 1 is read with the rules it was made under, FORMAT_1_RULES); the scenario
+too where the init folder is named for an experiment (``3v3_nfs/seed0``: that file's scenario)"""
+
+
+def _init_scenario(init: Path) -> str | None:
+    """The scenario the experiment file ``init``'s folder is named for (``runs/3v3_nfs/seed0``: 3v3),
+    or None when the folder is not named for one."""
+    from starcraft_rl import conf
+
+    name = Path(os.path.abspath(init)).parent.name
+    if name not in conf.experiment_choices():
+        return None
+    scenario = conf.experiment_fixes(name).get("scenario")
+    return None if scenario is None else str(scenario)
+
+
+def check_init(cfg: TrainConfig) -> None:
+    """``init`` is checked like a resume: the run it names must be finished (its summary.json complete
+    at its target) and be the run this one expects to start from (INIT_KEYS); RunFolderError in one
+    line naming what differs otherwise. Reads only."""
+    init = Path(cfg.init)
+    where = f"init={cfg.init!r}"
+    summary = read_summary(init)
+    if summary is None or not summary.get("complete") or summary.get("games") != summary.get("games_target", summary.get("games")):
+        recorded = recorded_identity(init)[0] or {}
+        played = int(checkpoint.load(init / CHECKPOINT)["next_game"]) if (init / CHECKPOINT).exists() else 0
+        target = recorded.get("games")
+        of = f" of its {target}" if target else ""
+        raise RunFolderError(
+            f"{where} is not a finished run ({played}{of} games played, no complete summary.json): "
+            "finish it first (rerun its scrl train command), or name a finished run"
+        )
+    recorded, source = recorded_identity(init)
+    if recorded is None:
+        return  # a folder of networks alone: what it holds is checked when they are loaded
+    expected = {key: value for key, value in identity(cfg, init).items() if key.split(".")[0] in IDENTITY_KEYS}
+    scenario = _init_scenario(init)
+    expected["scenario"] = scenario if scenario is not None else recorded.get("scenario")
+    now = {k: v for k, v in _flat(expected).items() if k == "scenario" or k.startswith(INIT_KEYS)}
+    then = _flat(recorded)
+    diff = [f"{key}={then[key]!r} (this run: {now[key]!r})" for key in now if key in then and now[key] != then[key]]
+    if diff:
+        raise RunFolderError(
+            f"{where} is another run than this one starts from ({source}): {'; '.join(diff)}; "
+            "give this run its settings, or name a run made with them"
+        )
 
 
 def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
