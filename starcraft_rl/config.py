@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -182,6 +183,15 @@ def non_empty(key: str, value: Any, what: str) -> None:
     """A path-like value that is given (its file or folder is checked at the entry point)."""
     if value is None or not str(value).strip():
         raise UsageError(f"{key}={value!r}: give {what}")
+
+
+def output_root(key: str, value: Any, what: str) -> None:
+    """A folder that outputs go under: given, and not the file-system root (``runs=`` empty would
+    put a run at ``/3v3_sarsa/seed0``). That it is no file is checked at the entry point."""
+    non_empty(key, value, what)
+    path = os.path.abspath(os.path.expanduser(str(value)))
+    if os.path.dirname(path) == path:
+        raise UsageError(f"{key}={value!r} is the file-system root: give a folder below it")
 
 
 # --- the configs ----------------------------------------------------------------------------------
@@ -371,6 +381,7 @@ class TrainConfig:
             non_empty("init", self.init, "a run folder whose networks start this run")
         game_limits(self.time_limit, self.latency)
         count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
+        output_root("runs", self.runs, "a folder for the runs (runs/ by default)")
 
     def game_settings(self) -> GameSettings:
         return GameSettings(self.scenario, False, self.time_limit, self.latency)
@@ -509,7 +520,7 @@ class ReportConfig:
 
     def check(self) -> None:
         non_empty("runs", self.runs, "the folder holding `scrl train` runs")
-        non_empty("out", self.out, "a folder for the tables and figures")
+        output_root("out", self.out, "a folder for the tables and figures")
 
 
 REPLAY_SCENARIO = "3v3"
@@ -666,8 +677,8 @@ class SweepConfig:
             count("games", self.games, 1, MAX_TRAIN_GAMES, "games a run")
         count("seeds", self.seeds, 1, MAX_SWEEP_SEEDS, "seeds 0..seeds-1")
         workers_or_all("workers", self.workers)
-        if self.out is not None and not str(self.out).strip():
-            raise UsageError(f"out={self.out!r}: give a folder (or leave it out)")
+        if self.out is not None:
+            output_root("out", self.out, "a folder (or leave it out)")
         if self.opponent is not None:
             script("opponent", self.opponent)
         file_names("experiments", self.experiments, "an experiment file's name")
@@ -735,8 +746,8 @@ class AblationsConfig:
         workers_or_all("workers", self.workers)
         for key in ("out", "runs"):
             value = getattr(self, key)
-            if value is not None and not str(value).strip():
-                raise UsageError(f"{key}={value!r}: give a folder (or leave it out)")
+            if value is not None:
+                output_root(key, value, "a folder (or leave it out)")
         file_names("variants", self.variants, "a variant's name")
         if self.experiments is not None:
             for name in self.experiments:

@@ -378,3 +378,31 @@ def test_what_an_experiment_fixes_comes_from_its_file():
 )
 def test_the_free_keys_and_the_files_own_values_pass(capsys, args):
     assert cli.main(["train", *args, "--cfg", "job"]) == 0, capsys.readouterr().err
+
+
+# --- output roots: not empty, not the file-system root, not a file (issue 28) ----------------------
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        (["train", "runs=", "games=10"], "runs='': give a folder"),
+        (["train", "runs=/", "games=10"], "runs='/' is the file-system root"),
+        (["train", "runs=//", "games=10"], "runs='//' is the file-system root"),
+        (["train", "runs=a_file", "games=10"], "runs='a_file' is a file"),
+        (["sweep", "out=/"], "out='/' is the file-system root"),
+        (["sweep", "out="], "out='': give a folder"),
+        (["sweep", "out=a_file"], "out='a_file' is a file"),
+        (["ablations", "runs=/"], "runs='/' is the file-system root"),
+        (["ablations", "out=/"], "out='/' is the file-system root"),
+        (["ablations", "runs=a_file"], "runs='a_file' is a file"),
+        (["report", "runs=.", "out=/"], "out='/' is the file-system root"),
+        (["report", "runs=.", "out="], "out='': give a folder"),
+        (["report", "runs=.", "out=a_file"], "out='a_file' is a file"),
+    ],
+)
+def test_an_output_root_that_is_empty_the_root_or_a_file_is_refused(tmp_path, monkeypatch, capsys, args, named):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a_file").write_text("x")
+    assert cli.main(args) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.strip().splitlines()) == 1 and named in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file"]

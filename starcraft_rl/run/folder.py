@@ -405,6 +405,8 @@ def check_paths(cfg: TrainConfig, run_dir: Path, key: str = "run folder") -> Non
     (``key`` names it in the message), and an ``init`` folder that exists (that it holds networks is
     checked when they are loaded: a sweep checks its runs before the runs they start from have
     finished)."""
+    if Path(cfg.runs).exists() and not Path(cfg.runs).is_dir():
+        raise RunFolderError(f"runs={cfg.runs!r} is a file; give a folder for the runs")
     writable_folder(key, run_dir)
     if cfg.init is not None:
         existing_folder("init", cfg.init, "a run folder whose networks start this run")
