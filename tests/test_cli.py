@@ -406,3 +406,24 @@ def test_an_output_root_that_is_empty_the_root_or_a_file_is_refused(tmp_path, mo
     out, err = capsys.readouterr()
     assert out == "" and len(err.strip().splitlines()) == 1 and named in err, err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file"]
+
+
+# --- the override parser's and OmegaConf's raw errors, as one line that says what to do (issue 28) ------
+@pytest.mark.parametrize("value", ["my&file.png", "a[b.png", "a=b.png", "grüße.png"])
+def test_a_value_the_grammar_cannot_read_is_told_to_be_quoted(capsys, value):
+    assert cli.main(["inspect", f"out={value}"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"out={value}: " in err and f"""on the shell "out='{value}'\"""" in err, err
+    assert "Exception" not in err
+    # and quoted as it says, the value is read as it is
+    assert cli.main(["inspect", f"out='{value}'", "--cfg", "job"]) == 0
+    assert OmegaConf.create(capsys.readouterr().out).out == value
+
+
+@pytest.mark.parametrize(("args", "named"), [(["train", "games=1e4"], "games=10000.0: an integer is expected"),
+                                             (["duel", "seed=1.0"], "seed=1.0: an integer is expected"),
+                                             (["train", "-m", "seed=0,1.0"], "seed=1.0: an integer is expected")])
+def test_an_integer_written_as_a_float_is_one_clean_line(capsys, args, named):
+    assert cli.main(args) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and named in err and "merging" not in err, err

@@ -269,7 +269,12 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
     from omegaconf import OmegaConf
     from omegaconf.errors import MissingMandatoryValue, OmegaConfBaseException
 
-    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_experiment, check_override
+    from starcraft_rl.cli.validate import (
+        MAX_SWEEP_JOBS,
+        check_experiment,
+        check_override,
+        unreadable_override,
+    )
     from starcraft_rl.conf import one_line
 
     args = parse_hydra_args(argv)
@@ -277,10 +282,11 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
         return []  # Hydra prints help; nothing runs
     schema = COMMANDS[command].schema
     groups = groups_of(command)
+    parser = OverridesParser.create()
     try:
-        overrides = OverridesParser.create().parse_overrides(args.overrides)
+        overrides = parser.parse_overrides(args.overrides)
     except HydraException as e:
-        raise UsageError(one_line(e)) from None
+        raise UsageError(unreadable_override(args.overrides, parser.parse_overrides) or one_line(e)) from None
     if any(o.is_sweep_override() for o in overrides) and not args.multirun:
         sweep = next(o for o in overrides if o.is_sweep_override())
         raise UsageError(f"{sweep.input_line}: a list of values runs several jobs; add --multirun (-m)")

@@ -17,7 +17,7 @@ from typing import Any
 
 from starcraft_rl.config import UsageError, one_of
 
-__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_experiment", "check_override"]
+__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_experiment", "check_override", "unreadable_override"]
 
 MAX_SWEEP_JOBS = 200  # a multirun sweep larger than this is checked only for its first jobs
 
@@ -46,9 +46,9 @@ def _check_type(key: str, value: Any, tp: Any) -> None:
         if not isinstance(value, bool):
             raise UsageError(f"{key}={value!r} is not a boolean (true or false)")
     elif base is int:
-        if isinstance(value, bool) or not (
-            isinstance(value, int) or (isinstance(value, float) and value.is_integer())
-        ):
+        if isinstance(value, float) and value.is_integer():  # 1e4, 1.0: OmegaConf refuses to merge them
+            raise UsageError(f"{key}={value!r}: an integer is expected, written in digits (e.g. {key}={int(value)})")
+        if isinstance(value, bool) or not isinstance(value, int):
             raise UsageError(f"{key}={value!r} is not an integer")
     elif base is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -135,3 +135,23 @@ def check_experiment(cfg: Any, overrides: list[str]) -> None:
                 f"{typed}: experiment={name} fixes {key}={fixed} (its runs are filed as {name}); "
                 f"leave {typed.split('=', 1)[0]} out, or leave out experiment= to file the run by its own settings"
             )
+
+
+def unreadable_override(texts: list[str], parse: Any) -> str:
+    """The one-line message for overrides Hydra's grammar cannot read (``out=my&file.png``,
+    ``out=a[b.png``, a non-ASCII letter): the first that ``parse`` refuses alone, and how to quote it;
+    "" if each reads alone."""
+    for text in texts:
+        try:
+            parse([text])
+        except Exception:  # noqa: BLE001 -- Hydra's lexer and parser errors alike
+            key, sep, value = text.partition("=")
+            if not sep:
+                return f"{text!r} is not a key=value override"
+            reason = ("the value cannot be read as it is written (characters such as & [ ] = or non-ASCII "
+                      "letters need quotes)")
+            if "'" in value:
+                return f'{text}: {reason}: write {key}="{value}"'
+            shell = f"\"{key}='{value}'\""
+            return f"{text}: {reason}: write {key}='{value}', on the shell {shell}"
+    return ""
