@@ -15,9 +15,11 @@ hydra:
     # rerunning the same command on the folder resumes it.
     dir: ${runs}/${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   sweep:
-    # a multirun's jobs go to the same folders as single runs
-    dir: ${runs}
-    subdir: ${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
+    # a multirun's jobs go to the same folders as single runs: subdir is absolute, so Hydra's join with
+    # dir gives it alone, and dir holds only Hydra's multirun.yaml, where Hydra puts it by default
+    # (multirun/DATE/TIME, ignored by git), not in the runs root among the runs
+    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${scrl.abspath:${runs}}/${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   job:
     name: train
   help:

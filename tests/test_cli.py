@@ -427,3 +427,18 @@ def test_an_integer_written_as_a_float_is_one_clean_line(capsys, args, named):
     assert cli.main(args) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and named in err and "merging" not in err, err
+
+
+def test_a_multirun_puts_its_runs_in_their_folders_and_hydras_multirun_yaml_elsewhere(tmp_path, monkeypatch):
+    """-m dropped Hydra's multirun.yaml into the runs root, among the runs (issue 28): the jobs' folders
+    are absolute, and Hydra's sweep folder is its default one (multirun/DATE/TIME, ignored by git)."""
+    monkeypatch.chdir(tmp_path)
+    jobs = cli.preflight("train", ["-m", "seed=0,1", "runs=R"])
+    assert [job.run_dir for job in jobs] == [tmp_path / "R" / "3v3_sarsa" / f"seed{k}" for k in (0, 1)]
+    conf.register_configs()
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(conf.conf_dir()), version_base="1.3"):
+        cfg = compose("train", overrides=["runs=R"], return_hydra_config=True)
+        sweep_dir = Path(str(cfg.hydra.sweep.dir))
+    assert sweep_dir.parts[0] == "multirun" and not (tmp_path / sweep_dir).is_relative_to(tmp_path / "R")

@@ -44,12 +44,19 @@ def run_folder(root: str | Path, experiment: str, seed: int | str) -> Path:
     return Path(root) / experiment / f"seed{seed}"
 
 
+ABSPATH_RESOLVER = "scrl.abspath"
+"""``${scrl.abspath:path}``: conf/train.yaml's multirun folders, absolute (os.path.abspath)"""
+
+
 def register_resolvers() -> None:
-    """Register ``${scrl.experiment:choice,scenario,algo,init}`` with OmegaConf (once per process)."""
+    """Register ``${scrl.experiment:choice,scenario,algo,init}`` and ``${scrl.abspath:path}`` with
+    OmegaConf (once per process)."""
     from omegaconf import OmegaConf
 
     if not OmegaConf.has_resolver(RESOLVER):
         OmegaConf.register_new_resolver(RESOLVER, experiment_of)
+    if not OmegaConf.has_resolver(ABSPATH_RESOLVER):
+        OmegaConf.register_new_resolver(ABSPATH_RESOLVER, lambda path: os.path.abspath(str(path)))
 
 
 # ---------------------------------------------------------------- what a run folder holds
