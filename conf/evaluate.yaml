@@ -1,4 +1,4 @@
-# scrl evaluate run=runs/3v3/nfs/seed0 games=1000 opponent=builtin
+# scrl evaluate run=runs/3v3_nfs/seed0 games=1000 opponent=builtin
 # Keys and types: starcraft_rl.config.EvaluateConfig.
 defaults:
   - evaluate_schema
@@ -16,7 +16,7 @@ hydra:
   help:
     app_name: scrl evaluate
     header: "scrl evaluate: play a trained run's greedy agent against a scripted player and report the win rate"
-    footer: "example: scrl evaluate run=runs/3v3/nfs/seed0 games=1000 opponent=builtin"
+    footer: "example: scrl evaluate run=runs/3v3_nfs/seed0 games=1000 opponent=builtin"
     template: |-
       ${hydra.help.header}
 

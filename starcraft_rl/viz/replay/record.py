@@ -101,7 +101,7 @@ def _header(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_lim
 
 
 def player_label(player: dict) -> str:
-    """``focus_fire`` for a script, ``greedy agent (runs/3v3/nfs/seed0)`` for a run."""
+    """``focus_fire`` for a script, ``greedy agent (runs/3v3_nfs/seed0)`` for a run."""
     if player.get("kind") == "run":
         return f"{player.get('policy', 'greedy')} agent ({player.get('run', '?')})"
     return str(player.get("name", "?"))
