@@ -442,3 +442,20 @@ def test_a_multirun_puts_its_runs_in_their_folders_and_hydras_multirun_yaml_else
         cfg = compose("train", overrides=["runs=R"], return_hydra_config=True)
         sweep_dir = Path(str(cfg.hydra.sweep.dir))
     assert sweep_dir.parts[0] == "multirun" and not (tmp_path / sweep_dir).is_relative_to(tmp_path / "R")
+
+
+def test_run_folder_errors_name_runs_not_hydras_key(tmp_path, monkeypatch, capsys):
+    """The documented way to choose a run folder is runs= (and the settings): the errors say so, and
+    name hydra.run.dir only where the command line gave it."""
+    from starcraft_rl.run import folder
+
+    monkeypatch.chdir(tmp_path)
+    run = tmp_path / "R" / "3v3_sarsa" / "seed0"
+    run.mkdir(parents=True)
+    folder.write_json(run / folder.IDENTITY_FILE, folder.identity(TrainConfig(opponent="builtin"), run))
+    assert cli.main(["train", "runs=R"]) == 2
+    err = capsys.readouterr().err
+    assert "holds another run" in err and "another runs= or seed=" in err and "hydra" not in err, err
+    assert cli.main(["train", f"runs={_unwritable(tmp_path)}"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: runs=") and "cannot write into" in err and "hydra" not in err, err

@@ -321,7 +321,7 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
                 _entry_point(module, name)(obj)
             state = None
             if run_dir is not None:
-                state = _check_run_dir(obj, run_dir, "hydra.sweep.dir" if args.multirun else "hydra.run.dir")
+                state = _check_run_dir(obj, run_dir, _run_dir_key(job, args.multirun))
             jobs.append(Job(obj, run_dir, state))
     GlobalHydra.instance().clear()
     return jobs
@@ -339,12 +339,21 @@ def _run_dir(cfg, multirun: bool) -> Path | None:
             parts = (OmegaConf.select(cfg, "hydra.run.dir"),)
         folder = None if None in parts else Path(*(str(p) for p in parts))
         if not multirun and not str(parts[0]).strip():
-            raise UsageError(f"hydra.run.dir={parts[0]!r}: give the run folder (or leave it out: runs/SCENARIO/ALGO/seedN)")
+            raise UsageError(f"hydra.run.dir={parts[0]!r}: give the run folder (or leave it out: "
+                             "<runs>/<experiment>/seed<k>, with runs= for the root)")
     except OmegaConfBaseException:
         folder = None  # it needs Hydra's runtime values (e.g. ${hydra.job.num}); train() checks it
     with open_dict(cfg):
         del cfg["hydra"]
     return folder
+
+
+def _run_dir_key(overrides, multirun: bool) -> str:
+    """How a message names the run folder: Hydra's key where the command line gave it, else as the
+    folder that ``runs=`` and the settings name (the documented way to choose it)."""
+    key = "hydra.sweep" if multirun else "hydra.run.dir"
+    given = any(o.lstrip("+~").startswith(key) for o in overrides)
+    return ("hydra.sweep.dir" if multirun else "hydra.run.dir") if given else "run folder"
 
 
 def _check_run_dir(cfg: config.TrainConfig, run_dir: Path, key: str):

@@ -177,7 +177,7 @@ def check_not_in_use(run_dir: Path) -> None:
 
 def _in_use(run_dir: Path, holder: str) -> str:
     return (f"run folder '{run_dir}' is being written by process {holder}: one writer per folder; "
-            "wait for it to end or give another hydra.run.dir")
+            "wait for it to end, or give another runs= or seed=")
 
 
 # --- init, recorded relative --------------------------------------------------------------------------
@@ -405,9 +405,12 @@ def check_paths(cfg: TrainConfig, run_dir: Path, key: str = "run folder") -> Non
     (``key`` names it in the message), and an ``init`` folder that exists (that it holds networks is
     checked when they are loaded: a sweep checks its runs before the runs they start from have
     finished)."""
-    if Path(cfg.runs).exists() and not Path(cfg.runs).is_dir():
-        raise RunFolderError(f"runs={cfg.runs!r} is a file; give a folder for the runs")
-    writable_folder(key, run_dir)
+    runs = Path(cfg.runs)
+    if Path(os.path.abspath(run_dir)).is_relative_to(os.path.abspath(runs)):  # the run folder under runs=
+        if runs.exists() and not runs.is_dir():
+            raise RunFolderError(f"runs={cfg.runs!r} is a file; give a folder for the runs")
+        writable_folder("runs", cfg.runs)
+    writable_folder(key, str(run_dir))
     if cfg.init is not None:
         existing_folder("init", cfg.init, "a run folder whose networks start this run")
         check_init(cfg)
@@ -479,7 +482,7 @@ def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
         diff = differences(recorded, identity(cfg, run_dir))
         if diff:
             raise RunFolderError(
-                f"{where} holds another run ({source}): {'; '.join(diff)}; use its settings or another hydra.run.dir"
+                f"{where} holds another run ({source}): {'; '.join(diff)}; use its settings, or another runs= or seed="
             )
     summary = read_summary(run_dir)
     csv = games_file(run_dir)  # games.csv, or a published run's games.csv.gz
@@ -522,7 +525,7 @@ def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
     if cfg.games < played:
         raise RunFolderError(
             f"games={cfg.games} is fewer than the {played} games {where} has played; "
-            f"give games={played} or more (or another hydra.run.dir)"
+            f"give games={played} or more (or another runs= or seed=)"
         )
     if summary is not None and summary.get("complete") and played == cfg.games:
         return RunState("complete", played)
