@@ -21,7 +21,7 @@ hydra:
       ${hydra.help.header}
 
       usage: scrl duel [key=value ...] [--cfg job]
-      players: focus_fire, builtin, attack_closest, attack_weakest, kiter, random
+      players: ${scrl.players:}
       scenario: NvM, e.g. 3v3, 6v6, 12v12, 5v6
 
       == Config (defaults) ==

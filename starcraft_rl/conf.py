@@ -14,7 +14,7 @@ from pathlib import Path
 
 from starcraft_rl import config
 from starcraft_rl.config import UsageError
-from starcraft_rl.registry import LEARNERS
+from starcraft_rl.registry import AGENT_PLAYERS, LEARNERS, SCRIPTS
 from starcraft_rl.run import layout
 
 SCHEMAS: dict[str, type] = {
@@ -48,12 +48,25 @@ def algo_choices() -> tuple[str, ...]:
     return tuple(sorted(LEARNERS))
 
 
+PLAYERS_RESOLVER = "scrl.players"
+"""``${scrl.players:}``: every player a duel may name, from the registry (conf/duel.yaml's help)"""
+
+
+def players() -> str:
+    """The players ``scrl duel`` takes, as its help lists them: the scripts, then the agent's own."""
+    return ", ".join([*SCRIPTS, *(f"{name} (blue only)" for name in AGENT_PLAYERS)])
+
+
 def register_configs() -> None:
-    """Every command's structured config in Hydra's ConfigStore (``<command>_schema``), and the
-    resolver conf/train.yaml names its run folder with (run/layout.py ``${scrl.experiment:...}``)."""
+    """Every command's structured config in Hydra's ConfigStore (``<command>_schema``), the resolvers
+    conf/train.yaml names its run folders with (run/layout.py ``${scrl.experiment:...}``) and the one
+    of the players' list in conf/duel.yaml's help (``${scrl.players:}``)."""
     from hydra.core.config_store import ConfigStore  # hydra: only when a config is composed
+    from omegaconf import OmegaConf
 
     layout.register_resolvers()
+    if not OmegaConf.has_resolver(PLAYERS_RESOLVER):
+        OmegaConf.register_new_resolver(PLAYERS_RESOLVER, players)
     store = ConfigStore.instance()
     for name, schema in SCHEMAS.items():
         store.store(name=f"{name}_schema", node=schema)

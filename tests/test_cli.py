@@ -459,3 +459,13 @@ def test_run_folder_errors_name_runs_not_hydras_key(tmp_path, monkeypatch, capsy
     assert cli.main(["train", f"runs={_unwritable(tmp_path)}"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: runs=") and "cannot write into" in err and "hydra" not in err, err
+
+
+def test_duel_help_lists_every_player_of_the_registry(tmp_path):
+    from starcraft_rl.registry import AGENT_PLAYERS, SCRIPTS
+
+    result = scrl("duel", "--help", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    (line,) = [line for line in result.stdout.splitlines() if line.startswith("players: ")]
+    listed = [name.split(" (")[0] for name in line.removeprefix("players: ").split(", ")]
+    assert listed == [*SCRIPTS, *AGENT_PLAYERS] and len(listed) == 11
