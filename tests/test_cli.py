@@ -469,3 +469,13 @@ def test_duel_help_lists_every_player_of_the_registry(tmp_path):
     (line,) = [line for line in result.stdout.splitlines() if line.startswith("players: ")]
     listed = [name.split(" (")[0] for name in line.removeprefix("players: ").split(", ")]
     assert listed == [*SCRIPTS, *AGENT_PLAYERS] and len(listed) == 11
+
+
+@pytest.mark.skipif(not (Path(__file__).resolve().parent.parent / ".git").exists(), reason="not a git checkout")
+def test_the_readme_examples_outputs_are_ignored_and_the_published_ones_are_not():
+    repo = Path(__file__).resolve().parent.parent
+    examples = ["grids.png", "replay.gif", "replay.mp4", "replay.html", "replay.npz"]
+    published = ["results/grids.png", "results/replays/3v3_scripted.npz", "results/replays/3v3_scripted.gif"]
+    result = subprocess.run(["git", "check-ignore", *examples, *published], cwd=repo, capture_output=True,
+                            text=True, check=False)
+    assert result.stdout.split() == examples, result.stdout + result.stderr
