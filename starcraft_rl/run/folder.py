@@ -444,7 +444,10 @@ def check_init(cfg: TrainConfig) -> None:
     summary = read_summary(init)
     if summary is None or not summary.get("complete") or summary.get("games") != summary.get("games_target", summary.get("games")):
         recorded = recorded_identity(init)[0] or {}
-        played = int(checkpoint.load(init / CHECKPOINT)["next_game"]) if (init / CHECKPOINT).exists() else 0
+        try:
+            played = int(checkpoint.load(init / CHECKPOINT)["next_game"]) if (init / CHECKPOINT).exists() else 0
+        except checkpoint.CheckpointError:
+            played = 0  # damaged: unfinished all the same
         target = recorded.get("games")
         of = f" of its {target}" if target else ""
         raise RunFolderError(
@@ -453,7 +456,7 @@ def check_init(cfg: TrainConfig) -> None:
         )
     recorded, source = recorded_identity(init)
     if recorded is None:
-        return  # a folder of networks alone: what it holds is checked when they are loaded
+        return  # nothing recorded of what it is: its networks are checked when they are loaded
     expected = {key: value for key, value in identity(cfg, init).items() if key.split(".")[0] in IDENTITY_KEYS}
     scenario = _init_scenario(init)
     expected["scenario"] = scenario if scenario is not None else recorded.get("scenario")
