@@ -338,3 +338,144 @@ def test_an_input_error_inside_a_command_is_one_line_too(tmp_path, monkeypatch, 
         out == ""
         and err == "error: scenario '12v12' needs more unit slots than the run's networks have (6 a side)\n"
     )
+
+
+# --- experiment= fixes what its file fixes (issue 28) ------------------------------------------------
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        (["experiment=3v3_nfs", "scenario=6v6", "games=10"], "scenario=6v6: experiment=3v3_nfs fixes scenario=3v3"),
+        (["experiment=3v3_nfs", "algo=sarsa"], "algo=sarsa: experiment=3v3_nfs fixes algo.name=nfs"),
+        (["experiment=3v3_nfs", "algo.name=sarsa"], "experiment=3v3_nfs fixes algo.name=nfs"),
+        (["experiment=6v6_incremental_nfs", "init=null"], "init=null: experiment=6v6_incremental_nfs fixes init="),
+        (["experiment=3v3_sarsa", "init=/tmp"], "init=/tmp: experiment=3v3_sarsa fixes init=null"),
+        (["-m", "experiment=3v3_nfs,6v6_nfs", "scenario=6v6"], "experiment=3v3_nfs fixes scenario=3v3"),
+    ],
+)
+def test_an_override_that_contradicts_the_experiment_is_refused(tmp_path, monkeypatch, capsys, args, named):
+    monkeypatch.chdir(tmp_path)
+    assert cli.main(["train", *args]) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.strip().splitlines()) == 1 and named in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_what_an_experiment_fixes_comes_from_its_file():
+    assert conf.experiment_fixes("3v3_nfs") == {"scenario": "3v3", "algo.name": "nfs", "init": None}
+    assert conf.experiment_fixes("6v6_incremental_sarsa")["init"] == "${runs}/3v3_sarsa/seed${seed}"
+    for name in conf.experiment_choices():
+        assert not set(conf.experiment_fixes(name)) & set(conf.EXPERIMENT_FREE)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["experiment=3v3_nfs", "scenario=3v3", "algo=nfs", "init=null"],  # the file's own values
+        ["experiment=3v3_nfs", "games=10", "opponent=builtin", "algo.precision=float32", "seed=3"],
+        ["experiment=3v3_sarsa", "agent.end_reward=all", "algo.nfs_window=200", "latency=0"],  # ablations
+        ["experiment=6v6_incremental_nfs", "init=runs/3v3_nfs/seed0/"],
+    ],
+)
+def test_the_free_keys_and_the_files_own_values_pass(capsys, args):
+    assert cli.main(["train", *args, "--cfg", "job"]) == 0, capsys.readouterr().err
+
+
+# --- output roots: not empty, not the file-system root, not a file (issue 28) ----------------------
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        (["train", "runs=", "games=10"], "runs='': give a folder"),
+        (["train", "runs=/", "games=10"], "runs='/' is the file-system root"),
+        (["train", "runs=//", "games=10"], "runs='//' is the file-system root"),
+        (["train", "runs=a_file", "games=10"], "runs='a_file' is a file"),
+        (["sweep", "out=/"], "out='/' is the file-system root"),
+        (["sweep", "out="], "out='': give a folder"),
+        (["sweep", "out=a_file"], "out='a_file' is a file"),
+        (["ablations", "runs=/"], "runs='/' is the file-system root"),
+        (["ablations", "out=/"], "out='/' is the file-system root"),
+        (["ablations", "runs=a_file"], "runs='a_file' is a file"),
+        (["report", "runs=.", "out=/"], "out='/' is the file-system root"),
+        (["report", "runs=.", "out="], "out='': give a folder"),
+        (["report", "runs=.", "out=a_file"], "out='a_file' is a file"),
+    ],
+)
+def test_an_output_root_that_is_empty_the_root_or_a_file_is_refused(tmp_path, monkeypatch, capsys, args, named):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a_file").write_text("x")
+    assert cli.main(args) == 2
+    out, err = capsys.readouterr()
+    assert out == "" and len(err.strip().splitlines()) == 1 and named in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file"]
+
+
+# --- the override parser's and OmegaConf's raw errors, as one line that says what to do (issue 28) ------
+@pytest.mark.parametrize("value", ["my&file.png", "a[b.png", "a=b.png", "grüße.png"])
+def test_a_value_the_grammar_cannot_read_is_told_to_be_quoted(capsys, value):
+    assert cli.main(["inspect", f"out={value}"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"out={value}: " in err and f"""on the shell "out='{value}'\"""" in err, err
+    assert "Exception" not in err
+    # and quoted as it says, the value is read as it is
+    assert cli.main(["inspect", f"out='{value}'", "--cfg", "job"]) == 0
+    assert OmegaConf.create(capsys.readouterr().out).out == value
+
+
+@pytest.mark.parametrize(("args", "named"), [(["train", "games=1e4"], "games=10000.0: an integer is expected"),
+                                             (["duel", "seed=1.0"], "seed=1.0: an integer is expected"),
+                                             (["train", "-m", "seed=0,1.0"], "seed=1.0: an integer is expected")])
+def test_an_integer_written_as_a_float_is_one_clean_line(capsys, args, named):
+    assert cli.main(args) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and named in err and "merging" not in err, err
+
+
+def test_a_multirun_puts_its_runs_in_their_folders_and_hydras_multirun_yaml_elsewhere(tmp_path, monkeypatch):
+    """-m dropped Hydra's multirun.yaml into the runs root, among the runs (issue 28): the jobs' folders
+    are absolute, and Hydra's sweep folder is its default one (multirun/DATE/TIME, ignored by git)."""
+    monkeypatch.chdir(tmp_path)
+    jobs = cli.preflight("train", ["-m", "seed=0,1", "runs=R"])
+    assert [job.run_dir for job in jobs] == [tmp_path / "R" / "3v3_sarsa" / f"seed{k}" for k in (0, 1)]
+    conf.register_configs()
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=str(conf.conf_dir()), version_base="1.3"):
+        cfg = compose("train", overrides=["runs=R"], return_hydra_config=True)
+        sweep_dir = Path(str(cfg.hydra.sweep.dir))
+    assert sweep_dir.parts[0] == "multirun" and not (tmp_path / sweep_dir).is_relative_to(tmp_path / "R")
+
+
+def test_run_folder_errors_name_runs_not_hydras_key(tmp_path, monkeypatch, capsys):
+    """The documented way to choose a run folder is runs= (and the settings): the errors say so, and
+    name hydra.run.dir only where the command line gave it."""
+    from starcraft_rl.run import folder
+
+    monkeypatch.chdir(tmp_path)
+    run = tmp_path / "R" / "3v3_sarsa" / "seed0"
+    run.mkdir(parents=True)
+    folder.write_json(run / folder.IDENTITY_FILE, folder.identity(TrainConfig(opponent="builtin"), run))
+    assert cli.main(["train", "runs=R"]) == 2
+    err = capsys.readouterr().err
+    assert "holds another run" in err and "another runs= or seed=" in err and "hydra" not in err, err
+    assert cli.main(["train", f"runs={_unwritable(tmp_path)}"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: runs=") and "cannot write into" in err and "hydra" not in err, err
+
+
+def test_duel_help_lists_every_player_of_the_registry(tmp_path):
+    from starcraft_rl.registry import AGENT_PLAYERS, SCRIPTS
+
+    result = scrl("duel", "--help", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    (line,) = [line for line in result.stdout.splitlines() if line.startswith("players: ")]
+    listed = [name.split(" (")[0] for name in line.removeprefix("players: ").split(", ")]
+    assert listed == [*SCRIPTS, *AGENT_PLAYERS] and len(listed) == 11
+
+
+@pytest.mark.skipif(not (Path(__file__).resolve().parent.parent / ".git").exists(), reason="not a git checkout")
+def test_the_readme_examples_outputs_are_ignored_and_the_published_ones_are_not():
+    repo = Path(__file__).resolve().parent.parent
+    examples = ["grids.png", "replay.gif", "replay.mp4", "replay.html", "replay.npz"]
+    published = ["results/grids.png", "results/replays/3v3_scripted.npz", "results/replays/3v3_scripted.gif"]
+    result = subprocess.run(["git", "check-ignore", *examples, *published], cwd=repo, capture_output=True,
+                            text=True, check=False)
+    assert result.stdout.split() == examples, result.stdout + result.stderr

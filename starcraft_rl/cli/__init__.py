@@ -269,7 +269,12 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
     from omegaconf import OmegaConf
     from omegaconf.errors import MissingMandatoryValue, OmegaConfBaseException
 
-    from starcraft_rl.cli.validate import MAX_SWEEP_JOBS, check_override
+    from starcraft_rl.cli.validate import (
+        MAX_SWEEP_JOBS,
+        check_experiment,
+        check_override,
+        unreadable_override,
+    )
     from starcraft_rl.conf import one_line
 
     args = parse_hydra_args(argv)
@@ -277,10 +282,11 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
         return []  # Hydra prints help; nothing runs
     schema = COMMANDS[command].schema
     groups = groups_of(command)
+    parser = OverridesParser.create()
     try:
-        overrides = OverridesParser.create().parse_overrides(args.overrides)
+        overrides = parser.parse_overrides(args.overrides)
     except HydraException as e:
-        raise UsageError(one_line(e)) from None
+        raise UsageError(unreadable_override(args.overrides, parser.parse_overrides) or one_line(e)) from None
     if any(o.is_sweep_override() for o in overrides) and not args.multirun:
         sweep = next(o for o in overrides if o.is_sweep_override())
         raise UsageError(f"{sweep.input_line}: a list of values runs several jobs; add --multirun (-m)")
@@ -300,6 +306,8 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
         for job in itertools.islice(itertools.product(*choices), MAX_SWEEP_JOBS):
             try:
                 cfg = compose(config_name=command, overrides=list(job), return_hydra_config=runs)
+                if command == "train":
+                    check_experiment(cfg, list(job))
                 run_dir = _run_dir(cfg, args.multirun) if runs else None
                 obj = OmegaConf.to_object(cfg)
             except MissingMandatoryValue as e:
@@ -313,7 +321,7 @@ def preflight(command: str, argv: list[str]) -> list[Job]:
                 _entry_point(module, name)(obj)
             state = None
             if run_dir is not None:
-                state = _check_run_dir(obj, run_dir, "hydra.sweep.dir" if args.multirun else "hydra.run.dir")
+                state = _check_run_dir(obj, run_dir, _run_dir_key(job, args.multirun))
             jobs.append(Job(obj, run_dir, state))
     GlobalHydra.instance().clear()
     return jobs
@@ -331,12 +339,21 @@ def _run_dir(cfg, multirun: bool) -> Path | None:
             parts = (OmegaConf.select(cfg, "hydra.run.dir"),)
         folder = None if None in parts else Path(*(str(p) for p in parts))
         if not multirun and not str(parts[0]).strip():
-            raise UsageError(f"hydra.run.dir={parts[0]!r}: give the run folder (or leave it out: runs/SCENARIO/ALGO/seedN)")
+            raise UsageError(f"hydra.run.dir={parts[0]!r}: give the run folder (or leave it out: "
+                             "<runs>/<experiment>/seed<k>, with runs= for the root)")
     except OmegaConfBaseException:
         folder = None  # it needs Hydra's runtime values (e.g. ${hydra.job.num}); train() checks it
     with open_dict(cfg):
         del cfg["hydra"]
     return folder
+
+
+def _run_dir_key(overrides, multirun: bool) -> str:
+    """How a message names the run folder: Hydra's key where the command line gave it, else as the
+    folder that ``runs=`` and the settings name (the documented way to choose it)."""
+    key = "hydra.sweep" if multirun else "hydra.run.dir"
+    given = any(o.lstrip("+~").startswith(key) for o in overrides)
+    return ("hydra.sweep.dir" if multirun else "hydra.run.dir") if given else "run folder"
 
 
 def _check_run_dir(cfg: config.TrainConfig, run_dir: Path, key: str):

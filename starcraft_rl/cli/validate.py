@@ -11,12 +11,13 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import os
 import typing
 from typing import Any
 
 from starcraft_rl.config import UsageError, one_of
 
-__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_override"]
+__all__ = ["MAX_SWEEP_JOBS", "UsageError", "check_experiment", "check_override", "unreadable_override"]
 
 MAX_SWEEP_JOBS = 200  # a multirun sweep larger than this is checked only for its first jobs
 
@@ -45,9 +46,9 @@ def _check_type(key: str, value: Any, tp: Any) -> None:
         if not isinstance(value, bool):
             raise UsageError(f"{key}={value!r} is not a boolean (true or false)")
     elif base is int:
-        if isinstance(value, bool) or not (
-            isinstance(value, int) or (isinstance(value, float) and value.is_integer())
-        ):
+        if isinstance(value, float) and value.is_integer():  # 1e4, 1.0: OmegaConf refuses to merge them
+            raise UsageError(f"{key}={value!r}: an integer is expected, written in digits (e.g. {key}={int(value)})")
+        if isinstance(value, bool) or not isinstance(value, int):
             raise UsageError(f"{key}={value!r} is not an integer")
     elif base is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -92,3 +93,65 @@ def check_override(command: str, schema: type, groups: dict[str, tuple[str, ...]
         raise UsageError(f"'{key}' is a group of settings; set one of {allowed}")
     for value in _values(override):
         _check_type(key, value, tp)
+
+
+# --- what experiment= fixes ---------------------------------------------------------------------------
+def _typed(overrides: list[str], key: str) -> str:
+    """The override of ``overrides`` that set ``key`` (``algo=sarsa`` for ``algo.name``), as typed."""
+    group = key[: -len(".name")] if key.endswith(".name") else None
+    for text in reversed(overrides):
+        name = text.split("=", 1)[0].lstrip("+~")
+        if name == key or name == group:
+            return text
+    return ""
+
+
+def check_experiment(cfg: Any, overrides: list[str]) -> None:
+    """``scrl train experiment=<name> ...``: refuse an override that contradicts what the experiment's
+    file fixes (conf.py ``experiment_fixes``), naming the key and the experiment, so that no run is
+    filed under a name it is not. ``cfg``: the composed DictConfig; ``overrides``: the job's."""
+    from omegaconf import OmegaConf
+
+    from starcraft_rl.conf import experiment_fixes
+
+    chosen = [o.split("=", 1)[1] for o in overrides if o.split("=", 1)[0].lstrip("+") == "experiment"]
+    name = chosen[-1] if chosen else None
+    if name in (None, "", "null"):
+        return
+    plain = OmegaConf.to_container(cfg, resolve=False)
+    plain.pop("hydra", None)
+    for key, raw in experiment_fixes(name).items():
+        now = OmegaConf.select(cfg, key)
+        probe = OmegaConf.create(plain)
+        OmegaConf.update(probe, key, raw, force_add=True)
+        expected = OmegaConf.select(probe, key)  # the file's value, its ${runs} and ${seed} resolved
+        same = now == expected
+        if key == "init" and now is not None and expected is not None:
+            same = os.path.normpath(str(now)) == os.path.normpath(str(expected))
+        if not same:
+            typed = _typed(overrides, key) or f"{key}={now}"
+            fixed = "null" if expected is None else expected
+            raise UsageError(
+                f"{typed}: experiment={name} fixes {key}={fixed} (its runs are filed as {name}); "
+                f"leave {typed.split('=', 1)[0]} out, or leave out experiment= to file the run by its own settings"
+            )
+
+
+def unreadable_override(texts: list[str], parse: Any) -> str:
+    """The one-line message for overrides Hydra's grammar cannot read (``out=my&file.png``,
+    ``out=a[b.png``, a non-ASCII letter): the first that ``parse`` refuses alone, and how to quote it;
+    "" if each reads alone."""
+    for text in texts:
+        try:
+            parse([text])
+        except Exception:  # noqa: BLE001 -- Hydra's lexer and parser errors alike
+            key, sep, value = text.partition("=")
+            if not sep:
+                return f"{text!r} is not a key=value override"
+            reason = ("the value cannot be read as it is written (characters such as & [ ] = or non-ASCII "
+                      "letters need quotes)")
+            if "'" in value:
+                return f'{text}: {reason}: write {key}="{value}"'
+            shell = f"\"{key}='{value}'\""
+            return f"{text}: {reason}: write {key}='{value}', on the shell {shell}"
+    return ""
