@@ -80,6 +80,7 @@ import numba
 import numpy as np
 from pettingzoo import ParallelEnv
 
+from starcraft_rl import interrupt
 from starcraft_rl.agent.controller import (
     GAME_OVER,
     Decider,
@@ -283,8 +284,10 @@ class MarineParallelEnv(ParallelEnv):
         return obs, rewards, terminations, truncations, infos
 
     def _advance(self, interval: int):
-        frame, why = self._advance_bound(self._setup, self._b, self._ag, self._store, self._decider, None,
-                                         self._frame, interval, self._result)
+        # Ctrl-C in a step: a KeyboardInterrupt once the compiled frames return (starcraft_rl/interrupt.py)
+        with interrupt.deferred():
+            frame, why = self._advance_bound(self._setup, self._b, self._ag, self._store, self._decider, None,
+                                             self._frame, interval, self._result)
         return int(frame), int(why)
 
     def _observe(self, agents: list[str]) -> dict[str, dict[str, np.ndarray]]:
@@ -295,8 +298,9 @@ class MarineParallelEnv(ParallelEnv):
         out = np.zeros((self._n_b, self._n_actions, self._d), dtype=np.float32)
         mask = np.zeros((self._n_b, self._n_actions), dtype=np.int8)
         setup = self._setup
-        self._observe_bound(self._b.u, setup.game.table, setup.ap, setup.game.sc, setup.diag, self._ag.prev_target,
-                            which, out, mask, self._decider.scratch)
+        with interrupt.deferred():
+            self._observe_bound(self._b.u, setup.game.table, setup.ap, setup.game.sc, setup.diag, self._ag.prev_target,
+                                which, out, mask, self._decider.scratch)
         self._mask = mask
         return {a: {"observation": out[self._index[a]], "action_mask": mask[self._index[a]]} for a in agents}
 

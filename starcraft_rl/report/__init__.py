@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 from rich.markup import escape
 
+from starcraft_rl import interrupt
 from starcraft_rl.config import UsageError
 from starcraft_rl.report import figures, stats, table2
 from starcraft_rl.report.runs import RunRecord, load_runs
@@ -166,8 +167,9 @@ def report(runs: str, out: str) -> None:
         table2.write_markdown(
             rows, comps, table2.read_sweep(out_dir, Path(runs)), staging / "table2.md", missing, notes
         )
-        for name in names:
-            os.replace(staging / name, out_dir / name)
+        with interrupt.deferred():  # a Ctrl-C waits for the whole set: no mix of old and new files
+            for name in names:
+                os.replace(staging / name, out_dir / name)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
 

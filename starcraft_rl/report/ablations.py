@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from starcraft_rl import interrupt
 from starcraft_rl.report.stats import WINDOW, Difference, welch_difference
 from starcraft_rl.run import layout
 
@@ -245,8 +246,9 @@ def write_outputs(cells: Sequence[Cell], runs: Sequence, out: Path, games: int, 
             if extra.is_file():
                 shutil.copyfile(extra, staging / extra.name)
                 names.append(extra.name)
-        for name in names:
-            os.replace(staging / name, out / name)
+        with interrupt.deferred():  # a Ctrl-C waits for the whole set: no mix of old and new files
+            for name in names:
+                os.replace(staging / name, out / name)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
     return rows, missing

@@ -119,7 +119,10 @@ def calibrate(cfg: CalibrationConfig) -> int:
     text = format_table(rows, cfg.games, cfg.seed)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(text)
-    tmp.replace(out)
+    try:
+        tmp.write_text(text)
+        tmp.replace(out)
+    finally:
+        tmp.unlink(missing_ok=True)  # a Ctrl-C or a full disk mid-write: no .tmp left behind
     print(f"wrote {out}", file=sys.stderr)
     return 0

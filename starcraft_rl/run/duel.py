@@ -15,6 +15,7 @@ import time
 
 import numpy as np
 
+from starcraft_rl import interrupt
 from starcraft_rl.config import DuelConfig
 from starcraft_rl.registry import AGENT_PLAYERS
 from starcraft_rl.report.stats import wilson_interval
@@ -47,10 +48,15 @@ def _chunks(games: int, workers: int) -> list[np.ndarray]:
 
 
 def _play_chunk(task: tuple) -> np.ndarray:
+    seed, games, game, blue, red = task
+    with interrupt.deferred():  # Ctrl-C: after the chunk's compiled games (starcraft_rl/interrupt.py)
+        return _play(seed, games, game, blue, red)
+
+
+def _play(seed, games, game, blue, red) -> np.ndarray:
     # imported when games are played (numba compiles them): the summary and its printing need none
     from starcraft_rl.sim.game import play_scripted_games
 
-    seed, games, game, blue, red = task
     if blue < 0:  # an agent player (agent/evader.py): the controller plays blue
         from starcraft_rl.agent.evader import evader_setup, play_evader_games  # torch, only for the evader
 

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from starcraft_rl import interrupt
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import AgentConfig, EvaluateConfig, UsageError
@@ -40,8 +41,10 @@ def _play_chunk(task) -> np.ndarray:
     seed, games, setup, policy, weights = task
     out = np.zeros((len(games), N_RESULTS))
     store = new_store(16, 16)  # nothing is stored: no learning
-    for k, g in enumerate(games):
-        play_agent_game(seed, int(g), setup, weights, store, policy, 1.0, False, out[k], None)
+    with interrupt.deferred():  # Ctrl-C: between two compiled games (starcraft_rl/interrupt.py)
+        for k, g in enumerate(games):
+            play_agent_game(seed, int(g), setup, weights, store, policy, 1.0, False, out[k], None)
+            interrupt.check()
     return out
 
 

@@ -12,15 +12,13 @@ from __future__ import annotations
 import dataclasses
 import json
 import platform
-import signal
-import threading
 import time
 from collections import deque
 from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl import __version__
+from starcraft_rl import __version__, interrupt
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import TrainConfig
@@ -46,27 +44,11 @@ class TrainingInterrupted(KeyboardInterrupt):
     where); ``scrl train`` prints the message and exits with status 130."""
 
 
-class _StopOnInterrupt:
-    """While active, SIGINT sets ``requested`` instead of raising KeyboardInterrupt: the signal
-    arrives inside a compiled game, where Python cannot stop cleanly, so the loop checks the flag
-    between games. Only in the main thread (the only one that receives signals)."""
-
-    def __init__(self):
-        self.requested = False
-        self._previous = None
-
-    def _handler(self, signum, frame) -> None:
-        self.requested = True
-
-    def __enter__(self):
-        if threading.current_thread() is threading.main_thread():
-            self._previous = signal.signal(signal.SIGINT, self._handler)
-        return self
-
-    def __exit__(self, *exc) -> bool:
-        if self._previous is not None:
-            signal.signal(signal.SIGINT, self._previous)
-        return False
+def _StopOnInterrupt() -> interrupt.deferred:
+    """SIGINT sets ``requested`` instead of raising KeyboardInterrupt (starcraft_rl/interrupt.py: the
+    signal arrives inside a compiled game, where Python cannot stop cleanly), and the loop checks the
+    flag between games; a run whose last game was under way when it came is complete, not interrupted."""
+    return interrupt.deferred(raise_at_end=False)
 
 
 def machine() -> str:
@@ -237,7 +219,7 @@ class progress_bar:
         return False
 
 
-def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _StopOnInterrupt) -> dict:
+def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: interrupt.deferred) -> dict:
     csv = run_dir / "games.csv"
     recent: deque[int] = deque(maxlen=500)
     last1000: deque[int] = deque(maxlen=1000)

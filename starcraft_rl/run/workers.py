@@ -4,7 +4,9 @@ Every game draws from its own random streams keyed by (seed, game index) (see si
 results do not depend on how games are split: workers only have to hand them back in order.
 Workers are forked, so compiled numba functions and read-only arrays of the parent are inherited
 rather than recompiled or pickled; each worker pins every thread pool to one thread, so that
-``workers=2`` uses two cores and no more.
+``workers=2`` uses two cores and no more. Workers ignore SIGINT: after a Ctrl-C (which reaches the
+whole process group) the parent alone raises KeyboardInterrupt and ends its workers at once (they
+write nothing; starcraft_rl/interrupt.py).
 """
 
 from __future__ import annotations
@@ -14,6 +16,8 @@ import os
 from collections.abc import Callable, Iterable
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, TypeVar
+
+from starcraft_rl import interrupt
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -31,6 +35,11 @@ def pin_threads() -> None:
     """
     for name in THREAD_VARIABLES:
         os.environ[name] = "1"
+
+
+def _start_worker() -> None:
+    pin_threads()
+    interrupt.ignore_in_worker()
 
 
 def map_ordered(
@@ -56,13 +65,21 @@ def map_ordered(
                 on_result(results[-1])
         return results
     context = multiprocessing.get_context("fork")
-    with ProcessPoolExecutor(workers, mp_context=context, initializer=pin_threads) as pool:
+    with ProcessPoolExecutor(workers, mp_context=context, initializer=_start_worker) as pool:
         futures = [pool.submit(fn, task) for task in tasks]
         try:
             for future in futures:  # in task order
                 results.append(future.result())
                 if on_result is not None:
                     on_result(results[-1])
+        except KeyboardInterrupt:
+            # the running tasks are not waited for: their workers are ended (executor internals:
+            # ProcessPoolExecutor has no public way to stop a running task)
+            processes = list((getattr(pool, "_processes", None) or {}).values())
+            pool.shutdown(wait=False, cancel_futures=True)
+            for process in processes:
+                process.terminate()
+            raise
         except BaseException:
             pool.shutdown(cancel_futures=True)  # the tasks not yet started; the running ones end
             raise

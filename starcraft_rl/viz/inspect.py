@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from starcraft_rl import interrupt
 from starcraft_rl.agent.layout import GRID_NAMES, N_GRIDS
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.agent.sensing import sense_dense
@@ -40,7 +41,8 @@ def battle_at(settings: GameSettings, seed: int, game: int, frame: int, blue: st
     scn = arena_of(settings)
     g = game_of(settings)
     rec = new_record(min(frame, settings.time_limit) + 1, scn.n_units)
-    result = record_scripted_game(seed, game, g, script_index(blue), script_index(red), rec)
+    with interrupt.deferred():  # Ctrl-C: after the compiled game (starcraft_rl/interrupt.py)
+        result = record_scripted_game(seed, game, g, script_index(blue), script_index(red), rec)
     f = min(frame, int(result[R_FRAMES]))
     return rec.battle[f].copy(), scn, g.table, f
 

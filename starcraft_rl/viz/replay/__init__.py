@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from starcraft_rl import interrupt
 from starcraft_rl.config import AgentConfig, ReplayConfig
 from starcraft_rl.paths import existing_file, existing_folder, output_file, replay_suffixes
 from starcraft_rl.run.checkpoint import final_networks, networks_file
@@ -71,8 +72,9 @@ def replay(cfg: ReplayConfig, log=None) -> Path:
             partial = out.with_name(f".{out.stem}.partial{out.suffix}")
             done.append((partial, out))
             render.render(rec, partial, cfg.fps, cfg.skip, cfg.grids_of)
-        for partial, final in done:
-            partial.replace(final)
+        with interrupt.deferred():  # a Ctrl-C waits for both renames: a recording and its render together
+            for partial, final in done:
+                partial.replace(final)
     finally:
         for partial, _ in done:
             partial.unlink(missing_ok=True)

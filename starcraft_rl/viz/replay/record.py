@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl import __version__
+from starcraft_rl import __version__, interrupt
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.config import AgentConfig
@@ -126,7 +126,8 @@ def record_scripted(settings: GameSettings, blue: str, red: str, seed: int, game
             raise ValueError(f"{key}={name!r} is not one of {', '.join(SCRIPTS)}")
     scn = arena_of(settings)
     rec = new_record(settings.time_limit + 1, scn.n_units)
-    result = record_scripted_game(seed, game, game_of(settings), script_index(blue), script_index(red), rec)
+    with interrupt.deferred():  # Ctrl-C: after the compiled game
+        result = record_scripted_game(seed, game, game_of(settings), script_index(blue), script_index(red), rec)
     return _recording(scn, seed, game, {"kind": "script", "name": blue}, {"kind": "script", "name": red},
                       settings.time_limit, agent or AgentConfig(), rec, result)
 
@@ -151,7 +152,8 @@ def record_agent(weights, agent: AgentConfig, settings: GameSettings, red: str, 
     setup = make_setup(game_of(settings), ap, script_index(red))
     rec = new_record(settings.time_limit + 1, scn.n_units)
     result = np.zeros(B.N_RESULTS)
-    play_agent_game(seed, game, setup, weights, new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)
+    with interrupt.deferred():  # Ctrl-C: after the compiled game (starcraft_rl/interrupt.py)
+        play_agent_game(seed, game, setup, weights, new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)
     blue = {"kind": "run", "run": run_label, "policy": "greedy"}
     return _recording(scn, seed, game, blue, {"kind": "script", "name": red}, settings.time_limit, agent, rec, result)
 
