@@ -219,6 +219,40 @@ class progress_bar:
         return False
 
 
+_COMPILE_EVENT = "numba:compiler_lock"
+
+
+class _PlayingClock:
+    """Seconds since this sitting began, less the time numba spent compiling or loading compiled code
+    from its cache meanwhile: the time it held its compiler lock, which it takes for both (its
+    "numba:compiler_lock" events, timed by numba's own TimingListener; nested holds count once).
+    That happens in a sitting's first game, first learner update and first NFS fit, and was most of
+    a short run's seconds: games_per_second was the compile's more than the games'. Listening costs
+    nothing between compiles (numba calls listeners only on its events)."""
+
+    def __init__(self):
+        from numba.core import event
+
+        self._t0 = time.perf_counter()
+        self._listener = event.TimingListener()
+        event.register(_COMPILE_EVENT, self._listener)
+        self._stopped: float | None = None
+
+    def compiling_s(self) -> float:
+        return self._listener.duration if self._listener.done else 0.0
+
+    def seconds(self) -> float:
+        end = time.perf_counter() if self._stopped is None else self._stopped
+        return max(end - self._t0 - self.compiling_s(), 0.0)
+
+    def close(self) -> None:
+        from numba.core import event
+
+        if self._stopped is None:
+            self._stopped = time.perf_counter()
+            event.unregister(_COMPILE_EVENT, self._listener)
+
+
 def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: interrupt.deferred) -> dict:
     csv = run_dir / "games.csv"
     recent: deque[int] = deque(maxlen=500)
@@ -230,35 +264,38 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: in
         recent.extend(won[-500:].tolist())
         last1000.extend(won[-1000:].tolist())
     start_game = trainer.next_game
-    t0 = time.perf_counter()
+    clock = _PlayingClock()
     rows: list[GameRow] = []
     last_report = 0.0
     done = start_game
-    for game in range(start_game, cfg.games):
-        if stop.requested:
-            break
-        row = trainer.play_one(game)
-        rows.append(row)
-        recent.append(row.won)
-        last1000.append(row.won)
-        done = game + 1
-        if done % cfg.checkpoint_every == 0 or done == cfg.games:
-            runlog.append_rows(csv, rows)
-            rows = []
-            trainer.next_game = done
-            trainer.save(trainer.wall_before + time.perf_counter() - t0)
-        elif done % LIVE_ROWS_EVERY == 0:
-            # rows also reach games.csv between checkpoints, unsynced, so that its length is the run's
-            # progress (the sweep's display); a resume cuts it back to the checkpoint anyway
-            with open(csv, "a") as f:
-                f.write("".join(runlog.format_row(r) for r in rows))
-            rows = []
-        now = time.perf_counter()
-        if progress is not None and (now - last_report > 0.25 or done == cfg.games):
-            last_report = now
-            gps = (done - start_game) / max(now - t0, 1e-9)
-            progress(done, cfg.games, sum(recent) / max(len(recent), 1), row.temperature, gps)
-    wall = trainer.wall_before + time.perf_counter() - t0
+    try:
+        for game in range(start_game, cfg.games):
+            if stop.requested:
+                break
+            row = trainer.play_one(game)
+            rows.append(row)
+            recent.append(row.won)
+            last1000.append(row.won)
+            done = game + 1
+            if done % cfg.checkpoint_every == 0 or done == cfg.games:
+                runlog.append_rows(csv, rows)
+                rows = []
+                trainer.next_game = done
+                trainer.save(trainer.wall_before + clock.seconds())
+            elif done % LIVE_ROWS_EVERY == 0:
+                # rows also reach games.csv between checkpoints, unsynced, so that its length is the run's
+                # progress (the sweep's display); a resume cuts it back to the checkpoint anyway
+                with open(csv, "a") as f:
+                    f.write("".join(runlog.format_row(r) for r in rows))
+                rows = []
+            now = time.perf_counter()
+            if progress is not None and (now - last_report > 0.25 or done == cfg.games):
+                last_report = now
+                gps = (done - start_game) / max(clock.seconds(), 1e-9)
+                progress(done, cfg.games, sum(recent) / max(len(recent), 1), row.temperature, gps)
+    finally:
+        clock.close()
+    wall = trainer.wall_before + clock.seconds()
     if done < cfg.games:  # stopped by Ctrl-C: keep every finished game
         runlog.append_rows(csv, rows)
         trainer.next_game = done
@@ -275,7 +312,8 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: in
         "games_target": cfg.games,
         "complete": True,
         "win_ratio_last_1000": sum(last1000) / max(len(last1000), 1),
-        # seconds spent on the run's games over all its sittings (games replayed after a kill count once)
+        # seconds spent on the run's games over all its sittings (games replayed after a kill count once),
+        # numba's compiling and loading of compiled code left out (_PlayingClock): so is games_per_second
         "wall_time_s": wall,
         "games_per_second": cfg.games / max(wall, 1e-9),
         "scenario": cfg.scenario,
