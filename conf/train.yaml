@@ -7,6 +7,9 @@ defaults:
   - algo: sarsa
   - _self_
   - experiment: null
+  # Hydra's job log (train.log) would stay empty (nothing logs through logging): scrl train writes the
+  # run's train.log itself, as a sweep's runs have it (starcraft_rl/cli: train_command)
+  - override hydra/job_logging: disabled
 
 hydra:
   run:

@@ -159,7 +159,59 @@ def train_command(cfg) -> None:
     train = _entry_point("starcraft_rl.run.train", "train")
 
     run_dir = Path(HydraConfig.get().runtime.output_dir)
-    _user_errors(train, _to_object(cfg), run_dir)
+    train_cfg = _to_object(cfg)
+    title = f"{train_cfg.scenario} {train_cfg.algo.name} seed {train_cfg.seed}"
+    with run_log(run_dir / "train.log", title, train_cfg.progress) as progress:
+        _user_errors(train, train_cfg, run_dir, progress)
+
+
+def _is_stderr(path: Path) -> bool:
+    try:
+        return os.path.samestat(os.fstat(sys.stderr.fileno()), os.stat(path))
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+@contextlib.contextmanager
+def run_log(path: Path, title: str, show_bar: bool):
+    """The run's ``train.log`` as a sweep's runs have it (sweep/pool.py appends their output there):
+    a line ``# <UTC time> <command line>``, then the sitting's last progress line and, if it did not
+    finish, its one line (``interrupted: ...``, ``error: ...``). Yields the progress callable for
+    ``train``: the progress bar on stderr (``show_bar``), the values kept for the log. When stderr
+    already is that file (a sweep's run), the file is left to it."""
+    import shlex
+
+    from starcraft_rl.run.train import progress_bar, progress_line
+    from starcraft_rl.sweep.sittings import now_utc
+
+    own = not _is_stderr(path)
+    last: list = []
+
+    def write(*lines: str) -> None:
+        if own:
+            with open(path, "a") as log:
+                log.write("".join(line + "\n" for line in lines))
+
+    write("", f"# {now_utc()} {shlex.join(['scrl', 'train', *sys.argv[1:]])}")
+    try:
+        with contextlib.ExitStack() as stack:
+            bar = []  # started at the first game: an error before it is one line, with no empty bar
+
+            def progress(*values) -> None:
+                last[:] = values
+                if show_bar and not bar:
+                    bar.append(stack.enter_context(progress_bar(title)))
+                if bar:
+                    bar[0](*values)
+
+            yield progress
+    except BaseException as e:
+        first = str(e).splitlines()[0] if str(e) else ""
+        kind = "interrupted" if isinstance(e, KeyboardInterrupt) else "error"
+        write(*([progress_line(title, *last)] if last else []), f"{kind}: {first}" if first else kind)
+        raise
+    if last:
+        write(progress_line(title, *last))
 
 
 def _say(line: str) -> None:

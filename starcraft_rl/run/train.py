@@ -182,6 +182,11 @@ def _begin(cfg: TrainConfig, run_dir: Path, trainer: Trainer) -> None:
         trainer.save()  # so that rows never exist without the checkpoint they belong to
 
 
+def progress_line(title: str, done: int, total: int, win: float, tau: float, gps: float) -> str:
+    """The progress bar's values as one plain line (train.log)."""
+    return f"{title} {done}/{total} win(500) {win:.3f}  tau {tau:.3f}  {gps:,.0f} games/s"
+
+
 class progress_bar:
     """A rich progress bar on stderr: games, win ratio of the last 500, temperature, games/s, time left."""
 
