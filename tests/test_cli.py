@@ -299,7 +299,7 @@ def test_train_gets_its_typed_config_and_hydras_run_folder(tmp_path, monkeypatch
 
     calls = []
     fake = types.ModuleType("starcraft_rl.run.train")
-    fake.train = lambda cfg, run_dir: calls.append((cfg, run_dir)) or {}
+    fake.train = lambda cfg, run_dir, progress=None: calls.append((cfg, run_dir)) or {}
     monkeypatch.setitem(sys.modules, "starcraft_rl.run.train", fake)
     run_dir = tmp_path / "run"
     assert cli.main(["train", "algo=nfs", "seed=3", "games=10", f"hydra.run.dir={run_dir}"]) == 0

@@ -180,9 +180,7 @@ def run_log(path: Path, title: str, show_bar: bool):
     ``train``: the progress bar on stderr (``show_bar``), the values kept for the log. When stderr
     already is that file (a sweep's run), the file is left to it."""
     import shlex
-
-    from starcraft_rl.run.train import progress_bar, progress_line
-    from starcraft_rl.sweep.sittings import now_utc
+    from datetime import datetime, timezone
 
     own = not _is_stderr(path)
     last: list = []
@@ -192,7 +190,15 @@ def run_log(path: Path, title: str, show_bar: bool):
             with open(path, "a") as log:
                 log.write("".join(line + "\n" for line in lines))
 
-    write("", f"# {now_utc()} {shlex.join(['scrl', 'train', *sys.argv[1:]])}")
+    def last_line() -> list[str]:
+        if not last:
+            return []
+        from starcraft_rl.run.train import progress_line
+
+        return [progress_line(title, *last)]
+
+    now = datetime.now(timezone.utc).isoformat(timespec="seconds")  # as the sweep's header line
+    write("", f"# {now} {shlex.join(['scrl', 'train', *sys.argv[1:]])}")
     try:
         with contextlib.ExitStack() as stack:
             bar = []  # started at the first game: an error before it is one line, with no empty bar
@@ -200,6 +206,8 @@ def run_log(path: Path, title: str, show_bar: bool):
             def progress(*values) -> None:
                 last[:] = values
                 if show_bar and not bar:
+                    from starcraft_rl.run.train import progress_bar
+
                     bar.append(stack.enter_context(progress_bar(title)))
                 if bar:
                     bar[0](*values)
@@ -208,10 +216,9 @@ def run_log(path: Path, title: str, show_bar: bool):
     except BaseException as e:
         first = str(e).splitlines()[0] if str(e) else ""
         kind = "interrupted" if isinstance(e, KeyboardInterrupt) else "error"
-        write(*([progress_line(title, *last)] if last else []), f"{kind}: {first}" if first else kind)
+        write(*last_line(), f"{kind}: {first}" if first else kind)
         raise
-    if last:
-        write(progress_line(title, *last))
+    write(*last_line())
 
 
 def _say(line: str) -> None:
