@@ -446,6 +446,18 @@ def fail(message: str) -> int:
     return USAGE_EXIT
 
 
+def _interrupt_in(error: BaseException) -> bool:
+    """Whether ``error`` was raised while a KeyboardInterrupt unwound (a library's clean-up failing
+    after Ctrl-C, e.g. an open zip file): then the Ctrl-C is what happened, not an input error."""
+    seen = set()
+    while error is not None and id(error) not in seen:
+        if isinstance(error, KeyboardInterrupt):
+            return True
+        seen.add(id(error))
+        error = error.__cause__ or error.__context__
+    return False
+
+
 class _Abort(BaseException):
     """A UsageError raised inside a Hydra job, carried past Hydra (which reports an Exception
     with an extra line of its own) to ``main``."""
@@ -463,8 +475,12 @@ def run_hydra(command: str, argv: list[str]) -> None:
     def guarded(cfg) -> None:
         try:
             task(cfg)
-        except UsageError as e:
-            raise _Abort(str(e)) from None
+        except Exception as e:
+            if _interrupt_in(e):
+                raise KeyboardInterrupt from None
+            if isinstance(e, UsageError):
+                raise _Abort(str(e)) from None
+            raise
 
     app = hydra.main(version_base="1.3", config_path=str(conf.conf_dir()), config_name=command)(guarded)
     saved = sys.argv
@@ -513,13 +529,19 @@ def main(argv: list[str] | None = None, **hooks) -> int:
                 return 0
             run_hydra(command, rest)
     except (UsageError, _Abort) as e:
+        if _interrupt_in(e):  # a study's (called outside Hydra)
+            return _interrupted(KeyboardInterrupt())
         return fail(str(e))
     except (HydraException, OmegaConfBaseException) as e:
         return fail(one_line(e))
     except KeyboardInterrupt as e:
-        print(f"interrupted: {e}" if str(e) else "interrupted", file=sys.stderr)
-        return 130
+        return _interrupted(e)
     return 0
+
+
+def _interrupted(e: KeyboardInterrupt) -> int:
+    print(f"interrupted: {e}" if str(e) else "interrupted", file=sys.stderr)
+    return 130
 
 
 if __name__ == "__main__":

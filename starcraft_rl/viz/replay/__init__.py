@@ -67,7 +67,9 @@ def replay(cfg: ReplayConfig, log=None) -> Path:
     try:
         if suffix == ".npz" or cfg.file is None:
             final = out if suffix == ".npz" else out.with_suffix(".npz")
-            done.append((record.save(rec, final.with_name(f".{final.stem}.partial.npz")), final))
+            partial = final.with_name(f".{final.stem}.partial.npz")
+            done.append((partial, final))  # before the write: an interrupted one is removed too
+            record.save(rec, partial)
         if suffix != ".npz":
             partial = out.with_name(f".{out.stem}.partial{out.suffix}")
             done.append((partial, out))

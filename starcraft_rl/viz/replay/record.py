@@ -200,8 +200,11 @@ def save(rec: Recording, path: str | Path) -> Path:
         path = path.with_name(path.name + ".npz")
     path.parent.mkdir(parents=True, exist_ok=True)
     header = dict(rec.header, frames=rec.frames)
-    np.savez_compressed(path, header=np.array(json.dumps(header)), battle=rec.battle, events=rec.events,
-                        result=rec.result)
+    # a KeyboardInterrupt inside numpy's zip writer turns into its ValueError ("Can't close the ZIP
+    # file while there is an open writing handle"): the write (a fraction of a second) finishes first
+    with interrupt.deferred():
+        np.savez_compressed(path, header=np.array(json.dumps(header)), battle=rec.battle, events=rec.events,
+                            result=rec.result)
     return path
 
 
