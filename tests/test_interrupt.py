@@ -264,7 +264,6 @@ def _runs_stopped_cleanly(folder: Path) -> None:
     assert _leftovers(folder) == []
 
 
-@pytest.mark.slow
 def test_sweep(tmp_path):
     out = tmp_path / "sweep"
     cmd = Command(["sweep", "games=100000", "seeds=1", "workers=1", "experiments=[3v3_sarsa]", f"out={out}"],
@@ -276,7 +275,6 @@ def test_sweep(tmp_path):
     _runs_stopped_cleanly(out)
 
 
-@pytest.mark.slow
 def test_ablations(tmp_path):
     out = tmp_path / "ablations"
     cmd = Command(["ablations", "games=100000", "seeds=1", "workers=1", "experiments=[3v3_sarsa]",
