@@ -269,8 +269,10 @@ def test_sweep(tmp_path):
     cmd = Command(["sweep", "games=100000", "seeds=1", "workers=1", "experiments=[3v3_sarsa]", f"out={out}"],
                   tmp_path)
     cmd.wait_for(lambda: _first_run_playing(out))
-    code, err, _ = cmd.interrupt()
+    code, err, shown = cmd.interrupt()
     assert code == 130, err
+    # the sweep's own closing lines (its display, on stdout): what stopped and how to resume
+    assert shown.rstrip().endswith("Stopped; rerun the same command to resume (finished runs are skipped)."), shown
     assert "Traceback" not in err, err
     _runs_stopped_cleanly(out)
 
