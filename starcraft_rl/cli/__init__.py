@@ -159,7 +159,66 @@ def train_command(cfg) -> None:
     train = _entry_point("starcraft_rl.run.train", "train")
 
     run_dir = Path(HydraConfig.get().runtime.output_dir)
-    _user_errors(train, _to_object(cfg), run_dir)
+    train_cfg = _to_object(cfg)
+    title = f"{train_cfg.scenario} {train_cfg.algo.name} seed {train_cfg.seed}"
+    with run_log(run_dir / "train.log", title, train_cfg.progress) as progress:
+        _user_errors(train, train_cfg, run_dir, progress)
+
+
+def _is_stderr(path: Path) -> bool:
+    try:
+        return os.path.samestat(os.fstat(sys.stderr.fileno()), os.stat(path))
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+@contextlib.contextmanager
+def run_log(path: Path, title: str, show_bar: bool):
+    """The run's ``train.log`` as a sweep's runs have it (sweep/pool.py appends their output there):
+    a line ``# <UTC time> <command line>``, then the sitting's last progress line and, if it did not
+    finish, its one line (``interrupted: ...``, ``error: ...``). Yields the progress callable for
+    ``train``: the progress bar on stderr (``show_bar``), the values kept for the log. When stderr
+    already is that file (a sweep's run), the file is left to it."""
+    import shlex
+    from datetime import datetime, timezone
+
+    own = not _is_stderr(path)
+    last: list = []
+
+    def write(*lines: str) -> None:
+        if own:
+            with open(path, "a") as log:
+                log.write("".join(line + "\n" for line in lines))
+
+    def last_line() -> list[str]:
+        if not last:
+            return []
+        from starcraft_rl.run.train import progress_line
+
+        return [progress_line(title, *last)]
+
+    now = datetime.now(timezone.utc).isoformat(timespec="seconds")  # as the sweep's header line
+    write("", f"# {now} {shlex.join(['scrl', 'train', *sys.argv[1:]])}")
+    try:
+        with contextlib.ExitStack() as stack:
+            bar = []  # started at the first game: an error before it is one line, with no empty bar
+
+            def progress(*values) -> None:
+                last[:] = values
+                if show_bar and not bar:
+                    from starcraft_rl.run.train import progress_bar
+
+                    bar.append(stack.enter_context(progress_bar(title)))
+                if bar:
+                    bar[0](*values)
+
+            yield progress
+    except BaseException as e:
+        first = str(e).splitlines()[0] if str(e) else ""
+        kind = "interrupted" if isinstance(e, KeyboardInterrupt) else "error"
+        write(*last_line(), f"{kind}: {first}" if first else kind)
+        raise
+    write(*last_line())
 
 
 def _say(line: str) -> None:
@@ -404,6 +463,18 @@ def fail(message: str) -> int:
     return USAGE_EXIT
 
 
+def _interrupt_in(error: BaseException) -> bool:
+    """Whether ``error`` was raised while a KeyboardInterrupt unwound (a library's clean-up failing
+    after Ctrl-C, e.g. an open zip file): then the Ctrl-C is what happened, not an input error."""
+    seen = set()
+    while error is not None and id(error) not in seen:
+        if isinstance(error, KeyboardInterrupt):
+            return True
+        seen.add(id(error))
+        error = error.__cause__ or error.__context__
+    return False
+
+
 class _Abort(BaseException):
     """A UsageError raised inside a Hydra job, carried past Hydra (which reports an Exception
     with an extra line of its own) to ``main``."""
@@ -421,8 +492,12 @@ def run_hydra(command: str, argv: list[str]) -> None:
     def guarded(cfg) -> None:
         try:
             task(cfg)
-        except UsageError as e:
-            raise _Abort(str(e)) from None
+        except Exception as e:
+            if _interrupt_in(e):
+                raise KeyboardInterrupt from None
+            if isinstance(e, UsageError):
+                raise _Abort(str(e)) from None
+            raise
 
     app = hydra.main(version_base="1.3", config_path=str(conf.conf_dir()), config_name=command)(guarded)
     saved = sys.argv
@@ -471,13 +546,19 @@ def main(argv: list[str] | None = None, **hooks) -> int:
                 return 0
             run_hydra(command, rest)
     except (UsageError, _Abort) as e:
+        if _interrupt_in(e):  # a study's (called outside Hydra)
+            return _interrupted(KeyboardInterrupt())
         return fail(str(e))
     except (HydraException, OmegaConfBaseException) as e:
         return fail(one_line(e))
     except KeyboardInterrupt as e:
-        print(f"interrupted: {e}" if str(e) else "interrupted", file=sys.stderr)
-        return 130
+        return _interrupted(e)
     return 0
+
+
+def _interrupted(e: KeyboardInterrupt) -> int:
+    print(f"interrupted: {e}" if str(e) else "interrupted", file=sys.stderr)
+    return 130
 
 
 if __name__ == "__main__":

@@ -12,15 +12,13 @@ from __future__ import annotations
 import dataclasses
 import json
 import platform
-import signal
-import threading
 import time
 from collections import deque
 from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl import __version__
+from starcraft_rl import __version__, interrupt
 from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.compile_cache import compiling
@@ -47,27 +45,11 @@ class TrainingInterrupted(KeyboardInterrupt):
     where); ``scrl train`` prints the message and exits with status 130."""
 
 
-class _StopOnInterrupt:
-    """While active, SIGINT sets ``requested`` instead of raising KeyboardInterrupt: the signal
-    arrives inside a compiled game, where Python cannot stop cleanly, so the loop checks the flag
-    between games. Only in the main thread (the only one that receives signals)."""
-
-    def __init__(self):
-        self.requested = False
-        self._previous = None
-
-    def _handler(self, signum, frame) -> None:
-        self.requested = True
-
-    def __enter__(self):
-        if threading.current_thread() is threading.main_thread():
-            self._previous = signal.signal(signal.SIGINT, self._handler)
-        return self
-
-    def __exit__(self, *exc) -> bool:
-        if self._previous is not None:
-            signal.signal(signal.SIGINT, self._previous)
-        return False
+def _StopOnInterrupt() -> interrupt.deferred:
+    """SIGINT sets ``requested`` instead of raising KeyboardInterrupt (starcraft_rl/interrupt.py: the
+    signal arrives inside a compiled game, where Python cannot stop cleanly), and the loop checks the
+    flag between games; a run whose last game was under way when it came is complete, not interrupted."""
+    return interrupt.deferred(raise_at_end=False)
 
 
 def machine() -> str:
@@ -212,6 +194,11 @@ def _begin(cfg: TrainConfig, run_dir: Path, trainer: Trainer) -> None:
         trainer.save()  # so that rows never exist without the checkpoint they belong to
 
 
+def progress_line(title: str, done: int, total: int, win: float, tau: float, gps: float) -> str:
+    """The progress bar's values as one plain line (train.log)."""
+    return f"{title} {done}/{total} win(500) {win:.3f}  tau {tau:.3f}  {gps:,.0f} games/s"
+
+
 class progress_bar:
     """A rich progress bar on stderr: games, win ratio of the last 500, temperature, games/s, time left."""
 
@@ -249,7 +236,41 @@ class progress_bar:
         return False
 
 
-def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _StopOnInterrupt) -> dict:
+_COMPILE_EVENT = "numba:compiler_lock"
+
+
+class _PlayingClock:
+    """Seconds since this sitting began, less the time numba spent compiling or loading compiled code
+    from its cache meanwhile: the time it held its compiler lock, which it takes for both (its
+    "numba:compiler_lock" events, timed by numba's own TimingListener; nested holds count once).
+    That happens in a sitting's first game, first learner update and first NFS fit, and was most of
+    a short run's seconds: games_per_second was the compile's more than the games'. Listening costs
+    nothing between compiles (numba calls listeners only on its events)."""
+
+    def __init__(self):
+        from numba.core import event
+
+        self._t0 = time.perf_counter()
+        self._listener = event.TimingListener()
+        event.register(_COMPILE_EVENT, self._listener)
+        self._stopped: float | None = None
+
+    def compiling_s(self) -> float:
+        return self._listener.duration if self._listener.done else 0.0
+
+    def seconds(self) -> float:
+        end = time.perf_counter() if self._stopped is None else self._stopped
+        return max(end - self._t0 - self.compiling_s(), 0.0)
+
+    def close(self) -> None:
+        from numba.core import event
+
+        if self._stopped is None:
+            self._stopped = time.perf_counter()
+            event.unregister(_COMPILE_EVENT, self._listener)
+
+
+def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: interrupt.deferred) -> dict:
     csv = run_dir / "games.csv"
     recent: deque[int] = deque(maxlen=500)
     last1000: deque[int] = deque(maxlen=1000)
@@ -260,35 +281,38 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
         recent.extend(won[-500:].tolist())
         last1000.extend(won[-1000:].tolist())
     start_game = trainer.next_game
-    t0 = time.perf_counter()
+    clock = _PlayingClock()
     rows: list[GameRow] = []
     last_report = 0.0
     done = start_game
-    for game in range(start_game, cfg.games):
-        if stop.requested:
-            break
-        row = trainer.play_one(game)
-        rows.append(row)
-        recent.append(row.won)
-        last1000.append(row.won)
-        done = game + 1
-        if done % cfg.checkpoint_every == 0 or done == cfg.games:
-            runlog.append_rows(csv, rows)
-            rows = []
-            trainer.next_game = done
-            trainer.save(trainer.wall_before + time.perf_counter() - t0)
-        elif done % LIVE_ROWS_EVERY == 0:
-            # rows also reach games.csv between checkpoints, unsynced, so that its length is the run's
-            # progress (the sweep's display); a resume cuts it back to the checkpoint anyway
-            with open(csv, "a") as f:
-                f.write("".join(runlog.format_row(r) for r in rows))
-            rows = []
-        now = time.perf_counter()
-        if progress is not None and (now - last_report > 0.25 or done == cfg.games):
-            last_report = now
-            gps = (done - start_game) / max(now - t0, 1e-9)
-            progress(done, cfg.games, sum(recent) / max(len(recent), 1), row.temperature, gps)
-    wall = trainer.wall_before + time.perf_counter() - t0
+    try:
+        for game in range(start_game, cfg.games):
+            if stop.requested:
+                break
+            row = trainer.play_one(game)
+            rows.append(row)
+            recent.append(row.won)
+            last1000.append(row.won)
+            done = game + 1
+            if done % cfg.checkpoint_every == 0 or done == cfg.games:
+                runlog.append_rows(csv, rows)
+                rows = []
+                trainer.next_game = done
+                trainer.save(trainer.wall_before + clock.seconds())
+            elif done % LIVE_ROWS_EVERY == 0:
+                # rows also reach games.csv between checkpoints, unsynced, so that its length is the run's
+                # progress (the sweep's display); a resume cuts it back to the checkpoint anyway
+                with open(csv, "a") as f:
+                    f.write("".join(runlog.format_row(r) for r in rows))
+                rows = []
+            now = time.perf_counter()
+            if progress is not None and (now - last_report > 0.25 or done == cfg.games):
+                last_report = now
+                gps = (done - start_game) / max(clock.seconds(), 1e-9)
+                progress(done, cfg.games, sum(recent) / max(len(recent), 1), row.temperature, gps)
+    finally:
+        clock.close()
+    wall = trainer.wall_before + clock.seconds()
     if done < cfg.games:  # stopped by Ctrl-C: keep every finished game
         runlog.append_rows(csv, rows)
         trainer.next_game = done
@@ -305,7 +329,8 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: _S
         "games_target": cfg.games,
         "complete": True,
         "win_ratio_last_1000": sum(last1000) / max(len(last1000), 1),
-        # seconds spent on the run's games over all its sittings (games replayed after a kill count once)
+        # seconds spent on the run's games over all its sittings (games replayed after a kill count once),
+        # numba's compiling and loading of compiled code left out (_PlayingClock): so is games_per_second
         "wall_time_s": wall,
         "games_per_second": cfg.games / max(wall, 1e-9),
         "scenario": cfg.scenario,

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from starcraft_rl import interrupt
 from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import AgentConfig, ReplayConfig
 from starcraft_rl.paths import existing_file, existing_folder, output_file, replay_suffixes
@@ -69,13 +70,16 @@ def replay(cfg: ReplayConfig, log=None) -> Path:
     try:
         if suffix == ".npz" or cfg.file is None:
             final = out if suffix == ".npz" else out.with_suffix(".npz")
-            done.append((record.save(rec, final.with_name(f".{final.stem}.partial.npz")), final))
+            partial = final.with_name(f".{final.stem}.partial.npz")
+            done.append((partial, final))  # before the write: an interrupted one is removed too
+            record.save(rec, partial)
         if suffix != ".npz":
             partial = out.with_name(f".{out.stem}.partial{out.suffix}")
             done.append((partial, out))
             render.render(rec, partial, cfg.fps, cfg.skip, cfg.grids_of)
-        for partial, final in done:
-            partial.replace(final)
+        with interrupt.deferred():  # a Ctrl-C waits for both renames: a recording and its render together
+            for partial, final in done:
+                partial.replace(final)
     finally:
         for partial, _ in done:
             partial.unlink(missing_ok=True)
