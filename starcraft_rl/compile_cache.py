@@ -118,8 +118,9 @@ def configure() -> Path:
     return Path(folder)
 
 
-NOTICE_AFTER_S = 2.0
-"""seconds a first call may take before the command says that it is compiling"""
+NOTICE_AFTER_S = 10.0
+"""seconds a first call may take before the command says that it is compiling: loading compiled code from
+the cache takes a few seconds at most, compiling it half a minute or more"""
 notices = True
 """whether ``compiling`` speaks (starcraft_rl.warm, which says what it compiles itself, turns it off)"""
 

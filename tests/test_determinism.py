@@ -114,8 +114,10 @@ def test_ctrl_c_then_kill_9_then_a_rerun_give_the_uninterrupted_run(tmp_path):
     out, err = proc.communicate(timeout=120)
     stopped = checkpoint.load(run / "checkpoints" / "last.pt")["next_game"]
     assert proc.returncode == 130 and out == ""
-    assert err == f"interrupted: stopped after game {stopped} of {games}; run folder '{run.resolve()}' saved there, " \
-                  "and the same command resumes it\n"
+    # besides the compile's notices (compile_cache.compiling, when a first NFS fit compiles), one line
+    said = "".join(line for line in err.splitlines(keepends=True) if not line.startswith(("compiling ", "compiled ")))
+    assert said == f"interrupted: stopped after game {stopped} of {games}; run folder '{run.resolve()}' saved there, " \
+                   "and the same command resumes it\n"
     assert every <= stopped < games and _rows(csv) == stopped
 
     proc = _start_train(run, overrides)

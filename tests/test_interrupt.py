@@ -250,7 +250,10 @@ def test_report_leaves_the_old_tables_or_the_new_ones(tmp_path):
 
 # --- studies: their runs are scrl train children, stopped with a checkpoint -------------------
 def _first_run_playing(folder: Path) -> bool:
-    return any(_rows(csv) >= 100 for csv in folder.rglob("games.csv"))
+    try:
+        return any(_rows(csv) >= 100 for csv in folder.rglob("games.csv"))
+    except FileNotFoundError:  # a folder the command made and removed while it was walked (a write probe)
+        return False
 
 
 def _runs_stopped_cleanly(folder: Path) -> None:

@@ -614,3 +614,18 @@ def test_a_replace_of_every_run_moves_the_earlier_sittings_out_of_the_wall_time(
     record = json.loads((tmp_path / "sweep.json").read_text())
     assert len(record["replaced_sittings"]) == 2 and len(record["sittings"]) == 1
     assert record["wall_time_s"] < 50.0 and fresh.record is not None
+
+
+def test_stop_signals_nested_put_the_first_handlers_back():
+    """The sweep holds StopSignals and hands it to execute(), which enters it again: leaving both
+    blocks restores the handlers from before the first (it used to leave its own installed)."""
+    import signal
+
+    from starcraft_rl.sweep.pool import StopSignals
+
+    before = {s: signal.getsignal(s) for s in StopSignals.SIGNALS}
+    with StopSignals() as outer:
+        with outer:
+            pass
+        assert signal.getsignal(signal.SIGINT) == outer._handle
+    assert {s: signal.getsignal(s) for s in StopSignals.SIGNALS} == before

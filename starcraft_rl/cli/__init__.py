@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from starcraft_rl import conf, config
+from starcraft_rl import conf, config, interrupt
 from starcraft_rl.config import UsageError
 from starcraft_rl.run import layout
 
@@ -136,7 +136,10 @@ def _entry_point(module: str, name: str):
     import importlib
 
     try:
-        return getattr(importlib.import_module(module), name)
+        # a Ctrl-C while a C extension initialises (numba, torch, matplotlib's ft2font) would leave it
+        # half made and the interpreter dies at exit: the import finishes first (starcraft_rl/interrupt.py)
+        with interrupt.deferred():
+            return getattr(importlib.import_module(module), name)
     except ModuleNotFoundError as e:
         if e.name is not None and (module == e.name or module.startswith(e.name + ".")):
             raise UsageError(f"this command is not available yet: {module} is missing") from None
@@ -531,7 +534,8 @@ def main(argv: list[str] | None = None, **hooks) -> int:
 
     try:
         conf.register_configs()
-        jobs = preflight(command, rest)
+        with interrupt.deferred():  # the checks import matplotlib and the command's modules: see _entry_point
+            jobs = preflight(command, rest)
         args = parse_hydra_args(rest)
         multirun = bool(args.multirun)
         if COMMANDS[command].study and jobs and args.cfg is None:

@@ -136,21 +136,29 @@ class StopSignals:
         self.count = 0
         self.signum: int | None = None
         self._old: dict[int, object] = {}
+        self._depth = 0
 
     def _handle(self, signum, frame) -> None:
         self.count += 1
         self.signum = self.signum or signum
 
     def __enter__(self) -> StopSignals:
-        try:
-            self._old = {s: signal.signal(s, self._handle) for s in self.SIGNALS}
-        except ValueError:  # not the main thread: signals stay as they were
-            self._old = {}
+        # re-entered by execute() when its caller already holds it: only the outermost block installs
+        # the handlers and puts the previous ones back (an inner block would save this one's as "old")
+        self._depth += 1
+        if self._depth == 1:
+            try:
+                self._old = {s: signal.signal(s, self._handle) for s in self.SIGNALS}
+            except ValueError:  # not the main thread: signals stay as they were
+                self._old = {}
         return self
 
     def __exit__(self, *exc) -> None:
-        for s, handler in self._old.items():
-            signal.signal(s, handler)
+        self._depth -= 1
+        if self._depth == 0:
+            for s, handler in self._old.items():
+                signal.signal(s, handler)
+            self._old = {}
 
 
 # ---------------------------------------------------------------- the loop
