@@ -116,10 +116,6 @@ def load_variants(folder: Path | None = None) -> dict[str, Variant]:
     return {p.stem: load_variant(p) for p in sorted(folder.glob("*.yaml"))}
 
 
-def variant_names(variants: Sequence[Variant]) -> tuple[str, ...]:
-    return tuple(v.name for v in variants)
-
-
 def _key(override: str) -> str:
     return override.split("=", 1)[0].lstrip("+~")
 
