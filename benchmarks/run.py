@@ -23,9 +23,10 @@ from starcraft_rl.run.workers import pin_threads
 pin_threads()
 
 
-OPT_IN = ("ab", "tick")
+OPT_IN = ("ab", "collisions", "tick")
 """benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes;
-``tick`` prints cycle counts of the tick's steps, for profiling"""
+``tick`` prints cycle counts of the tick's steps, for profiling; ``collisions`` measures how often
+our collision rule blocks a step (a departure from the engine, not a speed)"""
 
 
 def benchmark_names() -> list[str]:

@@ -48,6 +48,7 @@ from starcraft_rl.sim.geometry import drop_dead_from_geometry, refresh_pairs, ty
 from starcraft_rl.sim.rules import (
     CH_ALIVE,
     CH_POS,
+    TIMING_FRAME,
     clear_events,
     cool_down,
     fire_weapons,
@@ -113,7 +114,7 @@ def capture(seed: int, first: int, games: int, game, blue: int, red: int, states
             script_turn(game, b, red, team_r, b.mem_r, b.rng_r, frame)
             deliver(game, b, frame)
             su[m], sev[m], sreach[m], sdist[m], srng[m] = b.u, b.ev, b.reach, b.dist, b.rng[0]
-            schanged[m] = play_tick(game, b)
+            schanged[m] = play_tick(game, b, frame)
             m += 1
             frame += 1
             if game_over(b.u, frame, game.time_limit, result):
@@ -126,14 +127,14 @@ def _tick_in_steps(u, ev, table, reach, dist, width, height, rng, cyc) -> int:
     """rules.tick, adding each step's cycles to ``cyc`` (STEPS order)."""
     t0 = _cycles()
     clear_events(ev)
-    cool_down(u)
+    cool_down(u, TIMING_FRAME)
     t1 = _cycles()
     changed = land_bullets(u, ev, table)
     t2 = _cycles()
     changed |= fire_weapons(u, ev, table, reach, rng)
     t3 = _cycles()
     one, c = type_constants(u, table)
-    moved, movers, n_moved = move_units(u, table, width, height, one, c)
+    moved, movers, n_moved = move_units(u, table, width, height, one, c, TIMING_FRAME)
     changed |= moved
     t4 = _cycles()
     if changed & CH_POS:
@@ -183,7 +184,9 @@ def measure(games: int = GAMES, latency: int = LATENCY, passes: int = PASSES) ->
     played", "repeated") and timing ("whole": rules.tick; "in steps"), the tick's, the walking
     and still ticks' apart, and (in steps) each step's: the least of ``passes`` passes, figure by
     figure. Raises if a play differs from rules.tick."""
-    game = game_of(GameSettings("3v3", latency=latency))
+    # the tick of timing=frame (run formats 1 and 2; timing=engine plays engine_orders in place of
+    # fire_weapons, and the duel's figures in docs/speed.md were measured before it)
+    game = game_of(GameSettings("3v3", latency=latency, timing="frame", formation="line"))
     sc, table = game.sc, game.table
     n_units = int(sc[SC_N_BLUE]) + int(sc[SC_N_RED])
     n_states = min(MAX_STATES, games * (game.time_limit + 1))

@@ -20,6 +20,10 @@ variants:
   - latency_0
   - builtin_nochase
   - output_init_random
+  - timing_frame
+  - formation_line
+  - formation_columns
+  - builtin_guard
 
 hydra:
   run:

@@ -30,11 +30,15 @@ from typing import Any, Optional
 
 from starcraft_rl import registry
 from starcraft_rl.sim.settings import (
+    FORMATION,
+    FORMATIONS,
     LATENCY,
     MAX_LATENCY,
     MAX_SIDE,
     MAX_TIME_LIMIT,
     TIME_LIMIT,
+    TIMING,
+    TIMINGS,
     GameSettings,
     ScenarioError,
     parse_sides,
@@ -42,6 +46,8 @@ from starcraft_rl.sim.settings import (
 
 PRECISIONS = ("float64", "float32")
 """``algo.precision``: see LearnerConfig"""
+INIT_OUTPUTS = ("keep", "zero")
+"""``init_output``: see TrainConfig"""
 FORMATS = ("text", "json")
 """``format=``: readable lines or one JSON object"""
 TEMPERATURE_UNITS = ("raw", "scaled")
@@ -64,8 +70,8 @@ MAX_PASSES = 1000
 """NFS passes or epochs of one fit"""
 MAX_FPS = 1000.0
 MAX_RECORDING_BYTES = 2 * 2**30
-"""a replay keeps every frame in memory: (time_limit + 1) x units x 26 numbers of 8 bytes"""
-RECORDED_NUMBERS = 26
+"""a replay keeps every frame in memory: (time_limit + 1) x units x 35 numbers of 8 bytes"""
+RECORDED_NUMBERS = 35
 """numbers a recording keeps per unit and frame: the battle matrix's 19 columns and the events' 7
 (sim/battle.py N_FIELDS + N_EVENTS; tests/test_replay.py holds the two equal)"""
 SEED_LIMIT = 2**63
@@ -326,10 +332,19 @@ class LearnerConfig:
 # games has the same two keys, checked by one function; ``game_settings()`` builds the bundle the loops read.
 
 
-def game_limits(time_limit: Any, latency: Any) -> None:
-    """The time limit and the command latency of a game."""
+def game_limits(time_limit: Any, latency: Any, timing: Any = TIMING, formation: Any = FORMATION) -> None:
+    """The time limit, the command latency, the timing and the start formation of a game."""
     count("time_limit", time_limit, 1, MAX_TIME_LIMIT, "frames")
     count("latency", latency, 0, MAX_LATENCY, "frames")
+    one_of("timing", timing, TIMINGS)
+    one_of("formation", formation, FORMATIONS)
+
+
+TIMING_DOC = """how orders act (sim/rules.py): ``engine`` (the default), the engine's order timer, committed
+shots and chases to a remembered point; ``frame``, the rules of run formats 1 and 2"""
+FORMATION_DOC = """how each side starts (sim/scenarios.py): ``placed`` (the default), around its start point as
+the engine places units a map creates; ``line``, the start of run formats 1 and 2; ``columns``,
+columns of 2"""
 
 
 def recording_fits(settings: GameSettings) -> None:
@@ -356,11 +371,20 @@ class TrainConfig:
     opponent: str = "focus_fire"
     init: Optional[str] = None
     """a run folder whose final networks start this run (incremental learning, Sec. III-F)"""
+    init_output: str = "keep"
+    """with ``init``, what of the carried networks' output layer starts this run (INIT_OUTPUTS):
+    ``keep`` (Sec. III-F's "reuse the trained neural networks": every weight carried) or ``zero``
+    (the output layer zeroed at load, as a fresh run's: the hidden features carried, the first
+    actions uniform; for the ablations)"""
     time_limit: int = TIME_LIMIT
     """frames before a game is stopped, a draw (sim/settings.py TIME_LIMIT); a stopped game is not a win"""
     latency: int = LATENCY
     """frames before a commanded order takes effect, for the agent and every script alike (not the
     engine's own ``builtin``): BWAPI's single-player latency (sim/settings.py LATENCY); 0: none"""
+    timing: str = TIMING
+    """``engine`` (the default) or ``frame`` (TIMING_DOC)"""
+    formation: str = FORMATION
+    """``placed`` (the default), ``line`` or ``columns`` (FORMATION_DOC)"""
     checkpoint_every: int = 1000
     """games between checkpoints (a resumed run restarts from the last one)"""
     progress: bool = True
@@ -379,12 +403,13 @@ class TrainConfig:
         if self.init is not None:
             # that it is a run folder with networks is checked by train() (run/train.py check_paths)
             non_empty("init", self.init, "a run folder whose networks start this run")
-        game_limits(self.time_limit, self.latency)
+        one_of("init_output", self.init_output, INIT_OUTPUTS)
+        game_limits(self.time_limit, self.latency, self.timing, self.formation)
         count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
         output_root("runs", self.runs, "a folder for the runs (runs/ by default)")
 
     def game_settings(self) -> GameSettings:
-        return GameSettings(self.scenario, False, self.time_limit, self.latency)
+        return GameSettings(self.scenario, False, self.time_limit, self.latency, self.timing, self.formation)
 
 
 @dataclass
@@ -404,6 +429,10 @@ class DuelConfig:
     engine's own ``builtin``): BWAPI's single-player latency (sim/settings.py LATENCY); 0: none"""
     mirror: bool = False
     """red starts as blue's mirror image (same jitter), for unbiased mirror matches"""
+    timing: str = TIMING
+    """``engine`` (the default) or ``frame`` (TIMING_DOC)"""
+    formation: str = FORMATION
+    """``placed`` (the default), ``line`` or ``columns`` (FORMATION_DOC)"""
     format: str = "text"
     progress: bool = True
 
@@ -414,11 +443,12 @@ class DuelConfig:
         count("games", self.games, 1, MAX_GAMES, "a count of games")
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)
-        game_limits(self.time_limit, self.latency)
+        game_limits(self.time_limit, self.latency, self.timing, self.formation)
         one_of("format", self.format, FORMATS)
 
     def game_settings(self) -> GameSettings:
-        return GameSettings(self.scenario, bool(self.mirror), self.time_limit, self.latency)
+        return GameSettings(self.scenario, bool(self.mirror), self.time_limit, self.latency, self.timing,
+                            self.formation)
 
 
 @dataclass
@@ -439,6 +469,10 @@ class EvaluateConfig:
     """frames before a game is stopped; default (null): the run's own"""
     latency: Optional[int] = None
     """frames before a commanded order takes effect (sim/latency.py); default (null): the run's own"""
+    timing: Optional[str] = None
+    """default (null): the run's own (TIMING_DOC)"""
+    formation: Optional[str] = None
+    """default (null): the run's own (FORMATION_DOC)"""
     format: str = "text"
     progress: bool = True
 
@@ -450,25 +484,29 @@ class EvaluateConfig:
             scenario_sides("scenario", self.scenario)
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)
-        own_game_limits(self.time_limit, self.latency)
+        own_game_limits(self.time_limit, self.latency, self.timing, self.formation)
         one_of("format", self.format, FORMATS)
 
     def game_settings(self, own: GameSettings) -> GameSettings:
         """The games to play: the run's own settings ``own``, with what this config changes."""
-        return changed_settings(own, self.scenario, self.time_limit, self.latency)
+        return changed_settings(own, self.scenario, self.time_limit, self.latency, self.timing, self.formation)
 
 
-def own_game_limits(time_limit: Any, latency: Any) -> None:
+def own_game_limits(time_limit: Any, latency: Any, timing: Any = None, formation: Any = None) -> None:
     """game_limits for the keys that default (None) to a run's own."""
-    game_limits(TIME_LIMIT if time_limit is None else time_limit, LATENCY if latency is None else latency)
+    game_limits(TIME_LIMIT if time_limit is None else time_limit, LATENCY if latency is None else latency,
+                TIMING if timing is None else timing, FORMATION if formation is None else formation)
 
 
 def changed_settings(own: GameSettings, scenario: Optional[str], time_limit: Optional[int],
-                     latency: Optional[int]) -> GameSettings:
+                     latency: Optional[int], timing: Optional[str] = None,
+                     formation: Optional[str] = None) -> GameSettings:
     """``own`` with each of the given (not None) settings in its place."""
     return GameSettings(own.scenario if scenario is None else scenario, own.mirror,
                         own.time_limit if time_limit is None else time_limit,
-                        own.latency if latency is None else latency)
+                        own.latency if latency is None else latency,
+                        own.timing if timing is None else timing,
+                        own.formation if formation is None else formation)
 
 
 @dataclass
@@ -488,6 +526,10 @@ class InspectConfig:
     latency: int = LATENCY
     """frames before a commanded order takes effect, for the agent and every script alike (not the
     engine's own ``builtin``): BWAPI's single-player latency (sim/settings.py LATENCY); 0: none"""
+    timing: str = TIMING
+    """``engine`` (the default) or ``frame`` (TIMING_DOC)"""
+    formation: str = FORMATION
+    """``placed`` (the default), ``line`` or ``columns`` (FORMATION_DOC)"""
     out: str = "grids.png"
     """an image file; its suffix picks the format (.png, .pdf, .svg, ...)"""
     agent: AgentConfig = field(default_factory=AgentConfig)
@@ -500,13 +542,13 @@ class InspectConfig:
         units_of("unit", self.unit, n_blue + n_red, self.scenario)
         script("blue", self.blue)
         script("red", self.red)
-        count("latency", self.latency, 0, MAX_LATENCY, "frames")
+        game_limits(TIME_LIMIT, self.latency, self.timing, self.formation)
         self.agent.check()
         non_empty("out", self.out, "an image file name")
 
     def game_settings(self) -> GameSettings:
         """The game's settings: its time limit is TIME_LIMIT (a frame past the game's end is refused)."""
-        return GameSettings(self.scenario, False, TIME_LIMIT, self.latency)
+        return GameSettings(self.scenario, False, TIME_LIMIT, self.latency, self.timing, self.formation)
 
 
 @dataclass
@@ -556,6 +598,10 @@ class ReplayConfig:
     latency: Optional[int] = None
     """frames before a commanded order takes effect (sim/latency.py); default (null): the run's own
     with ``run=``, else sim/settings.py LATENCY"""
+    timing: Optional[str] = None
+    """default (null): the run's own with ``run=``, else sim/settings.py TIMING (TIMING_DOC)"""
+    formation: Optional[str] = None
+    """default (null): the run's own with ``run=``, else sim/settings.py FORMATION (FORMATION_DOC)"""
     out: str = "replay.gif"
     """.gif, .mp4 (needs ffmpeg on PATH) or .html (a self-contained player); the recording goes beside
     it as .npz (out=*.npz writes the recording only)"""
@@ -574,7 +620,7 @@ class ReplayConfig:
         if self.file is not None:
             non_empty("file", self.file, "a recording (.npz) to render")
             # a recording is rendered as it was played: a setting of the game would be ignored
-            for key in ("run", "scenario", "blue", "opponent", "time_limit", "latency"):
+            for key in ("run", "scenario", "blue", "opponent", "time_limit", "latency", "timing", "formation"):
                 if getattr(self, key) is not None:
                     raise UsageError(f"{key}= plays a new game; file= renders a recording as it was played: "
                                      f"give one of the two")
@@ -591,7 +637,7 @@ class ReplayConfig:
             script("opponent", self.opponent)
         seed("seed", self.seed)
         count("game", self.game, 0, MAX_GAMES, "a game index")
-        own_game_limits(self.time_limit, self.latency)
+        own_game_limits(self.time_limit, self.latency, self.timing, self.formation)
         above("fps", self.fps, 0, "drawn frames a second")
         within("fps", self.fps, 0, MAX_FPS, "drawn frames a second")
         count("skip", self.skip, 1, MAX_TIME_LIMIT, "draw every skip-th frame")
@@ -601,7 +647,8 @@ class ReplayConfig:
 
     def game_settings(self, own: Optional[GameSettings]) -> GameSettings:
         """The game to play: ``own`` (a run's) or the defaults, with what this config changes."""
-        return changed_settings(own or GameSettings(REPLAY_SCENARIO), self.scenario, self.time_limit, self.latency)
+        return changed_settings(own or GameSettings(REPLAY_SCENARIO), self.scenario, self.time_limit, self.latency,
+                                self.timing, self.formation)
 
     def blue_script(self) -> str:
         return REPLAY_BLUE if self.blue is None else self.blue

@@ -10,10 +10,10 @@ config reaches up into the code that uses it. This module imports nothing of the
 from __future__ import annotations
 
 SCRIPTS = ("focus_fire", "builtin", "attack_closest", "attack_weakest", "kiter", "random", "legacy_builtin",
-           "builtin_nochase", "no_overkill", "weakest_closest")
+           "builtin_nochase", "no_overkill", "weakest_closest", "builtin_guard")
 """the scripted players (sim/scripts.py, one compiled function each, dispatched by position here);
 any of them plays either side"""
-ENGINE_SCRIPTS = ("builtin", "legacy_builtin", "builtin_nochase")
+ENGINE_SCRIPTS = ("builtin", "legacy_builtin", "builtin_nochase", "builtin_guard")
 """the scripts that model the engine's own unit AI: they give no commands, so no command latency
 applies to them (sim/latency.py)"""
 AGENT_PLAYERS = ("evader",)

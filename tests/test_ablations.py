@@ -68,19 +68,21 @@ def test_the_variant_files_cover_the_issues_choices_once_each():
     assert sorted(names) == sorted(ab.load_variants())  # every file is in the study, and only files
     known = ab.load_variants()
     assert names[0] == "default" and variant("default").overrides == ()
-    assert len(names) == len(set(names)) == 10
+    assert len(names) == len(set(names)) == 14
     keys = {o.split("=")[0] for v in known.values() for o in v.overrides}
     assert keys == {"agent.end_reward", "agent.reward_scale", "agent.temperature_units", "algo.nfs_window",
                     "agent.action_time_limit", "agent.timeout_reward", "latency", "opponent",
-                    "algo.output_init_scale"}
+                    "algo.output_init_scale", "timing", "formation"}
     assert variant("builtin_nochase").overrides == ("opponent=builtin_nochase",)
     assert variant("latency_0").overrides == ("latency=0",)
+    assert variant("builtin_guard").overrides == ("opponent=builtin_guard",)
+    assert variant("formation_line").overrides == ("formation=line",)
     assert variant("end_reward_all").overrides == ("agent.end_reward=all",)
     assert variant("nfs_window_200").learners == ("nfs",)
     assert ab.Variant("all", "", ("algo.nfs_window={games}",)).overrides_for(20000) == ("algo.nfs_window=20000",)
-    # 4 experiments: 9 variants (default included) for Sarsa, 10 for NFS -> 38 cells, 114 runs at 3 seeds
+    # 4 experiments: 13 variants (default included) for Sarsa, 14 for NFS -> 54 cells, 162 runs at 3 seeds
     cells = sum(exp.split("_")[1] in v.learners for exp in ab.BASE_EXPERIMENTS for v in known.values())
-    assert cells == 38
+    assert cells == 54
 
 
 def test_every_variant_file_composes_and_its_first_line_is_its_command(tmp_path, monkeypatch):
@@ -94,7 +96,7 @@ def test_every_variant_file_composes_and_its_first_line_is_its_command(tmp_path,
         cells = prepare(*first[2:].split()[2:], variants=None).plan.cells
         assert cells[0].variant.name == "default" and {c.variant.name for c in cells} == {"default", name}
     p = ab.plan(list(known.values()), ab.BASE_EXPERIMENTS, 1, 100, tmp_path)
-    assert len(p.cells) == 38
+    assert len(p.cells) == 54
 
 
 def test_a_bad_variant_file_is_one_line_naming_it(tmp_path):

@@ -28,7 +28,7 @@ from starcraft_rl.sim.battle import (
 from starcraft_rl.sim.game import play_scripted_games
 from starcraft_rl.sim.geometry import update_geometry
 from starcraft_rl.sim.rng import BLUE_STREAM, SIM_STREAM, new_state
-from starcraft_rl.sim.rules import tick
+from starcraft_rl.sim.rules import TIMING_FRAME, tick
 from starcraft_rl.sim.scenarios import make_scenario, scenario_array
 from starcraft_rl.sim.scripts import (
     MEM_AUTO,
@@ -280,8 +280,8 @@ def test_an_attacker_in_range_replaces_an_out_of_range_target_but_not_one_in_ran
 
 # --- the registry and the old rule ------------------------------------------------------------------
 def test_the_new_scripts_are_appended_and_impure():
-    assert SCRIPTS[6:8] == ("legacy_builtin", "builtin_nochase")
-    assert not {script_index("builtin"), 6, 7} & set(PURE_SCRIPTS)
+    assert SCRIPTS[6:8] == ("legacy_builtin", "builtin_nochase") and SCRIPTS[10] == "builtin_guard"
+    assert not {script_index("builtin"), 6, 7, 10} & set(PURE_SCRIPTS)
     g = Game([(100.0, 300.0)], [(240.0, 300.0)])
     run_script(7, g.u, g.ev, BLUE, TABLE, g.reach, g.dist, g.mem[BLUE], g.rng, 0)
     assert g.target(0) == 1
@@ -295,8 +295,10 @@ LEGACY = [("3v3", "focus_fire", "legacy_builtin", 300, "1d9cadce688a353a"),
 
 @pytest.mark.parametrize(("scenario", "blue", "red", "games", "digest"), LEGACY)
 def test_legacy_builtin_plays_the_first_versions_games_bit_for_bit(scenario, blue, red, games, digest):
-    sc = scenario_array(make_scenario(scenario))
-    out = play_scripted_games(0, np.arange(games, dtype=np.int64), GameSettingsTuple(sc, TABLE, 2400, 0), script_index(blue), script_index(red))
+    # under the rules of run format 1 (sim/settings.py: the line start, timing=frame, no latency)
+    sc = scenario_array(make_scenario(scenario, formation="line"))
+    out = play_scripted_games(0, np.arange(games, dtype=np.int64), GameSettingsTuple(sc, TABLE, 2400, 0, TIMING_FRAME),
+                              script_index(blue), script_index(red))
     assert hashlib.sha256(out.tobytes()).hexdigest()[:16] == digest
 
 

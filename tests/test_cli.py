@@ -194,10 +194,11 @@ def test_inspect_refuses_a_frame_past_the_end_and_a_dead_unit(tmp_path, monkeypa
     import re
 
     monkeypatch.chdir(tmp_path)
-    assert cli.main(["inspect", "frame=80000", "out=g.png"]) == 2
+    old = ["timing=frame", "formation=line"]  # a game in which unit 0 dies (run format 2's rules)
+    assert cli.main(["inspect", "frame=80000", "out=g.png", *old]) == 2
     err = capsys.readouterr().err
     end = int(re.search(r"ends at frame (\d+); give frame=0 to \1\n$", err)[1])
-    assert cli.main(["inspect", f"frame={end}", "unit=0", "out=g.png"]) == 2  # unit 0 dies in this game
+    assert cli.main(["inspect", f"frame={end}", "unit=0", "out=g.png", *old]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and f"unit=0 is dead at frame {end}" in err and "alive then: " in err
     assert list(tmp_path.iterdir()) == []
@@ -468,7 +469,7 @@ def test_duel_help_lists_every_player_of_the_registry(tmp_path):
     assert result.returncode == 0, result.stderr
     (line,) = [line for line in result.stdout.splitlines() if line.startswith("players: ")]
     listed = [name.split(" (")[0] for name in line.removeprefix("players: ").split(", ")]
-    assert listed == [*SCRIPTS, *AGENT_PLAYERS] and len(listed) == 11
+    assert listed == [*SCRIPTS, *AGENT_PLAYERS] and len(listed) == 12
 
 
 @pytest.mark.skipif(not (Path(__file__).resolve().parent.parent / ".git").exists(), reason="not a git checkout")

@@ -1,6 +1,6 @@
 """The published runs are reproducible: every non-incremental experiment's seed 0, against both
-opponents, retrained from its recorded overrides (and, for a run made before identity format 2, the
-rules it was made under: run.folder.own_rules) for its first 1000 games, writes the first 1000
+opponents, retrained from its recorded overrides (and, for a run made before today's identity
+format, the rules it was made under: run.folder.own_rules) for its first 1000 games, writes the first 1000
 rows of the published games.csv (games.csv.gz once published, run/publish.py) byte for byte. A refactor of the game loop, the agent or the
 learners that changes any number fails here."""
 
@@ -48,9 +48,11 @@ def test_published_run_reproduces_byte_for_byte(experiment, opponent, tmp_path):
     run = OPPONENTS[opponent] / experiment / "seed0"
     overrides = yaml.safe_load((run / ".hydra" / "overrides.yaml").read_text())
     assert not any(o.startswith("init=") for o in overrides)
-    cfg = compose_train([o for o in overrides if not o.startswith(("games=", "runs="))] + own_rules(run)
+    rules = own_rules(run)
+    cfg = compose_train([o for o in overrides if not o.startswith(("games=", "runs="))] + rules
                         + [f"games={GAMES}", "progress=false"])
-    assert cfg.opponent == FORMAT_1_OPPONENTS.get(opponent, opponent) if own_rules(run) else cfg.opponent == opponent
+    legacy = f"opponent={FORMAT_1_OPPONENTS.get(opponent)}" in rules  # a format 1 run played legacy_builtin
+    assert cfg.opponent == (FORMAT_1_OPPONENTS[opponent] if legacy else opponent)
     train(cfg, tmp_path)
     got = (tmp_path / "games.csv").read_bytes()
     assert got.count(b"\n") == GAMES + 1

@@ -176,6 +176,7 @@ MATCHES = [
     ("5v6", "focus_fire", "attack_closest"),
     ("24v24", "focus_fire", "focus_fire"),
     ("6v6", "no_overkill", "weakest_closest"),
+    ("6v6", "kiter", "builtin_guard"),
     ("15v16", "weakest_closest", "no_overkill"),
     ("6v6", "legacy_builtin", "builtin_nochase"),
 ]

@@ -350,7 +350,9 @@ def test_a_script_against_itself_from_mirrored_starts_is_even(script):
     decided = wins + losses
     z = NormalDist().inv_cdf(0.995)  # a 99% band around 0.5 (normal approximation of the binomial)
     half = z * 0.5 / np.sqrt(decided)
-    assert decided > games / 2, f"{script}: {games - decided} draws of {games}"
+    # enough decided games for the band to mean something (kiters mirrored, each backing off while
+    # it cools down, draw about 70 % of these games by the time limit with timing=engine)
+    assert decided >= 500, f"{script}: {games - decided} draws of {games}"
     assert abs(wins / decided - 0.5) <= half, f"{script}: blue won {wins} of {decided} decided games"
 
 

@@ -587,7 +587,8 @@ def test_a_run_made_under_other_rules_is_never_taken_for_a_finished_one(experime
     state = sweep.folder_state(run)
     assert state.kind == "other"
     assert "agent.end_reward='living' (the folder's: 'all')" in state.holds and "latency=2" in state.holds
-    assert run_folder.own_rules(run.folder) == ["agent.end_reward=all", "agent.timeout_reward=-60.0", "latency=0"]
+    assert run_folder.own_rules(run.folder) == ["agent.end_reward=all", "agent.timeout_reward=-60.0", "latency=0",
+                                              "timing=frame", "formation=line"]
 
 
 def test_a_format_1_builtin_run_is_a_legacy_builtin_run(tmp_path):

@@ -408,7 +408,7 @@ def play_frame(setup, b, ag, R, frame: int, result) -> bool:
         commit_commands(u, b.cmd, BLUE, frame)
     script_turn(game, b, setup.opponent, RED, b.mem_r, b.rng_r, frame)
     deliver(game, b, frame)
-    play_tick(game, b)
+    play_tick(game, b, frame)
     frame += 1
     stmr_frame(ev, ag, ap, n_b)
     dead_units(u, ev, ag, R, ap, n_b)

@@ -60,7 +60,8 @@ Episode end: ``terminated`` when a side has no units left (and for each agent wh
 ``truncated`` for the living agents when ``time_limit`` frames have been played with both sides alive.
 ``latency`` (default sim/settings.py LATENCY, 2, as ``scrl train``): frames before an agent's or the
 opponent script's order takes effect (sim/latency.py); ``time_limit`` defaults to sim/settings.py
-TIME_LIMIT.
+TIME_LIMIT; ``timing`` and ``formation`` (defaults ``engine`` and ``placed``, as ``scrl train``) as
+sim/settings.py TIMINGS and FORMATIONS say.
 
 Seeding: ``seed`` is the run seed; episode k of a run uses the random streams of (seed, k), as game
 k of ``scrl train``/``duel`` does, so its start positions, engine dice and opponent dice are those
@@ -103,7 +104,7 @@ from starcraft_rl.sim.battle import ALIVE, HP, N_FIELDS, N_RESULTS, R_OUTCOME, R
 from starcraft_rl.sim.game import new_battle, start_game
 from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
-from starcraft_rl.sim.settings import LATENCY, MAX_TIME_LIMIT, TIME_LIMIT, Game
+from starcraft_rl.sim.settings import FORMATION, LATENCY, MAX_TIME_LIMIT, TIME_LIMIT, TIMING, TIMINGS, Game
 from starcraft_rl.sim.units import unit_table
 
 PHASE_ONE = ("rule", "agent")
@@ -129,16 +130,16 @@ class MarineParallelEnv(ParallelEnv):
     def __init__(self, scenario: str | Scenario = "3v3", opponent: str = "focus_fire", seed: int = 0,
                  decision_interval: int | None = None, agent_config: AgentConfig | None = None,
                  time_limit: int = TIME_LIMIT, render_mode: str | None = None, phase_one: str = "rule",
-                 latency: int = LATENCY):
+                 latency: int = LATENCY, timing: str = TIMING, formation: str = FORMATION):
         # the checks of config.py (UsageError, a ValueError, with one line)
         if not isinstance(scenario, Scenario):
             scenario_sides("scenario", scenario)
-        self.scenario = scenario if isinstance(scenario, Scenario) else make_scenario(scenario)
+        game_limits(time_limit, latency, timing, formation)
+        self.scenario = scenario if isinstance(scenario, Scenario) else make_scenario(scenario, formation=formation)
         n_b, n_r = self.scenario.n_blue, self.scenario.n_red
         script("opponent", opponent)
         if decision_interval is not None:
             count("decision_interval", decision_interval, 1, MAX_TIME_LIMIT, "frames, or None")
-        game_limits(time_limit, latency)
         check_seed("seed", seed)
         if render_mode is not None:
             one_of("render_mode", render_mode, self.metadata["render_modes"])
@@ -154,12 +155,13 @@ class MarineParallelEnv(ParallelEnv):
         self.decision_interval = None if decision_interval is None else int(decision_interval)
         self.time_limit = int(time_limit)
         self.latency = int(latency)
+        self.timing = timing
         self.render_mode = render_mode
         self.phase_one = phase_one
 
         self._ap = agent_params(self.agent_config)
         # the game's settings (sim/settings.py); a Scenario of one's own (another arena) is taken as it is
-        game = Game(scenario_array(self.scenario), unit_table(), self.time_limit, self.latency)
+        game = Game(scenario_array(self.scenario), unit_table(), self.time_limit, self.latency, TIMINGS.index(timing))
         self._setup = make_setup(game, self._ap, script_index(opponent), rule=phase_one == "rule")
         self._n_b, self._n_r = n_b, n_r
         self._n_actions = 1 + m

@@ -30,7 +30,7 @@ GAMES = CalibrationConfig().games
 MADE_BY = "`python -m starcraft_rl.run.calibration --games {games} --seed {seed}` (`make calibration`)"
 """the command named in the table: kept as results/calibration.md has it, so that a rerun gives the same
 bytes (``scrl calibration games=... seed=...`` runs it today)"""
-EXCLUDED = ("legacy_builtin", "builtin_nochase")
+EXCLUDED = ("legacy_builtin", "builtin_nochase", "builtin_guard")
 """variants of the opponent itself, calibrated where they are defined, not players for blue"""
 USUNIER_15V16 = {"attack_closest": 0.81, "weakest_closest": 0.10, "no_overkill": 0.68}
 """Usunier et al. 2016, Table 1: win rate of 15 marines against 16 of the built-in AI in the real

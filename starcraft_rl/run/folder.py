@@ -66,8 +66,10 @@ COLUMNS = GameRow._fields
 HEADER = ",".join(COLUMNS) + "\n"
 IDENTITY_FILE = "identity.json"
 LOCK_FILE = ".lock"
-IDENTITY_FORMAT = 2
-IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "time_limit", "latency")
+IDENTITY_FORMAT = 3
+IDENTITY_FORMATS = (1, 2, 3)
+IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "init_output", "time_limit", "latency",
+                 "timing", "formation")
 """what makes two runs different runs; ``games`` may change (a run is extended by raising it), and
 ``checkpoint_every`` and ``progress`` change no game"""
 
@@ -80,6 +82,10 @@ UNRECORDED_SETTINGS = {"algo": {"precision": "float64"}}
 """Settings that came after some folders were written and whose default changed later, with the
 value a folder silent on them was made with (in any format): ``algo.precision``, float64 the only
 arithmetic before it existed (float32 became the default after it)."""
+FORMAT_2_RULES = {"timing": "frame", "formation": "line"}
+"""The rules a folder written before identity format 3 was made under (format 3 made the engine's
+order timer, committed shots and remembered chases, ``timing=engine``, and the engine's placement,
+``formation=placed``, the defaults, and records both; sim/rules.py, sim/scenarios.py)."""
 FORMAT_1_OPPONENTS = {"builtin": "legacy_builtin"}
 """Format 2 rewrote ``builtin`` after OpenBW; a folder written before played the first version,
 which lives on as ``legacy_builtin``."""
@@ -256,6 +262,8 @@ def _with_defaults(recorded: dict, fmt: int = IDENTITY_FORMAT) -> dict:
         if recorded.get("opponent") in FORMAT_1_OPPONENTS:
             recorded["opponent"] = FORMAT_1_OPPONENTS[recorded["opponent"]]
         out = _merged(out, FORMAT_1_RULES)
+    if fmt < 3:
+        out = _merged(out, FORMAT_2_RULES)
     return _merged(out, recorded)
 
 
@@ -267,7 +275,7 @@ def _read_identity(run_dir: Path) -> tuple[dict | None, str, dict, int]:
     if path.exists():
         try:
             data = json.loads(path.read_text())
-            assert isinstance(data, dict) and data.get("format") in (1, IDENTITY_FORMAT)
+            assert isinstance(data, dict) and data.get("format") in IDENTITY_FORMATS
         except (OSError, ValueError, AssertionError):
             raise RunFolderError(f"'{path}' is damaged; nothing was changed") from None
         raw = {k: v for k, v in data.items() if k != "format"}
@@ -305,7 +313,8 @@ def own_game_settings(run_dir: Path, config: dict) -> GameSettings:
     source = recorded if recorded is not None and "scenario" in recorded else _with_defaults(config, IDENTITY_FORMAT)
     defaults = TrainConfig()
     return GameSettings(str(source["scenario"]), False, int(source.get("time_limit", defaults.time_limit)),
-                        int(source.get("latency", defaults.latency)))
+                        int(source.get("latency", defaults.latency)), str(source.get("timing", defaults.timing)),
+                        str(source.get("formation", defaults.formation)))
 
 
 def recorded_identity(run_dir: Path) -> tuple[dict | None, str]:
@@ -330,6 +339,8 @@ def own_rules(run_dir: Path) -> list[str]:
         out.append(f"latency={FORMAT_1_RULES['latency']}")
         if recorded.get("opponent") in FORMAT_1_OPPONENTS.values():
             out.append(f"opponent={recorded['opponent']}")
+    if fmt < 3:
+        out += [f"{key}={value}" for key, value in FORMAT_2_RULES.items()]
     for section, settings in UNRECORDED_SETTINGS.items():
         given = raw.get(section) if isinstance(raw.get(section), dict) else {}
         out += [f"{section}.{key}={value}" for key, value in settings.items() if key not in given]

@@ -86,7 +86,15 @@ class Trainer:
                 T, R, P_idx, P_val = blob["store"]
                 self._load_store(T, R, P_idx, P_val)
         elif cfg.init:
-            self.weights = checkpoint.weights_from_run(Path(cfg.init), d, h).weights
+            # Sec. III-F: "we can simply reuse the trained neural networks": every network and
+            # layer is carried, and the exploration starts as a fresh run's does (the temperature
+            # schedule of this run's own games, from algo.temperature_start); the paper says nothing
+            # else about the start, so that is our reading (docs/engine-timing.md section 7).
+            # init_output=zero (an ablation) zeroes the output layer, as a fresh run's.
+            w1, b1, w2, b2 = checkpoint.weights_from_run(Path(cfg.init), d, h).weights
+            if cfg.init_output == "zero":
+                w2, b2 = np.zeros_like(w2), np.zeros_like(b2)
+            self.weights = Weights(w1, b1, w2, b2)
         else:
             self.weights = Weights(*init_weights(d, h, cfg.seed, cfg.algo.init_scale, cfg.algo.output_init_scale))
         # algo.precision=float32: the kernels compile for float32 weights (checkpoints keep float64)

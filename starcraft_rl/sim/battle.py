@@ -65,8 +65,19 @@ ORDER_Y = 14
 SHOT_TARGET = 15  # target of the last shot, fired without moving since (a repeat is faster); -1 none
 BULLET_TARGET = 16  # target of the bullet in flight; -1 none
 BULLET_TIMER = 17  # frames until it lands
-IN_RANGE = 18  # 1.0 if the attack target was in weapon range this frame (the unit stands)
-N_FIELDS = 19
+IN_RANGE = 18  # 1.0 if the unit stands for its attack: its target was in weapon range this frame
+# (timing=engine: at its last order frame, or an attack is under way)
+# timing=engine only (rules.py; all 0 under timing=frame, the rules of run identity formats 1 and 2)
+ORDER_TIMER = 19  # the engine's order_process_timer: the order runs in a frame in which it is 0
+MOVE_TIMER = 20  # the engine's move_target_timer: a chase refreshes its destination only at 0
+DEST_X = 21  # where an attack order out of range walks to (the engine's move target)
+DEST_Y = 22
+SEEN_ORDER = 23  # the order fields as the last tick saw them: a difference is a new order
+SEEN_TARGET = 24
+SEEN_X = 25
+SEEN_Y = 26
+LIST_RANK = 27  # the unit's place in the engine's unit list, which the order timers are re-staggered by
+N_FIELDS = 28
 
 BLUE = 0
 RED = 1
@@ -101,6 +112,7 @@ def empty_battle(n_units: int) -> np.ndarray:
     u[:, SHOT_TARGET] = -1.0
     u[:, BULLET_TARGET] = -1.0
     u[:, ORDER_TARGET] = -1.0
+    u[:, SEEN_TARGET] = -1.0
     return u
 
 

@@ -3,7 +3,7 @@ whole games, one after the other.
 
 Every game of every caller starts with ``start_game`` (its three random streams, derived from (run
 seed, game index), so its result does not depend on which batch or process plays it; the start
-formation; the geometry cache; the events; the scripts' memory) and ends with ``game_over`` (which
+formation; with ``timing=engine`` the unit list's order; the geometry cache; the events; the scripts' memory) and ends with ``game_over`` (which
 writes its result row, ``battle.R_*``). A game's settings are one bundle, ``Game``
 (sim/settings.py: scenario array, unit table, time limit, latency); what one game's simulator holds
 travels as another, ``Battle``; a ``Record`` receives the battle and event matrices of every frame
@@ -27,7 +27,8 @@ scripts with and without them): a pure script (scripts.PURE_SCRIPTS) is not call
 nothing it reads has changed, nor when it is known to repeat the orders its units show
 (scripts.repeats_orders: attack_closest), nor is ``random`` between its decision frames while
 none of its units loses its order; and when both sides are pure or random, the frames in which
-only timers count down are played in one step (rules.quiet_ticks) in place of (4), stopping at
+only timers count down are played in one step (rules.quiet_ticks; with ``timing=engine``
+rules.engine_quiet_ticks) in place of (4), stopping at
 random's next decision frame and at the next delivery of a command. ``shortcuts=False`` plays
 every frame in full; a recording turns the quiet frames' shortcut off, since it wants every frame.
 """
@@ -75,13 +76,23 @@ from starcraft_rl.sim.rules import (
     CH_HP_RED,
     CH_ORDER,
     CH_POS,
+    TIMING_ENGINE,
     clear_events,
     count_alive,
+    engine_quiet_ticks,
+    engine_skip_quiet_ticks,
     quiet_ticks,
     skip_quiet_ticks,
     tick,
 )
-from starcraft_rl.sim.scenarios import SC_HEIGHT, SC_N_BLUE, SC_N_RED, SC_WIDTH, reset_battle
+from starcraft_rl.sim.scenarios import (
+    SC_HEIGHT,
+    SC_N_BLUE,
+    SC_N_RED,
+    SC_WIDTH,
+    reset_battle,
+    shuffle_unit_list,
+)
 from starcraft_rl.sim.scripts import (
     MEM_FIELDS,
     MEM_TARGET,
@@ -161,6 +172,8 @@ def start_game(seed: int, index: int, game, b) -> None:
     seed_stream(b.rng_b, seed, index, BLUE_STREAM)
     seed_stream(b.rng_r, seed, index, RED_STREAM)
     reset_battle(b.u, game.sc, game.table, b.rng)
+    if game.timing == TIMING_ENGINE:
+        shuffle_unit_list(b.u, b.rng)
     update_geometry(b.u, game.table, b.reach, b.dist)
     clear_events(b.ev)
     for i in range(b.u.shape[0]):
@@ -186,7 +199,7 @@ def script_turn(game, b, script: int, team: int, mem, rng, frame: int) -> None:
     lat = commands(game, script)
     if lat:
         view_commands(b.u, b.cmd, team)
-    run_script(script, b.u, b.ev, team, game.table, b.reach, b.dist, mem, rng, frame)
+    run_script(script, b.u, b.ev, team, game.table, b.reach, b.dist, mem, rng, frame, game.timing)
     if lat:
         commit_commands(b.u, b.cmd, team, frame)
 
@@ -201,9 +214,11 @@ def deliver(game, b, frame: int) -> int:
 
 
 @inline_kernel
-def play_tick(game, b) -> int:
-    """Step (4): one tick of the simulator (rules.tick); returns what it changed (CH_*)."""
-    return tick(b.u, b.ev, game.table, b.reach, b.dist, game.sc[SC_WIDTH], game.sc[SC_HEIGHT], b.rng)
+def play_tick(game, b, frame: int) -> int:
+    """Step (4): one tick of the simulator (rules.tick), frame ``frame`` -> ``frame + 1``, with the
+    game's timing; returns what it changed (CH_*)."""
+    return tick(b.u, b.ev, game.table, b.reach, b.dist, game.sc[SC_WIDTH], game.sc[SC_HEIGHT], b.rng,
+                game.timing, frame)
 
 
 @inline_kernel
@@ -283,6 +298,7 @@ def _play_games(seed, games, game, blue_script, red_script, shortcuts, b, rec, o
     skip_b = shortcuts and (is_pure(blue_script) or blue_script == RANDOM)
     skip_r = shortcuts and (is_pure(red_script) or red_script == RANDOM)
     jump = skip_b and skip_r and rec is None
+    engine = game.timing == TIMING_ENGINE
     inputs_b = RANDOM_INPUTS if blue_script == RANDOM else BLUE_INPUTS
     inputs_r = RANDOM_INPUTS if red_script == RANDOM else RED_INPUTS
     due_b = due_r = NEVER  # the frame by which a random side must be called again (pure: never)
@@ -322,16 +338,22 @@ def _play_games(seed, games, game, blue_script, red_script, shortcuts, b, rec, o
                 until = min(time_limit, due_b, due_r)
                 if lat:
                     until = min(until, next_delivery(cmd))
-                k = quiet_ticks(u, table, reach, until - frame)
+                if engine:
+                    k = engine_quiet_ticks(u, table, reach, until - frame, frame)
+                else:
+                    k = quiet_ticks(u, table, reach, until - frame)
                 if k > 0:
-                    changed = skip_quiet_ticks(u, ev, table, reach, k, rng)
+                    if engine:
+                        changed = engine_skip_quiet_ticks(u, ev, table, reach, k, rng)
+                    else:
+                        changed = skip_quiet_ticks(u, ev, table, reach, k, rng)
                     frame += k
                     jumped = True
                     if frame >= time_limit and game_over(u, frame, time_limit, out[g]):
                         break
                     continue
             jumped = False
-            changed = play_tick(game, b)  # (4)
+            changed = play_tick(game, b, frame)  # (4)
             frame += 1
             if rec is not None:
                 record_frame(rec, frame, b)

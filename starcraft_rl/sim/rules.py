@@ -1,6 +1,21 @@
 """One frame of Brood War marine combat, as a fixed sequence of small named rules.
 
-    tick = cool_down -> land_bullets -> fire_weapons -> move_units -> refresh the geometry cache
+    tick = [new_orders -> restagger] -> cool_down -> land_bullets -> fire_weapons | engine_orders
+           -> move_units -> refresh the geometry cache
+
+Two timings, a game setting (sim/settings.py ``TIMING``, run identity format 3):
+
+- ``timing=engine`` (the default): every unit, whoever commands it, runs its attack order on the
+  engine's order timer (``engine_orders``: a 9-frame cycle, clamped to fire the frame the weapon is
+  ready), a started attack is fired whatever the target does meanwhile (only the attacker's new
+  order, its death or the target's death stops it) with its cooldown drawn when it starts, and a
+  chase walks to a remembered point refreshed every 15 frames or more. OpenBW ``bwgame.h`` at commit
+  8265ec4; the function of each rule is named in its docstring, and docs/engine-timing.md is the
+  reading they come from.
+- ``timing=frame``: the rules of run identity formats 1 and 2, kept unchanged so that those runs
+  reproduce: an attack starts on any frame the weapon is ready (``fire_weapons``), a target leaving
+  range cancels the attack under way, the cooldown is drawn at the shot, and a chase walks to the
+  target's position of this frame.
 
 Each rule works on the battle matrix (see battle.py) in place and is compiled with numba (see
 jit.py); the rules are inlined into the tick (numba IR inlining: same arithmetic, no call). The
@@ -28,6 +43,8 @@ from starcraft_rl.sim.battle import (
     BULLET_TIMER,
     COOLDOWN,
     DEALT,
+    DEST_X,
+    DEST_Y,
     DIED,
     HIT_BY,
     HIT_ON,
@@ -36,15 +53,22 @@ from starcraft_rl.sim.battle import (
     HY,
     IN_RANGE,
     KILLS,
+    LIST_RANK,
     LOCK,
+    MOVE_TIMER,
     ORDER,
     ORDER_ATTACK,
     ORDER_MOVE,
     ORDER_STOP,
     ORDER_TARGET,
+    ORDER_TIMER,
     ORDER_X,
     ORDER_Y,
     RECEIVED,
+    SEEN_ORDER,
+    SEEN_TARGET,
+    SEEN_X,
+    SEEN_Y,
     SHOT_TARGET,
     SHOTS,
     TEAM,
@@ -75,6 +99,8 @@ from starcraft_rl.sim.units import (
     COS_MOVE_ANGLE,
     COS_TURN,
     DAMAGE,
+    ENGINE_FIRST_SHOT,
+    ENGINE_REPEAT_SHOT,
     FIRST_ATTACK_DELAY,
     MOVE_LOCK,
     REPEAT_ATTACK_DELAY,
@@ -92,6 +118,18 @@ CH_ORDER = 16  # a rule changed an order (ORDER_STOP on arrival or on a dead tar
 CH_EVENTS = 32  # an event was written (shot, hit)
 CH_ALL = 63
 
+TIMING_FRAME = 0  # sim/settings.py TIMINGS[0]
+TIMING_ENGINE = 1  # sim/settings.py TIMINGS[1]
+
+# the engine's order timers (OpenBW bwgame.h, commit 8265ec4); scripts.builtin reads them too
+ORDER_PROCESS_CYCLE = 8  # execute_main_order (l. 7758-7762): an order runs when its timer is 0, which
+#                          then restarts at 8: every 9th frame
+MOVE_TARGET_TIMER = 15  # set_unit_move_target (l. 8594-8606) and stop_unit (l. 1951-1960)
+RESTAGGER_FIRST = 9  # update_units (l. 12879-12888): order_timer_counter starts at 10 (l. 19945) and
+#                      is decremented at the start of each frame's update; our frame 0 is its first
+RESTAGGER_PERIOD = 150  # ... and restarts at 150; each time, units get order_process_timer 0, 1, .., 7, 0, ..
+RESTAGGER_SPREAD = 8
+
 
 @inline_kernel
 def clear_events(ev) -> None:
@@ -103,13 +141,78 @@ def clear_events(ev) -> None:
 
 
 @inline_kernel
-def cool_down(u) -> None:
-    """Weapon cooldown and the movement lock after a shot count down one frame."""
+def cool_down(u, timing: int) -> None:
+    """Weapon cooldown and the movement lock after a shot count down one frame; with
+    ``timing=engine`` the chase timer too (``update_unit_values``, l. 1209-1252: ``move_target_timer``
+    counts down before the order runs)."""
     for i in range(u.shape[0]):  # written as selects, which compile without a branch to mispredict
         c = u[i, COOLDOWN]
         u[i, COOLDOWN] = c - 1.0 if c > 0.0 else c
         lock = u[i, LOCK]
         u[i, LOCK] = lock - 1.0 if lock > 0.0 else lock
+    if timing == TIMING_ENGINE:
+        for i in range(u.shape[0]):
+            m = u[i, MOVE_TIMER]
+            u[i, MOVE_TIMER] = m - 1.0 if m > 0.0 else m
+
+
+@inline_kernel
+def new_orders(u) -> None:
+    """``timing=engine``: a unit whose order differs from the one the last tick saw has a new order
+    (``activate_next_order``, l. 16893-16933): its order runs in this tick (order timer 0, l. 16904),
+    its chase destination is refreshed at once (``move_target_timer`` 0, l. 16905), an attack under
+    way is cancelled and its next attack starts from rest (``iscript_run_to_idle``, l. 16921; the
+    cooldown already drawn stays). A command equal to the unit's order changes nothing, so it is no
+    new order. Every controller's orders reach the tick through the order fields (a script writing
+    them, sim/latency.py delivering them, the agent), so the rule holds for all of them alike.
+
+    Ours: the engine's ``attack_unit_reacquire_target`` switches an attack's target without a new
+    order (``builtin`` does that at its order frames); here any change of target is a new order, so
+    such a switch starts the next attack from rest (two frames to the shot, not zero)."""
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0:
+            continue
+        if (u[i, ORDER] != u[i, SEEN_ORDER] or u[i, ORDER_TARGET] != u[i, SEEN_TARGET]
+                or u[i, ORDER_X] != u[i, SEEN_X] or u[i, ORDER_Y] != u[i, SEEN_Y]):
+            u[i, SEEN_ORDER] = u[i, ORDER]
+            u[i, SEEN_TARGET] = u[i, ORDER_TARGET]
+            u[i, SEEN_X] = u[i, ORDER_X]
+            u[i, SEEN_Y] = u[i, ORDER_Y]
+            u[i, ORDER_TIMER] = 0.0
+            u[i, MOVE_TIMER] = 0.0
+            u[i, WINDUP] = 0.0
+            u[i, IN_RANGE] = 0.0
+            u[i, SHOT_TARGET] = -1.0
+
+
+@inline_kernel
+def restaggered_timer(u, i: int) -> float:
+    """The order timer ``restagger`` gives living unit i: its place among the living units in the
+    unit list (``LIST_RANK``), modulo ``RESTAGGER_SPREAD``."""
+    place = 0
+    for k in range(u.shape[0]):
+        if u[k, ALIVE] == 1.0 and u[k, LIST_RANK] < u[i, LIST_RANK]:
+            place += 1
+    return float(place % RESTAGGER_SPREAD)
+
+
+@inline_kernel
+def restagger(u, frame: int) -> None:
+    """``timing=engine``: at frame ``RESTAGGER_FIRST`` and every ``RESTAGGER_PERIOD`` frames after,
+    the living units' order timers are set to 0, 1, ..., 7, 0, ... in the order of the unit list
+    (``update_units``, l. 12880-12889: the engine's one list of both players' units).
+
+    The list's order is the order in which the map created the units, which the paper does not
+    give. Any fixed order favours one side: in mirrored 3v3 starts with blue's rows first, blue's
+    units got order frames 0-2 and red's 3-5 after each re-stagger, and blue won 0.77 of 1000
+    attack_closest mirrors (red 0.22). So the list order is a seeded shuffle of the units, drawn
+    when the game starts (scenarios.reset_battle, ``LIST_RANK``): even in expectation, and one
+    that a map could have made."""
+    if frame % RESTAGGER_PERIOD != RESTAGGER_FIRST:
+        return
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0:
+            u[i, ORDER_TIMER] = restaggered_timer(u, i)
 
 
 @inline_kernel
@@ -155,6 +258,7 @@ def land_bullets(u, ev, table) -> int:
             ev[j, DIED] = 1.0
             u[j, WINDUP] = 0.0
             u[j, ORDER] = ORDER_STOP
+            u[j, SEEN_ORDER] = ORDER_STOP
             changed |= CH_ALIVE | CH_ORDER
     return changed
 
@@ -247,6 +351,131 @@ def fire_weapons(u, ev, table, reach, rng) -> int:
 
 
 @inline_kernel
+def _start_attack(u, ev, table, i: int, j: int, t: int, rng) -> int:
+    """``timing=engine``: unit i (type t) starts an attack on j (``attack_unit_fire_weapon``,
+    l. 2853-2880): its cooldown is drawn now, nominal + uniform{-1, 0, +1, +2} (``(lcg_rand(12) & 3) -
+    1``), and the shot comes ``engine_first_shot`` frames later, or in this frame for a repeated
+    attack (``engine_repeat_shot``: it fired before and has neither moved nor had a new order since,
+    at any target: the animation is still in its repeat loop). Returns CH_EVENTS if it fired now."""
+    jitter = float(next_u64(rng) & np.uint64(3)) - 1.0
+    u[i, COOLDOWN] = table[t, NOMINAL_COOLDOWN] + jitter
+    delay = table[t, ENGINE_REPEAT_SHOT] if u[i, SHOT_TARGET] >= 0.0 else table[t, ENGINE_FIRST_SHOT]
+    if delay > 0.0:
+        u[i, WINDUP] = delay
+        return 0
+    _shoot(u, ev, table, i, j, t)
+    return CH_EVENTS
+
+
+@inline_kernel
+def _shoot(u, ev, table, i: int, j: int, t: int) -> None:
+    """``timing=engine``: unit i's attack fires at j (the iscript's ``attackwith``, l. 14688-14693,
+    ``fire_weapon``, l. 14519-14534: at the order target, with no range, angle or sight check):
+    the movement lock, a bullet in flight, the SHOTS event (the cooldown was drawn at the start)."""
+    u[i, WINDUP] = 0.0
+    u[i, LOCK] = table[t, MOVE_LOCK]
+    u[i, BULLET_TARGET] = j
+    u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
+    u[i, SHOT_TARGET] = j
+    ev[i, SHOTS] += 1.0
+
+
+@inline_kernel
+def engine_orders(u, ev, table, reach, rng) -> int:
+    """``timing=engine``: every unit's order on the engine's order timer, and its attack.
+
+    - The order timer (``execute_main_order``, l. 7623-8151, at l. 7758-7762): in a frame in which
+      a unit's ``ORDER_TIMER`` is not 0 it counts down and the order does nothing new; at 0 the
+      order runs and the timer restarts at ``ORDER_PROCESS_CYCLE`` (8): every 9th frame. A new
+      order runs at once (``new_orders``).
+    - An attack order that runs (``order_AttackUnit``, l. 4820-4825; ``attack_unit_move_in_range``,
+      l. 2785-2828): with its target out of weapon range it follows it (``try_follow_unit``,
+      l. 2666-2679): only when ``MOVE_TIMER`` is 0 is the destination (``DEST_X``, ``DEST_Y``) set to
+      where the target is now and the timer to ``MOVE_TARGET_TIMER`` (15); between refreshes the
+      unit walks to the remembered point. In range it stands (``stop_unit``, l. 1951-1960, when it
+      was walking: destination its own position, chase timer 15), turns to face the target, and
+      (``attack_unit_fire_weapon``, l. 2853-2880; ``unit_can_fire_weapon``, l. 2830-2851): while the
+      weapon cools down the timer is lowered to cooldown - 1, so a unit that is fighting attacks the
+      frame its weapon is ready; while it does not face the target within the attack angle the
+      timer is 0, so the order runs every frame until it does; ready and facing, the attack starts
+      (``_start_attack``). Between order frames a standing unit keeps turning toward its target
+      and a walking one keeps walking: a unit walking into range walks on and attacks 0-8 frames
+      later.
+    - A started attack is fired (``_shoot``), ``engine_first_shot`` frames after its start, whether
+      or not the target is still in range or in sight; only the attacker's new order
+      (``new_orders``), its death or its target's death stops it (``destroy_unit_impl``,
+      l. 16119-16128, clears references to a dead unit). While an attack is under way the unit
+      stands (movement flag 8).
+    - A dead target: the order stops (CH_ORDER), as under ``timing=frame``.
+
+    Ours: orders see the positions at the start of the tick (the engine moves every unit first,
+    then runs the orders), and the engine's no-break window (a new order after the shot waits for
+    the animation's end) is the movement lock after the shot (6 frames, the same end).
+    """
+    changed = 0
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0:
+            continue
+        timer = u[i, ORDER_TIMER]
+        order_frame = timer == 0.0
+        u[i, ORDER_TIMER] = ORDER_PROCESS_CYCLE if order_frame else timer - 1.0
+        if u[i, ORDER] != ORDER_ATTACK:
+            u[i, WINDUP] = 0.0
+            u[i, IN_RANGE] = 0.0
+            continue
+        j = int(u[i, ORDER_TARGET])
+        if j < 0 or u[j, ALIVE] == 0.0:
+            u[i, WINDUP] = 0.0
+            u[i, IN_RANGE] = 0.0
+            u[i, ORDER] = ORDER_STOP
+            u[i, SEEN_ORDER] = ORDER_STOP
+            changed |= CH_ORDER
+            continue
+        t = int(u[i, TYPE])
+        if u[i, WINDUP] > 0.0:  # an attack under way fires, whatever the target does
+            u[i, WINDUP] -= 1.0
+            if u[i, WINDUP] <= 0.0:
+                _shoot(u, ev, table, i, j, t)
+                changed |= CH_EVENTS
+        committed = u[i, WINDUP] > 0.0
+        locked = u[i, LOCK] != 0.0
+        if not order_frame:
+            if u[i, IN_RANGE] == 1.0 and not locked and not committed:
+                _turn_unit(u, i, u[j, X], u[j, Y], table, t)
+            continue
+        if reach[i, j] == 0.0:  # out of range: follow
+            u[i, IN_RANGE] = 1.0 if committed else 0.0
+            if u[i, MOVE_TIMER] == 0.0:
+                u[i, DEST_X] = u[j, X]
+                u[i, DEST_Y] = u[j, Y]
+                u[i, MOVE_TIMER] = MOVE_TARGET_TIMER
+            continue
+        if u[i, IN_RANGE] == 0.0:  # stop_unit
+            u[i, DEST_X] = u[i, X]
+            u[i, DEST_Y] = u[i, Y]
+            u[i, MOVE_TIMER] = MOVE_TARGET_TIMER
+        u[i, IN_RANGE] = 1.0
+        facing = 1.0
+        if not locked and not committed:
+            facing = _turn_unit(u, i, u[j, X], u[j, Y], table, t)
+        if committed:
+            continue
+        c = u[i, COOLDOWN]
+        if c != 0.0:
+            if u[i, ORDER_TIMER] > c - 1.0:
+                u[i, ORDER_TIMER] = max(c - 1.0, 0.0)
+            continue
+        if locked:  # facing without turning
+            dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+            facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+        if not facing >= table[t, COS_ATTACK_ANGLE]:
+            u[i, ORDER_TIMER] = 0.0
+            continue
+        changed |= _start_attack(u, ev, table, i, j, t, rng)
+    return changed
+
+
+@inline_kernel
 def _free_at(u, i: int, x: float, y: float, table, one: int, c) -> bool:
     """No other living unit's box overlaps unit i's at (x, y); (one, c): ``type_constants``."""
     for k in range(u.shape[0]):
@@ -256,8 +485,12 @@ def _free_at(u, i: int, x: float, y: float, table, one: int, c) -> bool:
 
 
 @inline_kernel
-def move_units(u, table, width: float, height: float, one: int, c):
+def move_units(u, table, width: float, height: float, one: int, c, timing: int):
     """Units that are not standing to shoot turn toward their goal and walk.
+
+    The goal: a move order's point; an attack order's target where it is now (``timing=frame``),
+    or the destination its last order frame set (``timing=engine``, ``engine_orders``). A unit with
+    an attack under way stands.
 
     A unit turns at most ``turn_rate`` a frame and stands while its heading is ``move_angle`` or more
     off its path (OpenBW); otherwise it moves ``speed`` px along its heading (no acceleration), or
@@ -275,14 +508,17 @@ def move_units(u, table, width: float, height: float, one: int, c):
     movers = 0
     n_moved = 0
     for i in range(u.shape[0]):
-        if u[i, ALIVE] == 0.0 or u[i, LOCK] > 0.0:
+        if u[i, ALIVE] == 0.0 or u[i, LOCK] > 0.0 or u[i, WINDUP] > 0.0:
             continue
         order = u[i, ORDER]
         if order == ORDER_STOP or (order == ORDER_ATTACK and u[i, IN_RANGE] == 1.0):
             continue
         if order == ORDER_ATTACK:
-            j = int(u[i, ORDER_TARGET])
-            gx, gy = u[j, X], u[j, Y]
+            if timing == TIMING_ENGINE:
+                gx, gy = u[i, DEST_X], u[i, DEST_Y]
+            else:
+                j = int(u[i, ORDER_TARGET])
+                gx, gy = u[j, X], u[j, Y]
         else:
             gx, gy = u[i, ORDER_X], u[i, ORDER_Y]
         dx, dy = gx - u[i, X], gy - u[i, Y]
@@ -477,18 +713,156 @@ def skip_quiet_ticks(u, ev, table, reach, k: int, rng) -> int:
     return changed
 
 
+@inline_kernel
+def _pending_order(u, i: int) -> bool:
+    """Unit i's order differs from the one the last tick saw (``new_orders`` will act on it)."""
+    return (u[i, ORDER] != u[i, SEEN_ORDER] or u[i, ORDER_TARGET] != u[i, SEEN_TARGET]
+            or u[i, ORDER_X] != u[i, SEEN_X] or u[i, ORDER_Y] != u[i, SEEN_Y])
+
+
+@inline_kernel
+def _timer_after(timer: float, k: int) -> float:
+    """An order timer after k ticks of engine_orders' ``0 -> ORDER_PROCESS_CYCLE, else - 1`` alone."""
+    if k <= timer:
+        return timer - k
+    return float(ORDER_PROCESS_CYCLE - (k - timer - 1) % (ORDER_PROCESS_CYCLE + 1))
+
+
+@inline_kernel
+def _standing_plan(u, i: int, j: int, table, in_reach: bool, facing_free: float, limit: int):
+    """``timing=engine``: unit i, standing for its attack on j (IN_RANGE, no attack under way), its
+    heading settled, over the next ticks while nothing moves: (k, start, cooldown, timer). It follows
+    engine_orders (after cool_down) tick by tick for at most ``limit`` ticks: ``start`` is whether
+    its attack starts in tick k (then the window must end there), else k is the last tick before
+    one it cannot foresee (an order frame finding the target out of reach: it walks in that tick),
+    or ``limit``; ``cooldown`` and ``timer`` are its COOLDOWN and ORDER_TIMER after tick k's order
+    (before an attack's start draws the cooldown)."""
+    t = int(u[i, TYPE])
+    c, timer, lock = u[i, COOLDOWN], u[i, ORDER_TIMER], u[i, LOCK]
+    for step in range(1, limit + 1):
+        c = c - 1.0 if c > 0.0 else c
+        lock = lock - 1.0 if lock > 0.0 else lock
+        if timer != 0.0:
+            timer -= 1.0
+            continue
+        if not in_reach:
+            return step - 1, False, c, timer
+        timer = float(ORDER_PROCESS_CYCLE)
+        if c != 0.0:
+            if timer > c - 1.0:
+                timer = max(c - 1.0, 0.0)
+            continue
+        facing = facing_free
+        if lock != 0.0:
+            dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+            facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+        if not facing >= table[t, COS_ATTACK_ANGLE]:
+            timer = 0.0
+            continue
+        return step, True, c, timer
+    return limit, False, c, timer
+
+
 @kernel
-def tick(u, ev, table, reach, dist, width: float, height: float, rng) -> int:
-    """Advance the battle one frame (1/23.81 s at Fastest). Orders must be set before; the
+def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
+    """``timing=engine``'s ``quiet_ticks``: how many of the next ticks (at most ``limit``, from frame
+    ``frame``) ``engine_skip_quiet_ticks`` can play at once: ticks in which timers count down and
+    standing units' attacks start (in the last of them only), but no bullet lands, nobody moves or
+    turns, no order changes, no attack is under way and no re-stagger comes. 0 if the next tick does
+    more. Per unit: no new order pending; a bullet in flight stays in flight; stopped or dead: no
+    attack under way; moving: locked after a shot throughout; attacking: standing for its attack
+    (IN_RANGE), none under way, its heading settled, and ``_standing_plan`` foresees it."""
+    k = limit
+    to_restagger = (RESTAGGER_FIRST - frame) % RESTAGGER_PERIOD  # ticks before the re-stagger frame's
+    k = min(k, to_restagger)
+    if k <= 0:
+        return 0
+    for i in range(u.shape[0]):
+        if u[i, BULLET_TARGET] >= 0.0:
+            k = min(k, _steps_while_positive(u[i, BULLET_TIMER]) - 1)
+            if k <= 0:
+                return 0
+        if u[i, WINDUP] != 0.0:
+            return 0
+        if u[i, ALIVE] == 0.0:
+            continue
+        if _pending_order(u, i):
+            return 0
+        order = u[i, ORDER]
+        if order == ORDER_STOP:
+            continue
+        if order == ORDER_MOVE:
+            k = min(k, _steps_while_positive(u[i, LOCK]) - 1)
+            if k <= 0:
+                return 0
+            continue
+        j = int(u[i, ORDER_TARGET])
+        if j < 0 or u[j, ALIVE] == 0.0 or u[i, IN_RANGE] != 1.0:
+            return 0
+        facing = _facing_if_settled(u, i, j, table)
+        if facing == -2.0:
+            return 0
+        steps, _, _, _ = _standing_plan(u, i, j, table, reach[i, j] == 1.0, facing, k)
+        k = min(k, steps)
+        if k <= 0:
+            return 0
+    return max(k, 0)
+
+
+@kernel
+def engine_skip_quiet_ticks(u, ev, table, reach, k: int, rng) -> int:
+    """Play the ``k`` ticks that ``engine_quiet_ticks`` allowed: exactly what k calls of ``tick``
+    with ``timing=engine`` would do (timers count down, the attacks that start in the last tick start
+    in row order and draw their cooldowns, a repeated attack fires at once, the events are those of
+    the last tick). Returns what changed (CH_EVENTS if a shot fired)."""
+    clear_events(ev)
+    changed = 0
+    for i in range(u.shape[0]):
+        if u[i, BULLET_TARGET] >= 0.0:
+            u[i, BULLET_TIMER] -= k
+        if u[i, ALIVE] == 0.0:
+            u[i, COOLDOWN] = _after(u[i, COOLDOWN], k)
+            u[i, LOCK] = _after(u[i, LOCK], k)
+            u[i, MOVE_TIMER] = _after(u[i, MOVE_TIMER], k)
+            continue
+        if u[i, ORDER] == ORDER_ATTACK:
+            j = int(u[i, ORDER_TARGET])
+            facing = _facing_if_settled(u, i, j, table)
+            _, start, c, timer = _standing_plan(u, i, j, table, reach[i, j] == 1.0, facing, k)
+            u[i, COOLDOWN] = c
+            u[i, ORDER_TIMER] = timer
+            u[i, LOCK] = _after(u[i, LOCK], k)
+            u[i, MOVE_TIMER] = _after(u[i, MOVE_TIMER], k)
+            if start:
+                changed |= _start_attack(u, ev, table, i, j, int(u[i, TYPE]), rng)
+            continue
+        u[i, COOLDOWN] = _after(u[i, COOLDOWN], k)
+        u[i, LOCK] = _after(u[i, LOCK], k)
+        u[i, MOVE_TIMER] = _after(u[i, MOVE_TIMER], k)
+        u[i, ORDER_TIMER] = _timer_after(u[i, ORDER_TIMER], k)
+    return changed
+
+
+@kernel
+def tick(u, ev, table, reach, dist, width: float, height: float, rng, timing: int = TIMING_FRAME,
+         frame: int = 0) -> int:
+    """Advance the battle one frame (1/23.81 s at Fastest), frame ``frame`` -> ``frame + 1``, with
+    ``timing`` (TIMING_FRAME or TIMING_ENGINE, module docstring). Orders must be set before; the
     geometry cache must hold the current positions (``update_geometry`` after a reset or after
     placing units by hand). Returns what changed (CH_* bits); the geometry is refreshed only for
     the units that moved or died, since nothing else changes it."""
     clear_events(ev)
-    cool_down(u)
+    if timing == TIMING_ENGINE:
+        new_orders(u)
+        restagger(u, frame)
+    cool_down(u, timing)
     changed = land_bullets(u, ev, table)
-    changed |= fire_weapons(u, ev, table, reach, rng)
+    if timing == TIMING_ENGINE:
+        changed |= engine_orders(u, ev, table, reach, rng)
+    else:
+        changed |= fire_weapons(u, ev, table, reach, rng)
     one, c = type_constants(u, table)  # once for the movement and the refresh
-    moved, movers, n_moved = move_units(u, table, width, height, one, c)
+    moved, movers, n_moved = move_units(u, table, width, height, one, c, timing)
     changed |= moved
     if changed & CH_POS:
         refresh_pairs(u, table, reach, dist, movers if 2 * n_moved < u.shape[0] else -1, one, c)

@@ -27,6 +27,7 @@ from starcraft_rl.sim.battle import (
     ORDER_MOVE,
     ORDER_STOP,
     ORDER_TARGET,
+    ORDER_TIMER,
     ORDER_X,
     ORDER_Y,
     RECEIVED,
@@ -40,7 +41,16 @@ from starcraft_rl.sim.geometry import box_distance, centre_distance
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.latency import shows_attack
 from starcraft_rl.sim.rng import randint, uniform
-from starcraft_rl.sim.rules import hit_damage
+from starcraft_rl.sim.rules import (
+    ORDER_PROCESS_CYCLE,
+    RESTAGGER_FIRST,
+    RESTAGGER_PERIOD,
+    RESTAGGER_SPREAD,
+    TIMING_ENGINE,
+    TIMING_FRAME,
+    hit_damage,
+    restaggered_timer,
+)
 from starcraft_rl.sim.units import ACQUISITION_RANGE, BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SIGHT_RANGE
 
 # script memory columns (start_game zeroes them all and sets MEM_TARGET to -1); each side's script has
@@ -55,12 +65,13 @@ MEM_GOAL_Y = 6
 MEM_FOLLOW_X = 7  # builtin: where it last followed its target to (try_follow_unit's move target)
 MEM_FOLLOW_Y = 8
 MEM_ASSIGNED = 9  # no_overkill, in an enemy's row: damage assigned to that enemy (scratch, rebuilt every call)
-MEM_FIELDS = 10
+MEM_GUARDING = 10  # builtin_guard: 1.0 once the unit arrived at its attack-move point and guards there
+MEM_FIELDS = 11
 
 # the scripts by their position in registry.SCRIPTS (run_script dispatches on it)
 (FOCUS_FIRE, BUILTIN, ATTACK_CLOSEST, ATTACK_WEAKEST, KITER, RANDOM, LEGACY_BUILTIN, BUILTIN_NOCHASE, NO_OVERKILL,
- WEAKEST_CLOSEST) = range(10)
-assert SCRIPTS[RANDOM] == "random" and SCRIPTS[WEAKEST_CLOSEST] == "weakest_closest" and len(SCRIPTS) == 10
+ WEAKEST_CLOSEST, BUILTIN_GUARD) = range(11)
+assert SCRIPTS[RANDOM] == "random" and SCRIPTS[BUILTIN_GUARD] == "builtin_guard" and len(SCRIPTS) == 11
 # Scripts whose orders depend only on positions, who lives, the enemy's hit points and the
 # geometry cache (not on any unit's orders, their own side's hit points, timers, events, the frame
 # number, their memory or dice). Called again on a battle in which none of these changed, they
@@ -71,21 +82,16 @@ assert SCRIPTS[RANDOM] == "random" and SCRIPTS[WEAKEST_CLOSEST] == "weakest_clos
 PURE_SCRIPTS = (FOCUS_FIRE, ATTACK_CLOSEST, ATTACK_WEAKEST, WEAKEST_CLOSEST)
 # The engine's own unit AI: it gives no commands (it runs inside the engine), so no command latency
 # applies to it (sim/latency.py); every other script plays as a program commanding through BWAPI.
-ENGINE_SCRIPTS = (BUILTIN, LEGACY_BUILTIN, BUILTIN_NOCHASE)
+ENGINE_SCRIPTS = (BUILTIN, LEGACY_BUILTIN, BUILTIN_NOCHASE, BUILTIN_GUARD)
 assert tuple(SCRIPTS[k] for k in ENGINE_SCRIPTS) == registry.ENGINE_SCRIPTS
 
 # legacy_builtin (the first version's builtin): idle and attack-moving units rescan every 15 frames
 BUILTIN_SCAN_FRAMES = 15
 BUILTIN_HELP_BOX = 96.0  # px: friends within this box around a damaged unit retaliate too (also builtin)
 
-# builtin: the engine's order timers (OpenBW bwgame.h, commit 8265ec4)
-ORDER_PROCESS_CYCLE = 8  # execute_main_order (l. 7758-7762): orders run when the timer is 0, which then
-#                          restarts at 8: every 9th frame
+# builtin: the engine's order timers (OpenBW bwgame.h, commit 8265ec4; the order timer's constants
+# are the tick's, rules.py)
 MAIN_ORDER_SCAN = 15  # order_AttackMove (l. 4807-4818): main_order_timer = 15 before each scan
-RESTAGGER_FIRST = 9  # update_units (l. 12879-12888): st.order_timer_counter starts at 10 (l. 19945) and
-#                      is decremented at the start of each frame's update; our frame 0 is its first
-RESTAGGER_PERIOD = 150  # ... and restarts at 150; each time, units get order_process_timer 0, 1, .., 7, 0, ..
-RESTAGGER_SPREAD = 8
 FOLLOW_GIVE_UP = 32.0 * 14  # try_follow_unit (l. 2666): an invisible target farther than 14 tiles
 # ours: an attack-move "arrives" within one tile of its point. The engine asks for the exact point
 # (unit_is_at_move_target); our collision rule jams a crowd around a point the engine's pathing would
@@ -437,8 +443,20 @@ def _lost(u, i: int, t: int, team: int, table, dist) -> bool:
 
 
 @inline_kernel
-def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None:
-    """``builtin`` (``chase``) and ``builtin_nochase``: see builtin's docstring."""
+def _order_frame(u, i: int, frame: int) -> bool:
+    """``timing=engine``: whether unit i's order runs in this frame's tick (rules.engine_orders):
+    its order timer is 0, or this is a re-stagger frame that gives it 0 (rules.restagger). (A new
+    order also runs at once; the callers take that into account.)"""
+    if frame % RESTAGGER_PERIOD == RESTAGGER_FIRST:
+        return restaggered_timer(u, i) == 0.0
+    return u[i, ORDER_TIMER] == 0.0
+
+
+@inline_kernel
+def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool, guard: bool, timing: int) -> None:
+    """``builtin`` (``chase``), ``builtin_nochase`` and ``builtin_guard`` (``guard``): see builtin's
+    docstring."""
+    engine = timing == TIMING_ENGINE
     n = u.shape[0]
     if frame == 0:  # the attack-move point, given once at the start (as a map trigger would)
         cx, cy, m = living_centroid(u, RED if team == BLUE else BLUE)  # the enemies'
@@ -449,7 +467,7 @@ def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None
     # update_units: re-staggering of every unit's order_process_timer. Ours: counted over the team's
     # own living units in row order; the engine counts over its one list of both players' units, an
     # order that would give one side the later order frames (mirrored starts would not be even)
-    if frame % RESTAGGER_PERIOD == RESTAGGER_FIRST:
+    if not engine and frame % RESTAGGER_PERIOD == RESTAGGER_FIRST:
         v = 0
         for i in range(n):
             if u[i, ALIVE] == 1.0 and u[i, TEAM] == team:
@@ -486,10 +504,14 @@ def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None
         if auto >= 0 and u[auto, ALIVE] == 0.0:
             auto = -1
             mem[i, MEM_AUTO] = 0.0
-        if mem[i, MEM_OPT] > 0.0:  # execute_main_order: not this unit's frame
-            mem[i, MEM_OPT] -= 1.0
+        if engine:  # the tick's order timer (rules.engine_orders) decides, and counts it down
+            run = _order_frame(u, i, frame)
+        else:  # execute_main_order, on a timer of our own (timing=frame)
+            run = mem[i, MEM_OPT] == 0.0
+            mem[i, MEM_OPT] = ORDER_PROCESS_CYCLE if run else mem[i, MEM_OPT] - 1.0
+        if not run:  # execute_main_order: not this unit's frame
+            pass
         else:
-            mem[i, MEM_OPT] = ORDER_PROCESS_CYCLE
             if t < 0:  # order_AttackMove
                 if auto >= 0:  # attack_move_movement: take the attacker at once
                     t = auto
@@ -498,7 +520,13 @@ def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None
                 elif mem[i, MEM_MAIN] == 0.0:
                     mem[i, MEM_MAIN] = MAIN_ORDER_SCAN
                     gx, gy = mem[i, MEM_GOAL_X], mem[i, MEM_GOAL_Y]
-                    if centre_distance(u[i, X], u[i, Y], gx, gy) > BUILTIN_ARRIVE:
+                    arrived = mem[i, MEM_GUARDING] == 1.0 or centre_distance(u[i, X], u[i, Y], gx, gy) <= BUILTIN_ARRIVE
+                    if guard and arrived:  # order_done -> guard; order_PlayerGuard's scan (l. 4236-4249)
+                        mem[i, MEM_GUARDING] = 1.0
+                        t = _acquire(u, i, team, table, dist)
+                        if t >= 0:
+                            mem[i, MEM_OPT] = 0.0
+                    elif not arrived:
                         t = _acquire(u, i, team, table, dist)  # attack_move_acquire_target
                         if t >= 0:
                             mem[i, MEM_OPT] = 0.0
@@ -542,16 +570,23 @@ def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool) -> None
                     if cd > 0 and mem[i, MEM_OPT] > cd - 1:
                         mem[i, MEM_OPT] = cd - 1
         mem[i, MEM_TARGET] = t
-        if t < 0:
+        if t < 0 and mem[i, MEM_GUARDING] == 1.0:
+            u[i, ORDER] = ORDER_STOP  # guarding where it arrived
+        elif t < 0:
             move(u, i, mem[i, MEM_GOAL_X], mem[i, MEM_GOAL_Y])
         elif u[t, ALIVE] == 1.0 and reach[i, t] == 0.0 and _lost(u, i, t, team, table, dist):
             move(u, i, mem[i, MEM_FOLLOW_X], mem[i, MEM_FOLLOW_Y])  # lost from sight: to where it was
+        elif engine and u[t, ALIVE] == 0.0:
+            # its target died (the tick stopped it): it stands until its next order frame; an attack
+            # on the dead unit written again would be a new order every frame (rules.new_orders),
+            # and the order frame would never come
+            u[i, ORDER] = ORDER_STOP
         else:
             attack(u, i, t)
 
 
 @kernel
-def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+def builtin(u, ev, team, table, reach, dist, mem, rng, frame, timing: int = TIMING_FRAME) -> None:
     """The game's own unit AI for units given one attack-move at the start, as OpenBW plays it
     (bwgame.h at commit 8265ec4; function names and lines cited). It writes its orders directly (no
     command latency). Per unit, in each call (one engine frame), in the engine's order:
@@ -590,18 +625,40 @@ def builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
       shooter as its auto target if it has none, its auto target is dead, or the shooter is in
       weapon range and the auto target is not. The auto target is used as above.
 
-    Departures: between order frames our attack order walks toward the target's current position
-    (the engine: toward where it was at the last order frame), and our weapons rule fires on any
-    frame (tick); a unit whose target died stands until its next order frame (the rules stop it).
+    Order frames: with ``timing=engine`` (the default) the unit's order frames are the tick's
+    (rules.engine_orders: the tick's order timer, its re-stagger over all units, its clamp to the
+    weapon's cooldown); the tick also decides when the attack starts and fires and where a chase
+    walks. Ours: a target taken or changed is a new order that the tick runs in this very frame
+    (the engine: on the next frame). With ``timing=frame`` (run formats 1 and 2) the timers above
+    are the script's own (re-staggered over the team's units alone), the weapons rule fires on any
+    frame, and between order frames the attack order walks toward the target's current position.
+    A unit whose target died stands until its next order frame (the rules stop it).
     """
-    _engine_ai(u, ev, team, table, reach, dist, mem, frame, True)
+    _engine_ai(u, ev, team, table, reach, dist, mem, frame, True, False, timing)
 
 
 @kernel
-def builtin_nochase(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+def builtin_nochase(u, ev, team, table, reach, dist, mem, rng, frame, timing: int = TIMING_FRAME) -> None:
     """``builtin`` except that at an order frame a target out of weapon range is dropped (as
     ``legacy_builtin`` did), not kept and followed: for the ablation of chasing."""
-    _engine_ai(u, ev, team, table, reach, dist, mem, frame, False)
+    _engine_ai(u, ev, team, table, reach, dist, mem, frame, False, False, timing)
+
+
+@kernel
+def builtin_guard(u, ev, team, table, reach, dist, mem, rng, frame, timing: int = TIMING_FRAME) -> None:
+    """``builtin`` except at its attack-move point, where it does what the engine does: with nothing
+    to fight the attack-move is done (``order_AttackMove``, l. 4807-4818: at its move target,
+    ``order_done``, l. 1962-1967) and the unit guards (``order_PlayerGuard``, l. 4236-4249): it stands,
+    scans for the closest enemy within acquisition range when ``main_order_timer`` is 0 (then 15
+    again: every 18 frames), and answers an attacker (its auto target) at its next order frame;
+    when what it attacked is gone it guards again where it stands. For the ablations.
+
+    Why it is not the default: our collision rule jams a crowd short of the point where the
+    engine's pathing would get through (``BUILTIN_ARRIVE``), and a side of guards that never sees
+    the enemy (a learner that keeps away) would wait out the time limit: every such game a draw.
+    Ours walks on to the nearest enemy instead. Ours: the first scan is not delayed by
+    ``order_Guard``'s random ``lcg_rand(29, 0, 15)`` (l. 4231-4234)."""
+    _engine_ai(u, ev, team, table, reach, dist, mem, frame, True, True, timing)
 
 
 @kernel
@@ -696,7 +753,7 @@ def weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
 
 
 @kernel
-def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) -> None:
+def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame, timing: int = TIMING_FRAME) -> None:
     """Dispatch to a script by its index in ``SCRIPTS``.
 
     The small scripts are inlined here (``inline_kernel``); the engine's AI and no_overkill are
@@ -706,7 +763,7 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
     if script == FOCUS_FIRE:
         focus_fire(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == BUILTIN:
-        builtin(u, ev, team, table, reach, dist, mem, rng, frame)
+        builtin(u, ev, team, table, reach, dist, mem, rng, frame, timing)
     elif script == ATTACK_CLOSEST:
         attack_closest(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == ATTACK_WEAKEST:
@@ -722,7 +779,9 @@ def run_script(script: int, u, ev, team, table, reach, dist, mem, rng, frame) ->
     elif script == LEGACY_BUILTIN:
         legacy_builtin(u, ev, team, table, reach, dist, mem, rng, frame)
     elif script == BUILTIN_NOCHASE:
-        builtin_nochase(u, ev, team, table, reach, dist, mem, rng, frame)
+        builtin_nochase(u, ev, team, table, reach, dist, mem, rng, frame, timing)
+    elif script == BUILTIN_GUARD:
+        builtin_guard(u, ev, team, table, reach, dist, mem, rng, frame, timing)
 
 
 @inline_kernel

@@ -1,6 +1,6 @@
 """A game's settings: each default written once, and the one bundle every loop reads.
 
-``GameSettings`` (scenario, mirror, time limit, command latency) is built once from a command's
+``GameSettings`` (scenario, formation, mirror, time limit, command latency, timing) is built once from a command's
 config (config.py: each command's ``game_settings()``) and handed to every loop: the scripted loop
 (sim/game.py), the agent's controller (agent/controller.py), evaluation, replays, ``inspect``, the
 environments and the benchmarks. The compiled code reads its ``Game`` (the scenario array, the unit
@@ -35,6 +35,19 @@ FRAMES_PER_SECOND = 23.81
 """Brood War at Fastest: 42 ms a frame (../shared/reference)"""
 MAX_SIDE = 64
 """units a side at most"""
+TIMINGS = ("frame", "engine")
+"""how a unit's order acts (sim/rules.py): ``engine``, the engine's order timer, committed shots and
+chases to a remembered point (run identity format 3); ``frame``, the rules of formats 1 and 2
+(an attack starts on any frame, a target leaving range cancels it, a chase walks to where the
+target is); the index is the compiled code's ``rules.TIMING_*``"""
+TIMING = "engine"
+assert TIMINGS.index(TIMING) == 1  # Game's default
+FORMATIONS = ("line", "placed", "columns")
+"""how each side starts (sim/scenarios.py): ``placed``, around the side's start point as the engine
+places units a map trigger creates (sim/placement.py); ``line``, the formats 1 and 2 start, columns
+of up to 8 facing the enemy (so 6v6 is one line of 6 a side); ``columns``, the same with columns of
+2 (a deeper start, for the ablations); the index is the scenario array's SC_FORMATION"""
+FORMATION = "placed"
 _NVM = re.compile(r"^(\d+)v(\d+)$")
 
 
@@ -61,6 +74,7 @@ class Game(NamedTuple):
     table: np.ndarray  # the unit table (units.py)
     time_limit: int  # frames
     latency: int  # frames before a commanded order takes effect (sim/latency.py)
+    timing: int = 1  # rules.TIMING_FRAME (0) or rules.TIMING_ENGINE (1): TIMINGS.index(settings.timing)
 
 
 @dataclass(frozen=True)
@@ -74,6 +88,16 @@ class GameSettings:
     """red starts as blue's mirror image (same jitter)"""
     time_limit: int = TIME_LIMIT
     latency: int = LATENCY
+    timing: str = TIMING
+    """one of TIMINGS"""
+    formation: str = FORMATION
+    """one of FORMATIONS"""
+
+    def __post_init__(self) -> None:
+        if self.timing not in TIMINGS:
+            raise ScenarioError(f"timing={self.timing!r}: use one of {', '.join(TIMINGS)}")
+        if self.formation not in FORMATIONS:
+            raise ScenarioError(f"formation={self.formation!r}: use one of {', '.join(FORMATIONS)}")
 
     @property
     def sides(self) -> tuple[int, int]:
@@ -84,6 +108,8 @@ class GameSettings:
         return sum(self.sides)
 
     def described(self) -> str:
-        """``3v3, time limit 2400 frames, latency 2 frames`` (and ``mirrored starts``)."""
+        """``3v3, placed start, engine timing, time limit 2400 frames, latency 2 frames`` (and
+        ``mirrored starts``)."""
         mirror = ", mirrored starts" if self.mirror else ""
-        return f"{self.scenario}{mirror}, time limit {self.time_limit} frames, latency {self.latency} frames"
+        return (f"{self.scenario}, {self.formation} start{mirror}, {self.timing} timing, time limit "
+                f"{self.time_limit} frames, latency {self.latency} frames")

@@ -30,13 +30,16 @@ BULLET_DELAY = 15  # frames from the shot to the hit
 MOVE_LOCK = 16  # frames after a shot before the unit may move or turn again
 ACQUISITION_RANGE = 17  # px, box distance within which the built-in AI picks targets
 SIGHT_RANGE = 18  # px
+# timing=engine (rules.py): frames from an attack's start (its cooldown drawn) to its shot
+ENGINE_FIRST_SHOT = 19  # a first attack (the attack animation starts from rest)
+ENGINE_REPEAT_SHOT = 20  # a repeated attack (the animation still in its repeat loop)
 # derived columns, filled by unit_table() so the compiled rules need no trigonometry
-COS_TURN = 19
-SIN_TURN = 20
-COS_MOVE_ANGLE = 21
-COS_ATTACK_ANGLE = 22
-N_UNIT_FIELDS = 23
-N_DATA_FIELDS = 19
+COS_TURN = 21
+SIN_TURN = 22
+COS_MOVE_ANGLE = 23
+COS_ATTACK_ANGLE = 24
+N_UNIT_FIELDS = 25
+N_DATA_FIELDS = 21
 
 FULL_TURN = 2.0 * math.pi
 
@@ -63,6 +66,14 @@ MARINE = {
     "move_lock": 6.0,  # iscript nobrk section after the shot ("about 6 frames (5-6)")
     "acquisition_range": 128.0,  # OpenBW set_acquisition_ranges
     "sight_range": 224.0,  # BWAPI UnitType.cpp, 7 tiles
+    # timing=engine: the marine's iscript counted with OpenBW's interpreter (docs/engine-timing.md
+    # section 2): GndAttkInit plays three frames with a "wait 1" between them, then GndAttkRpt's
+    # "attackwith 1" fires, two frames after the start; a repeated attack (GndAttkRpt again, no
+    # other animation since) fires in its start frame. SparCraft's AnimationFrameData (8 frames to a
+    # first attack's end, 6 to a repeat's) agrees with the 6 frames of move_lock after the shot.
+    # (timing=frame keeps first/repeat_attack_delay above, counted from the weapon being ready.)
+    "engine_first_shot": 2.0,
+    "engine_repeat_shot": 0.0,
 }
 
 UNIT_TYPES: dict[str, dict[str, float]] = {"marine": MARINE}

@@ -118,7 +118,8 @@ def inspect(cfg: InspectConfig) -> Path:
     gs = fig.add_gridspec(3, 6)
     ax = fig.add_subplot(gs[:, :3])
     draw_battle(ax, u, scn, table, highlight=i, reach_margin=cfg.agent.reach_margin)
-    ax.set_title(f"{cfg.scenario}, seed {cfg.seed}, game {cfg.game}, frame {f}; unit {i} ringed")
+    ax.set_title(f"{cfg.scenario} ({cfg.formation} start, {cfg.timing} timing), seed {cfg.seed}, game {cfg.game}, "
+                 f"frame {f}; unit {i} ringed")
     for k in range(N_GRIDS):
         a = fig.add_subplot(gs[k // 3, 3 + k % 3])
         grid = x[k * g * g:(k + 1) * g * g].reshape(g, g)

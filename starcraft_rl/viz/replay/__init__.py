@@ -49,8 +49,11 @@ def make_recording(cfg: ReplayConfig, log=None) -> Recording:
             log(f"replaying {cfg.run}: {settings.described()} ({same})")
         with compiling("the agent's game"):
             return record.record_agent(nets.weights, agent, settings, red, cfg.seed, cfg.game, run_label=str(cfg.run))
+    settings = cfg.game_settings(None)
+    if log is not None:
+        log(f"replaying {cfg.blue_script()} against {red}: {settings.described()}")
     with compiling("the simulator"):
-        return record.record_scripted(cfg.game_settings(None), cfg.blue_script(), red, cfg.seed, cfg.game)
+        return record.record_scripted(settings, cfg.blue_script(), red, cfg.seed, cfg.game)
 
 
 def replay(cfg: ReplayConfig, log=None) -> Path:

@@ -43,11 +43,18 @@ from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.settings import FRAMES_PER_SECOND, GameSettings
 from starcraft_rl.sim.units import BULLET_DELAY
 
-FORMAT = 1
+FORMAT = 2
+"""2: the battle's fields of ``timing=engine`` (order and chase timers, chase destination, the order
+last seen, the unit list's rank) and the header's ``timing`` and ``scenario.formation``. A format 1
+recording (19 fields, made under run format 2's rules: ``timing=frame``, ``formation=line``) is read
+with those fields zero and those rules named."""
+FORMATS = (1, 2)
 FIELD_NAMES = (
     "x", "y", "hx", "hy", "hp", "alive", "team", "type", "cooldown", "windup", "lock", "order",
     "order_target", "order_x", "order_y", "shot_target", "bullet_target", "bullet_timer", "in_range",
+    "order_timer", "move_timer", "dest_x", "dest_y", "seen_order", "seen_target", "seen_x", "seen_y", "list_rank",
 )
+FORMAT_1_FIELDS = 19
 EVENT_NAMES = ("dealt", "received", "kills", "shots", "died", "hit_by", "hit_on")
 assert len(FIELD_NAMES) == B.N_FIELDS and len(EVENT_NAMES) == B.N_EVENTS
 
@@ -74,7 +81,12 @@ class Recording:
     @property
     def scenario(self) -> Scenario:
         s = self.header["scenario"]
-        return Scenario(s["n_blue"], s["n_red"], s["width"], s["height"], s["start_gap"], s["jitter"], s["mirror"])
+        return Scenario(s["n_blue"], s["n_red"], s["width"], s["height"], s["start_gap"], s["jitter"], s["mirror"],
+                        s.get("formation", "line"))
+
+    @property
+    def timing(self) -> str:
+        return str(self.header.get("timing", "frame"))
 
     @property
     def agent(self) -> AgentConfig:
@@ -82,12 +94,14 @@ class Recording:
 
 
 def _header(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_limit: int, agent: AgentConfig,
-            frames: int) -> dict:
+            frames: int, timing: str) -> dict:
     return {
         "format": FORMAT,
         "version": __version__,
         "scenario": {"name": scn.name, "n_blue": scn.n_blue, "n_red": scn.n_red, "width": scn.width,
-                     "height": scn.height, "start_gap": scn.start_gap, "jitter": scn.jitter, "mirror": scn.mirror},
+                     "height": scn.height, "start_gap": scn.start_gap, "jitter": scn.jitter, "mirror": scn.mirror,
+                     "formation": scn.formation},
+        "timing": timing,
         "seed": int(seed),
         "game": int(game),
         "players": {"blue": blue, "red": red},
@@ -108,11 +122,11 @@ def player_label(player: dict) -> str:
 
 
 # --- playing and recording ----------------------------------------------------------------------
-def _recording(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_limit: int, agent: AgentConfig,
-               rec, result: np.ndarray) -> Recording:
+def _recording(scn: Scenario, seed: int, game: int, blue: dict, red: dict, settings: GameSettings,
+               agent: AgentConfig, rec, result: np.ndarray) -> Recording:
     """The Recording of a game played into Record ``rec`` (its first frames + 1 rows hold it)."""
     frames = int(result[B.R_FRAMES])
-    header = _header(scn, seed, game, blue, red, time_limit, agent, frames)
+    header = _header(scn, seed, game, blue, red, settings.time_limit, agent, frames, settings.timing)
     return Recording(header, rec.battle[: frames + 1].copy(), rec.events[: frames + 1].copy(), result)
 
 
@@ -129,7 +143,7 @@ def record_scripted(settings: GameSettings, blue: str, red: str, seed: int, game
     with interrupt.deferred():  # Ctrl-C: after the compiled game
         result = record_scripted_game(seed, game, game_of(settings), script_index(blue), script_index(red), rec)
     return _recording(scn, seed, game, {"kind": "script", "name": blue}, {"kind": "script", "name": red},
-                      settings.time_limit, agent or AgentConfig(), rec, result)
+                      settings, agent or AgentConfig(), rec, result)
 
 
 def record_agent(weights, agent: AgentConfig, settings: GameSettings, red: str, seed: int, game: int,
@@ -155,7 +169,7 @@ def record_agent(weights, agent: AgentConfig, settings: GameSettings, red: str, 
     with interrupt.deferred():  # Ctrl-C: after the compiled game (starcraft_rl/interrupt.py)
         play_agent_game(seed, game, setup, weights, new_store(16, 16), POLICY_GREEDY, 1.0, False, result, rec)
     blue = {"kind": "run", "run": run_label, "policy": "greedy"}
-    return _recording(scn, seed, game, blue, {"kind": "script", "name": red}, settings.time_limit, agent, rec, result)
+    return _recording(scn, seed, game, blue, {"kind": "script", "name": red}, settings, agent, rec, result)
 
 
 def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:
@@ -220,8 +234,13 @@ def load(path: str | Path) -> Recording:
             battle, events, result = z["battle"], z["events"], z["result"]
     except (zipfile.BadZipFile, OSError, ValueError, KeyError, EOFError, zipfile.LargeZipFile) as e:
         raise RecordingError(f"{bad} ({type(e).__name__})") from None
-    if not isinstance(header, dict) or header.get("format") != FORMAT:
-        raise RecordingError(f"{bad} (not format {FORMAT})")
+    if not isinstance(header, dict) or header.get("format") not in FORMATS:
+        raise RecordingError(f"{bad} (not format {' or '.join(map(str, FORMATS))})")
+    if header["format"] == 1 and battle.ndim == 3 and battle.shape[2] == FORMAT_1_FIELDS:
+        # made under run format 2's rules; the fields that came later are zero (FORMAT)
+        battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_1_FIELDS,))], axis=2)
+        header = {**header, "timing": "frame", "fields": list(FIELD_NAMES),
+                  "scenario": {**header.get("scenario", {}), "formation": "line"}}
     try:
         s = header["scenario"]
         n = int(s["n_blue"]) + int(s["n_red"])

@@ -150,8 +150,8 @@ class FramePainter:
             d.line([(0, BANNER + k * tile), (self.arena_w - 1, BANNER + k * tile)], fill=TILE)
         d.rectangle([0, BANNER, self.arena_w - 1, BANNER + self.arena_h - 1], outline=GREY)
         players = rec.header["players"]
-        title = (f"{scn.name}   blue: {player_label(players['blue'])}   red: {player_label(players['red'])}"
-                 f"   seed {rec.header['seed']}, game {rec.header['game']}")
+        title = (f"{scn.name} ({scn.formation} start, {rec.timing} timing)   blue: {player_label(players['blue'])}"
+                 f"   red: {player_label(players['red'])}   seed {rec.header['seed']}, game {rec.header['game']}")
         d.text((6, 3), title, fill=INK, font=self.font)
         d.text((6, BANNER + self.arena_h + 3), "line: attack order   purple arrow: move (evade)   yellow: "
                "shot   orange ring: hit   circle: weapon reach   tiles: 32 px", fill=GREY, font=self.small)
@@ -469,7 +469,8 @@ const gv = document.getElementById('grids'), gx = gv.getContext('2d'), G = H.age
 if (D.grids_of === null) gv.style.display = 'none';
 else { gv.width = 3 * (G * CELL + 10) + 10; gv.height = 3 * (G * CELL + 18) + 6; }
 const slider = document.getElementById('slider'); slider.max = N - 1;
-document.getElementById('title').textContent = S.name + '   blue: ' + D.blue + '   red: ' + D.red +
+document.getElementById('title').textContent = S.name + ' (' + S.formation + ' start, ' + H.timing +
+  ' timing)   blue: ' + D.blue + '   red: ' + D.red +
   '   seed ' + H.seed + ', game ' + H.game + '   (' + H.frames + ' frames; ' + D.outcome + ')';
 const TEAM = ['#1f77b4', '#d62728'], FAINT = ['#c4d4dc', '#ecc8c0'], DEAD = ['#c8d3d8', '#e6cdc8'],
       LINE = ['#6ea0cd', '#e17878'];
