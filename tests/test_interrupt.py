@@ -200,7 +200,9 @@ def test_an_environment_loop_raises_keyboard_interrupt(tmp_path):
     cmd = Command.__new__(Command)
     cmd.proc, cmd.master, cmd.raw = proc, master, b""
     cmd.proc.stdout = open(os.devnull, "rb")  # noqa: SIM115 -- closed by interrupt()
-    cmd.wait_for(lambda: "stepping" in cmd.text)
+    # the whole line: print writes the word and its newline apart, and a Ctrl-C between the two
+    # would end the line there ("steppinginterrupted ...")
+    cmd.wait_for(lambda: "stepping\n" in cmd.text)
     code, err, _ = cmd.interrupt()
     assert_interrupted(code, err)
 
