@@ -1,4 +1,4 @@
 - experiment=3v3_nfs
 - seed=3
 - opponent=builtin
-- runs=results/builtin/runs
+- runs=/work/republish/builtin/runs

@@ -36,8 +36,11 @@ seed: 0
 games: 50000
 opponent: builtin
 init: null
+init_output: keep
 time_limit: 2400
 latency: 2
+timing: engine
+formation: placed
 checkpoint_every: 1000
 progress: true
-runs: results/builtin/runs
+runs: /work/republish/builtin/runs

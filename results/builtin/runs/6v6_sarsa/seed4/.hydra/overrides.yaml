@@ -1,4 +1,4 @@
 - experiment=6v6_sarsa
 - seed=4
 - opponent=builtin
-- runs=results/builtin/runs
+- runs=/work/republish/builtin/runs
