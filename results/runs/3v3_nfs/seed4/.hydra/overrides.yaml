@@ -1,3 +1,3 @@
 - experiment=3v3_nfs
 - seed=4
-- runs=results/runs
+- runs=/work/republish/focus_fire/runs

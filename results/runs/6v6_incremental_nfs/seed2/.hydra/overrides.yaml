@@ -1,3 +1,3 @@
 - experiment=6v6_incremental_nfs
 - seed=2
-- runs=results/runs
+- runs=/work/republish/focus_fire/runs

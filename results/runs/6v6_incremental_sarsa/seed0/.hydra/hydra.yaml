@@ -2,8 +2,8 @@ hydra:
   run:
     dir: ${runs}/${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   sweep:
-    dir: ${runs}
-    subdir: ${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
+    dir: multirun/${now:%Y-%m-%d}/${now:%H-%M-%S}
+    subdir: ${scrl.abspath:${runs}}/${scrl.experiment:${hydra.runtime.choices.experiment},${scenario},${algo.name},${init}}/seed${seed}
   launcher:
     _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
   sweeper:
@@ -75,24 +75,9 @@ hydra:
     disable_existing_loggers: false
   job_logging:
     version: 1
-    formatters:
-      simple:
-        format: '[%(asctime)s][%(name)s][%(levelname)s] - %(message)s'
-    handlers:
-      console:
-        class: logging.StreamHandler
-        formatter: simple
-        stream: ext://sys.stdout
-      file:
-        class: logging.FileHandler
-        formatter: simple
-        filename: ${hydra.runtime.output_dir}/${hydra.job.name}.log
     root:
-      level: INFO
-      handlers:
-      - console
-      - file
-    disable_existing_loggers: false
+      level: ERROR
+    disable_existing_loggers: true
   env: {}
   mode: RUN
   searchpath: []
@@ -104,11 +89,11 @@ hydra:
     task:
     - experiment=6v6_incremental_sarsa
     - seed=0
-    - runs=results/runs
+    - runs=/work/republish/focus_fire/runs
   job:
     name: train
     chdir: null
-    override_dirname: experiment=6v6_incremental_sarsa,runs=results/runs,seed=0
+    override_dirname: experiment=6v6_incremental_sarsa,runs=/work/republish/focus_fire/runs,seed=0
     id: ???
     num: ???
     config_name: train
@@ -122,24 +107,24 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: .
+    cwd: /work/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: conf
+    - path: /work/main/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: results/runs/6v6_incremental_sarsa/seed0
+    output_dir: /work/republish/focus_fire/runs/6v6_incremental_sarsa/seed0
     choices:
       experiment: 6v6_incremental_sarsa
       algo: sarsa
       hydra/env: default
       hydra/callbacks: null
-      hydra/job_logging: default
+      hydra/job_logging: disabled
       hydra/hydra_logging: default
       hydra/hydra_help: default
       hydra/help: default

@@ -1,3 +1,3 @@
 - experiment=6v6_incremental_sarsa
 - seed=4
-- runs=results/runs
+- runs=/work/republish/focus_fire/runs

@@ -1,3 +1,3 @@
 - experiment=6v6_nfs
 - seed=3
-- runs=results/runs
+- runs=/work/republish/focus_fire/runs

@@ -1,3 +1,3 @@
 - experiment=6v6_sarsa
 - seed=2
-- runs=results/runs
+- runs=/work/republish/focus_fire/runs

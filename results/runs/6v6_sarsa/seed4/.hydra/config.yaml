@@ -36,8 +36,11 @@ seed: 4
 games: 50000
 opponent: focus_fire
 init: null
+init_output: keep
 time_limit: 2400
 latency: 2
+timing: engine
+formation: placed
 checkpoint_every: 1000
 progress: true
-runs: results/runs
+runs: /work/republish/focus_fire/runs
