@@ -38,7 +38,13 @@ from starcraft_rl.run.workers import THREAD_VARIABLES
 BEFORE_SPEED_WORK = "e0a6c9f"
 """the code just before the speed work (learner kernels, float32, the random shortcut): the base
 the speed figures of docs/speed.md and benchmarks/learn.py compare with"""
-ITEMS = ("3v3-sarsa", "3v3-nfs", "6v6-sarsa", "6v6-nfs", "duel")
+ITEMS = ("3v3-sarsa", "3v3-nfs", "6v6-sarsa", "6v6-nfs", "duel", "mirror-3v3", "mirror-6v6")
+"""training runs; the duel (random against attack_closest, 3v3); focus_fire against itself from mirrored
+starts. Each row gives games a second and frames a second (a change of the rules changes how long a
+game lasts, so only frames compare then)"""
+SCRIPTED = {"duel": {"scenario": "3v3", "mirror": False, "blue": "random", "red": "attack_closest"},
+            "mirror-3v3": {"scenario": "3v3", "mirror": True, "blue": "focus_fire", "red": "focus_fire"},
+            "mirror-6v6": {"scenario": "6v6", "mirror": True, "blue": "focus_fire", "red": "focus_fire"}}
 PRECISIONS = ("float64", "float32")
 DUEL_GAMES = 50000
 
@@ -65,21 +71,29 @@ if spec["what"] == "duel":
     from starcraft_rl.sim.scenarios import make_scenario, scenario_array
     from starcraft_rl.sim.scripts import script_index
     from starcraft_rl.sim.units import unit_table
-    sc, table = scenario_array(make_scenario("3v3")), unit_table()
+    scenario, mirror = spec.get("scenario", "3v3"), spec.get("mirror", False)
+    blue, red = script_index(spec.get("blue", "random")), script_index(spec.get("red", "attack_closest"))
     latency = 0 if spec["old_rules"] else 2
     params = inspect.signature(play_scripted_games.py_func).parameters
-    if "game" in params:  # a version whose loops read the game's settings as one bundle (sim/settings.py)
-        from starcraft_rl.sim.settings import Game
-        args = [Game(sc, table, 2400, latency), script_index("random"), script_index("attack_closest"), True]
-    else:
-        args = [sc, table, script_index("random"), script_index("attack_closest"), 2400, True]
-        if "latency" in params:
-            args.append(latency)
+    try:  # a version with one bundle of a game's settings: its own defaults (timing, formation)
+        from starcraft_rl.sim.scenarios import game_of
+        from starcraft_rl.sim.settings import GameSettings
+        args = [game_of(GameSettings(scenario, mirror=mirror, latency=latency)), blue, red, True]
+    except ImportError:
+        sc, table = scenario_array(make_scenario(scenario, mirror=mirror)), unit_table()
+        if "game" in params:  # a version whose loops read the game's settings as one bundle (sim/settings.py)
+            from starcraft_rl.sim.settings import Game
+            args = [Game(sc, table, 2400, latency), blue, red, True]
+        else:
+            args = [sc, table, blue, red, 2400, True]
+            if "latency" in params:
+                args.append(latency)
     play_scripted_games(0, np.arange(50, dtype=np.int64), *args)
     c0 = time.process_time()
     out = play_scripted_games(0, np.arange(spec["games"], dtype=np.int64), *args)
     cpu = time.process_time() - c0
-    print(json.dumps({"games_per_second": spec["games"] / cpu, "digest": hashlib.sha256(out.tobytes()).hexdigest()}))
+    print(json.dumps({"games_per_second": spec["games"] / cpu, "frames_per_second": float(out[:, 1].sum()) / cpu,
+                      "digest": hashlib.sha256(out.tobytes()).hexdigest()}))
     sys.exit(0)
 from starcraft_rl.run.train import train
 kw = {}
@@ -101,8 +115,10 @@ with tempfile.TemporaryDirectory() as d:
     c0 = time.process_time()
     train(cfg(spec["games"]), Path(d) / "run")
     cpu = time.process_time() - c0
-    digest = hashlib.sha256((Path(d) / "run" / "games.csv").read_bytes()).hexdigest()
-print(json.dumps({"games_per_second": spec["games"] / cpu, "digest": digest,
+    games_csv = (Path(d) / "run" / "games.csv").read_bytes()
+    digest = hashlib.sha256(games_csv).hexdigest()
+    frames = sum(int(line.split(b",")[3]) for line in games_csv.splitlines()[1:])
+print(json.dumps({"games_per_second": spec["games"] / cpu, "frames_per_second": frames / cpu, "digest": digest,
                   "precision": getattr(cfg(1).algo, "precision", "float64")}))
 '''
 
@@ -164,8 +180,8 @@ def compare(base_tree: Path, head_tree: Path, items, precisions, games: int, rou
     old_rules = not probes[base_tree]["latency"]
     rows = []
     for item in items:
-        if item == "duel":
-            variants = [("float64", {"what": "duel", "games": duel_games, "old_rules": old_rules})]
+        if item in SCRIPTED:
+            variants = [("float64", {"what": "duel", "games": duel_games, "old_rules": old_rules, **SCRIPTED[item]})]
         else:
             scenario, algo = item.split("-")
             variants = [(p, {"what": "train", "scenario": scenario, "algo": algo, "games": games,
@@ -175,19 +191,24 @@ def compare(base_tree: Path, head_tree: Path, items, precisions, games: int, rou
             base = measure(base_tree, {**variants[0][1], "precision": "float64"})
             _ran_in(base, "float64", base_tree)
             best["base"] = max(best.get("base", 0.0), base["games_per_second"])
+            best["base_f"] = max(best.get("base_f", 0.0), base.get("frames_per_second", 0.0))
             best["base_digest"] = base["digest"]
             for precision, spec in variants:
                 head = measure(head_tree, spec)
                 _ran_in(head, precision, head_tree)
                 best[precision] = max(best.get(precision, 0.0), head["games_per_second"])
+                best[precision + "_f"] = max(best.get(precision + "_f", 0.0), head.get("frames_per_second", 0.0))
                 best[precision + "_digest"] = head["digest"]
         for precision, _ in variants:
-            row = {"item": item, "precision": precision if item != "duel" else "-", "base": best["base"],
+            row = {"item": item, "precision": precision if item not in SCRIPTED else "-", "base": best["base"],
                    "head": best[precision], "ratio": best[precision] / best["base"],
+                   "base_frames": best["base_f"], "head_frames": best[precision + "_f"],
+                   "frames_ratio": best[precision + "_f"] / best["base_f"] if best["base_f"] else float("nan"),
                    "same_games": best[precision + "_digest"] == best["base_digest"]}
             rows.append(row)
             report(f"  {row['item']:10s} {row['precision']:8s} {row['base']:9.0f} {row['head']:9.0f} "
-                   f"{row['ratio']:6.2f}x  {'yes' if row['same_games'] else 'no'}")
+                   f"{row['ratio']:6.2f}x {row['base_frames']:11.0f} {row['head_frames']:11.0f} "
+                   f"{row['frames_ratio']:6.2f}x  {'yes' if row['same_games'] else 'no'}")
     return rows
 
 
@@ -217,8 +238,9 @@ def main(argv: list[str] | None = None) -> int:
                            check=True, capture_output=True)
             try:
                 print(f"base {args.base} ({commit[:12]}) against this checkout ({repo}), "
-                      f"best of {args.rounds} interleaved rounds, games/s by CPU time on one core")
-                print(f"  {'item':10s} {'precision':8s} {'base':>9s} {'head':>9s} {'ratio':>7s}  same games")
+                      f"best of {args.rounds} interleaved rounds, games/s and frames/s by CPU time on one core")
+                print(f"  {'item':10s} {'precision':8s} {'base g/s':>9s} {'head g/s':>9s} {'ratio':>7s} "
+                      f"{'base f/s':>11s} {'head f/s':>11s} {'ratio':>7s}  same games")
                 compare(base_tree, repo, args.items, args.precisions, args.games, args.rounds, args.duel_games)
             finally:
                 subprocess.run(["git", "-C", str(repo), "worktree", "remove", "--force", str(base_tree)],

@@ -16,14 +16,16 @@ REPO = Path(__file__).resolve().parent.parent
 
 def test_compare_same_tree_plays_the_same_games():
     lines = []
-    rows = ab.compare(REPO, REPO, ["3v3-sarsa", "duel"], ["float64"], games=20, rounds=1, duel_games=200,
-                      report=lines.append)
-    assert [(r["item"], r["precision"]) for r in rows] == [("3v3-sarsa", "float64"), ("duel", "-")]
+    rows = ab.compare(REPO, REPO, ["3v3-sarsa", "duel", "mirror-6v6"], ["float64"], games=20, rounds=1,
+                      duel_games=200, report=lines.append)
+    assert [(r["item"], r["precision"]) for r in rows] == [("3v3-sarsa", "float64"), ("duel", "-"), ("mirror-6v6", "-")]
     for r in rows:
         # two fresh processes on the same code and seed: the same games.csv / duel results
         assert r["same_games"], r
         assert r["base"] > 0 and r["head"] > 0 and abs(r["ratio"] - r["head"] / r["base"]) < 1e-12
-    assert len(lines) == 2 and "yes" in lines[0]
+        # a game lasts 100 frames or more: frames a second are games a second times that
+        assert r["head_frames"] > 100 * r["head"] and abs(r["frames_ratio"] - r["head_frames"] / r["base_frames"]) < 1e-12
+    assert len(lines) == 3 and "yes" in lines[0]
 
 
 @pytest.mark.parametrize("precision", ["float64", "float32"])
