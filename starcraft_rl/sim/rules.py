@@ -284,16 +284,27 @@ def _attack_delay(u, i: int, j: int, table, t: int) -> float:
 
 
 @inline_kernel
-def _fire(u, ev, table, i: int, j: int, t: int, rng) -> None:
-    """Unit i (type t) shoots at j: cooldown nominal + uniform{-1, 0, +1, +2}, the movement lock,
-    a bullet in flight, and the SHOTS event."""
+def _draw_cooldown(u, table, i: int, t: int, rng) -> None:
+    """Unit i's (type t) cooldown: nominal + uniform{-1, 0, +1, +2} (OpenBW ``(lcg_rand(12) & 3) - 1``)."""
     jitter = float(next_u64(rng) & np.uint64(3)) - 1.0
     u[i, COOLDOWN] = table[t, NOMINAL_COOLDOWN] + jitter
+
+
+@inline_kernel
+def _launch(u, ev, table, i: int, j: int, t: int) -> None:
+    """Unit i's (type t) shot at j leaves: the movement lock, a bullet in flight, the SHOTS event."""
     u[i, LOCK] = table[t, MOVE_LOCK]
     u[i, BULLET_TARGET] = j
     u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
     u[i, SHOT_TARGET] = j
     ev[i, SHOTS] += 1.0
+
+
+@inline_kernel
+def _fire(u, ev, table, i: int, j: int, t: int, rng) -> None:
+    """``timing=frame``: unit i (type t) shoots at j, the cooldown drawn at the shot."""
+    _draw_cooldown(u, table, i, t, rng)
+    _launch(u, ev, table, i, j, t)
 
 
 @inline_kernel
@@ -357,8 +368,7 @@ def _start_attack(u, ev, table, i: int, j: int, t: int, rng) -> int:
     1``), and the shot comes ``engine_first_shot`` frames later, or in this frame for a repeated
     attack (``engine_repeat_shot``: it fired before and has neither moved nor had a new order since,
     at any target: the animation is still in its repeat loop). Returns CH_EVENTS if it fired now."""
-    jitter = float(next_u64(rng) & np.uint64(3)) - 1.0
-    u[i, COOLDOWN] = table[t, NOMINAL_COOLDOWN] + jitter
+    _draw_cooldown(u, table, i, t, rng)
     delay = table[t, ENGINE_REPEAT_SHOT] if u[i, SHOT_TARGET] >= 0.0 else table[t, ENGINE_FIRST_SHOT]
     if delay > 0.0:
         u[i, WINDUP] = delay
@@ -373,11 +383,7 @@ def _shoot(u, ev, table, i: int, j: int, t: int) -> None:
     ``fire_weapon``, l. 14519-14534: at the order target, with no range, angle or sight check):
     the movement lock, a bullet in flight, the SHOTS event (the cooldown was drawn at the start)."""
     u[i, WINDUP] = 0.0
-    u[i, LOCK] = table[t, MOVE_LOCK]
-    u[i, BULLET_TARGET] = j
-    u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
-    u[i, SHOT_TARGET] = j
-    ev[i, SHOTS] += 1.0
+    _launch(u, ev, table, i, j, t)
 
 
 @inline_kernel
