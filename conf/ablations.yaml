@@ -24,6 +24,8 @@ variants:
   - formation_line
   - formation_columns
   - builtin_guard
+  - incremental_output_zero
+  - incremental_exploration_continued
 
 hydra:
   run:

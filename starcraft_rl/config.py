@@ -48,6 +48,8 @@ PRECISIONS = ("float64", "float32")
 """``algo.precision``: see LearnerConfig"""
 INIT_OUTPUTS = ("keep", "zero")
 """``init_output``: see TrainConfig"""
+INIT_EXPLORATIONS = ("restart", "continue")
+"""``init_exploration``: see TrainConfig"""
 FORMATS = ("text", "json")
 """``format=``: readable lines or one JSON object"""
 TEMPERATURE_UNITS = ("raw", "scaled")
@@ -72,7 +74,7 @@ MAX_FPS = 1000.0
 MAX_RECORDING_BYTES = 2 * 2**30
 """a replay keeps every frame in memory: (time_limit + 1) x units x 35 numbers of 8 bytes"""
 RECORDED_NUMBERS = 35
-"""numbers a recording keeps per unit and frame: the battle matrix's 19 columns and the events' 7
+"""numbers a recording keeps per unit and frame: the battle matrix's 28 columns and the events' 7
 (sim/battle.py N_FIELDS + N_EVENTS; tests/test_replay.py holds the two equal)"""
 SEED_LIMIT = 2**63
 """the random streams take the seed as an unsigned 64-bit integer (sim/rng.py)"""
@@ -376,6 +378,11 @@ class TrainConfig:
     ``keep`` (Sec. III-F's "reuse the trained neural networks": every weight carried) or ``zero``
     (the output layer zeroed at load, as a fresh run's: the hidden features carried, the first
     actions uniform; for the ablations)"""
+    init_exploration: str = "restart"
+    """with ``init``, where this run's temperature schedule starts (INIT_EXPLORATIONS): ``restart``
+    (game 0's temperature, as a fresh run's: our reading of Sec. III-F, run/train.py) or ``continue``
+    (where the init run's schedule ended: the temperature of its games count, as if one run went on
+    at the larger scenario; for the ablations)"""
     time_limit: int = TIME_LIMIT
     """frames before a game is stopped, a draw (sim/settings.py TIME_LIMIT); a stopped game is not a win"""
     latency: int = LATENCY
@@ -404,6 +411,7 @@ class TrainConfig:
             # that it is a run folder with networks is checked by train() (run/train.py check_paths)
             non_empty("init", self.init, "a run folder whose networks start this run")
         one_of("init_output", self.init_output, INIT_OUTPUTS)
+        one_of("init_exploration", self.init_exploration, INIT_EXPLORATIONS)
         game_limits(self.time_limit, self.latency, self.timing, self.formation)
         count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
         output_root("runs", self.runs, "a folder for the runs (runs/ by default)")
@@ -670,8 +678,13 @@ PUBLISHED_SWEEP_SEEDS = 5
 """seeds of every experiment (Sec. IV-A) in the published results"""
 MAX_SWEEP_SEEDS = 1000
 ABLATION_EXPERIMENTS = ("3v3_sarsa", "3v3_nfs", "6v6_sarsa", "6v6_nfs")
-"""the experiment files (conf/experiment) every ablation variant is run on; not the incremental ones,
-whose start would itself be an ablated run"""
+"""the experiment files (conf/experiment) an ablation variant is run on unless it names others"""
+ABLATION_INCREMENTAL = ("6v6_incremental_sarsa", "6v6_incremental_nfs")
+"""the incremental experiments, run by the variants that name them (AblationVariant.experiments): the
+default and the variants of how the 3v3 networks are carried over. Every one of them starts from the
+default's 3v3 run of its learner and seed, so that a variant changes the carrying-over alone (were the
+start a run of the variant's own, every variant would change the 3v3 training as well)."""
+ABLATION_ALL = ABLATION_EXPERIMENTS + ABLATION_INCREMENTAL
 PUBLISHED_ABLATION_GAMES = 20_000
 PUBLISHED_ABLATION_SEEDS = 3
 CALIBRATION_OUT = "results/calibration.md"
@@ -752,12 +765,19 @@ class AblationVariant:
     """``key=value`` overrides of ``scrl train``; ``{games}`` is replaced by the runs' games"""
     learners: list[str] = field(default_factory=lambda: ["sarsa", "nfs"])
     """the learners it applies to (``algo.nfs_*`` means nothing to online Sarsa)"""
+    experiments: list[str] = field(default_factory=lambda: list(ABLATION_EXPERIMENTS))
+    """the experiments it applies to (ABLATION_ALL), with the learners above: the four base ones, or
+    the incremental ones (ABLATION_INCREMENTAL) for a variant of the carrying-over"""
 
     def check(self, key: str = "learners") -> None:
         if not self.learners:
             raise UsageError(f"{key}: name at least one learner ({', '.join(registry.LEARNERS)})")
         for learner in self.learners:
             one_of(key, learner, registry.LEARNERS)
+        if not self.experiments:
+            raise UsageError(f"experiments: name at least one experiment ({', '.join(ABLATION_ALL)})")
+        for name in self.experiments:
+            one_of("experiments", name, ABLATION_ALL)
         for o in self.overrides:
             if "=" not in o:
                 raise UsageError(f"overrides: {o!r} is not a key=value override of scrl train")
@@ -785,7 +805,8 @@ class AblationsConfig:
     run, first; conf/ablations.yaml lists every file (the published table's order); null: every file, by
     name"""
     experiments: Optional[list[str]] = None
-    """only these of ABLATION_EXPERIMENTS; null: all four"""
+    """only these of ABLATION_ALL (an incremental one brings the default's 3v3 runs it starts from);
+    null: all six"""
     replace: bool = False
     """delete run folders that hold a run of another games count, opponent or learner and train them
     again (without it: refused)"""
@@ -803,7 +824,7 @@ class AblationsConfig:
         file_names("variants", self.variants, "a variant's name")
         if self.experiments is not None:
             for name in self.experiments:
-                one_of("experiments", name, ABLATION_EXPERIMENTS)
+                one_of("experiments", name, ABLATION_ALL)
             file_names("experiments", self.experiments, "an experiment file's name")
 
 

@@ -68,11 +68,13 @@ def test_the_variant_files_cover_the_issues_choices_once_each():
     assert sorted(names) == sorted(ab.load_variants())  # every file is in the study, and only files
     known = ab.load_variants()
     assert names[0] == "default" and variant("default").overrides == ()
-    assert len(names) == len(set(names)) == 14
+    assert len(names) == len(set(names)) == 16
     keys = {o.split("=")[0] for v in known.values() for o in v.overrides}
     assert keys == {"agent.end_reward", "agent.reward_scale", "agent.temperature_units", "algo.nfs_window",
                     "agent.action_time_limit", "agent.timeout_reward", "latency", "opponent",
-                    "algo.output_init_scale", "timing", "formation"}
+                    "algo.output_init_scale", "timing", "formation", "init_output", "init_exploration"}
+    assert variant("incremental_output_zero").overrides == ("init_output=zero",)
+    assert variant("incremental_exploration_continued").overrides == ("init_exploration=continue",)
     assert variant("builtin_nochase").overrides == ("opponent=builtin_nochase",)
     assert variant("latency_0").overrides == ("latency=0",)
     assert variant("builtin_guard").overrides == ("opponent=builtin_guard",)
@@ -80,9 +82,13 @@ def test_the_variant_files_cover_the_issues_choices_once_each():
     assert variant("end_reward_all").overrides == ("agent.end_reward=all",)
     assert variant("nfs_window_200").learners == ("nfs",)
     assert ab.Variant("all", "", ("algo.nfs_window={games}",)).overrides_for(20000) == ("algo.nfs_window=20000",)
-    # 4 experiments: 13 variants (default included) for Sarsa, 14 for NFS -> 54 cells, 162 runs at 3 seeds
-    cells = sum(exp.split("_")[1] in v.learners for exp in ab.BASE_EXPERIMENTS for v in known.values())
-    assert cells == 54
+    # 4 base experiments: 13 variants (default included) for Sarsa, 14 for NFS -> 54 cells; the 2
+    # incremental ones: the default and the 2 variants of the carrying-over -> 6 more; 180 runs at 3 seeds
+    cells = sum(exp.split("_")[-1] in v.learners and exp in v.experiments
+                for exp in ab.ALL_EXPERIMENTS for v in known.values())
+    assert cells == 60
+    incremental = {n for n, v in known.items() if set(v.experiments) & {"6v6_incremental_sarsa"}}
+    assert incremental == {"default", "incremental_output_zero", "incremental_exploration_continued"}
 
 
 def test_every_variant_file_composes_and_its_first_line_is_its_command(tmp_path, monkeypatch):
@@ -95,8 +101,8 @@ def test_every_variant_file_composes_and_its_first_line_is_its_command(tmp_path,
         assert first == f"# scrl ablations variants=[{name}]"
         cells = prepare(*first[2:].split()[2:], variants=None).plan.cells
         assert cells[0].variant.name == "default" and {c.variant.name for c in cells} == {"default", name}
-    p = ab.plan(list(known.values()), ab.BASE_EXPERIMENTS, 1, 100, tmp_path)
-    assert len(p.cells) == 54
+    p = ab.plan(list(known.values()), ab.ALL_EXPERIMENTS, 1, 100, tmp_path)
+    assert len(p.cells) == 60
 
 
 def test_a_bad_variant_file_is_one_line_naming_it(tmp_path):
@@ -133,6 +139,27 @@ def test_the_plan_is_every_variant_on_every_learner_it_applies_to_seed_by_seed(t
     default = next(r for r in p.runs if r.name == "default/3v3_sarsa/seed0")
     assert default.command[2:] == ("experiment=3v3_sarsa", "seed=0", "games=20000", "opponent=builtin",
                                    f"runs={tmp_path / 'runs' / 'default'}")
+
+
+def test_incremental_runs_start_from_the_defaults_3v3_run_of_their_seed_which_comes_first(tmp_path):
+    known = ab.load_variants()
+    chosen = [known["default"], known["incremental_output_zero"], known["reward_scale_1"]]
+    p = ab.plan(chosen, ["6v6_incremental_sarsa", "6v6_sarsa"], 2, 20000, tmp_path / "runs")
+    # reward_scale_1 does not apply to the incremental experiments; the default's 3v3 runs come along
+    assert sorted(f"{c.variant.name}/{c.experiment.name}" for c in p.cells) == [
+        "default/3v3_sarsa", "default/6v6_incremental_sarsa", "default/6v6_sarsa",
+        "incremental_output_zero/6v6_incremental_sarsa", "reward_scale_1/6v6_sarsa"]
+    names = [r.name for r in p.runs]
+    assert names[:5] == ["default/6v6_sarsa/seed0", "reward_scale_1/6v6_sarsa/seed0", "default/3v3_sarsa/seed0",
+                         "default/6v6_incremental_sarsa/seed0", "incremental_output_zero/6v6_incremental_sarsa/seed0"]
+    run = next(r for r in p.runs if r.name == "incremental_output_zero/6v6_incremental_sarsa/seed1")
+    start = tmp_path / "runs" / "default" / "3v3_sarsa" / "seed1"
+    assert run.after == "default/3v3_sarsa/seed1" and f"init={start}" in run.command
+    assert "init_output=zero" in run.command and run.command[-1] == f"runs={tmp_path / 'runs' / 'incremental_output_zero'}"
+    own = next(r for r in p.runs if r.name == "default/6v6_incremental_sarsa/seed1")
+    assert own.after == "default/3v3_sarsa/seed1" and f"init={start}" in own.command
+    with pytest.raises(ValueError, match="must include 'default'"):
+        ab.plan(chosen[1:], ["6v6_incremental_sarsa"], 1, 100, tmp_path / "runs")
 
 
 def test_a_variant_may_change_the_opponent_and_the_plan_knows_it(tmp_path):
@@ -173,8 +200,8 @@ def test_where_things_go(tmp_path, monkeypatch):
         prepare("runs=results/ablations/runs", every, variants=two)
     with pytest.raises(UsageError, match=r"variants=\[nope\]: not one of default"):
         prepare("variants=[nope]", variants=two)
-    with pytest.raises(UsageError, match="experiments='6v6_incremental_nfs' is not one of"):
-        prepare("experiments=[6v6_incremental_nfs]", variants=two)
+    with pytest.raises(UsageError, match="experiments='6v6_incremental' is not one of"):
+        prepare("experiments=[6v6_incremental]", variants=two)
     assert not Path("results").exists() and not Path("outputs").exists()
 
 

@@ -350,6 +350,8 @@ def test_an_input_error_inside_a_command_is_one_line_too(tmp_path, monkeypatch, 
         (["experiment=3v3_nfs", "algo.name=sarsa"], "experiment=3v3_nfs fixes algo.name=nfs"),
         (["experiment=6v6_incremental_nfs", "init=null"], "init=null: experiment=6v6_incremental_nfs fixes init="),
         (["experiment=3v3_sarsa", "init=/tmp"], "init=/tmp: experiment=3v3_sarsa fixes init=null"),
+        (["experiment=6v6_incremental_nfs", "init=elsewhere/3v3_sarsa/seed0"], "experiment=6v6_incremental_nfs fixes init="),
+        (["experiment=6v6_incremental_nfs", "init=elsewhere/3v3_nfs/seed1"], "experiment=6v6_incremental_nfs fixes init="),
         (["-m", "experiment=3v3_nfs,6v6_nfs", "scenario=6v6"], "experiment=3v3_nfs fixes scenario=3v3"),
     ],
 )
@@ -375,6 +377,7 @@ def test_what_an_experiment_fixes_comes_from_its_file():
         ["experiment=3v3_nfs", "games=10", "opponent=builtin", "algo.precision=float32", "seed=3"],
         ["experiment=3v3_sarsa", "agent.end_reward=all", "algo.nfs_window=200", "latency=0"],  # ablations
         ["experiment=6v6_incremental_nfs", "init=runs/3v3_nfs/seed0/"],
+        ["experiment=6v6_incremental_nfs", "init=elsewhere/default/3v3_nfs/seed0"],  # another runs root
     ],
 )
 def test_the_free_keys_and_the_files_own_values_pass(capsys, args):

@@ -406,3 +406,50 @@ def test_an_experiments_init_from_another_precision_is_refused_before_anything_r
     err = capsys.readouterr().err
     assert "algo.precision='float32' (this run: 'float64')" in err and err.count("\n") == 1, err
     assert not (runs / "6v6_incremental_nfs").exists()
+
+
+# --- what an incremental run carries over (Sec. III-F; init_output and init_exploration, issue 25) ----
+def _cooling(**change) -> TrainConfig:
+    """cfg() with a temperature that changes every 10 games, so that 40 games move it."""
+    return cfg(algo=LearnerConfig(name="nfs", nfs_every=10, nfs_window=20, temperature_every=10), **change)
+
+
+@pytest.fixture(scope="module")
+def cooled(tmp_path_factory) -> Path:
+    run = tmp_path_factory.mktemp("cooled") / "runs" / "3v3_nfs" / "seed5"
+    train(_cooling(), run)
+    return run
+
+
+def _temperatures(run: Path) -> list[float]:
+    lines = (run / "games.csv").read_text().splitlines()
+    col = lines[0].split(",").index("temperature")
+    return [float(line.split(",")[col]) for line in lines[1:]]
+
+
+def test_an_incremental_run_carries_every_weight_or_zeroes_the_output_layer(cooled, tmp_path):
+    carried = checkpoint.final_networks(cooled).weights
+    keep = Trainer(_cooling(scenario="6v6", init=str(cooled)), tmp_path / "keep").weights
+    zero = Trainer(_cooling(scenario="6v6", init=str(cooled), init_output="zero"), tmp_path / "zero").weights
+    for a, b, c in zip(carried, keep, zero[:2]):
+        assert np.array_equal(np.asarray(b, np.float64), a)
+        assert np.array_equal(np.asarray(c, np.float64), a)
+    assert np.abs(carried[2]).sum() > 0 and not np.any(zero[2]) and not np.any(zero[3])
+
+
+def test_init_exploration_continue_starts_where_the_init_run_ended_and_a_resume_keeps_it(cooled, tmp_path):
+    a = _cooling()
+    restart = tmp_path / "restart"
+    train(_cooling(scenario="6v6", init=str(cooled), games=20), restart)
+    assert _temperatures(restart)[0] == pytest.approx(a.algo.temperature_start)
+    straight, resumed = tmp_path / "straight", tmp_path / "resumed"
+    train(_cooling(scenario="6v6", init=str(cooled), init_exploration="continue", games=20), straight)
+    # 40 games of the init run, then the run's own: tau(40 + g)
+    expect = [a.algo.temperature_start * a.algo.temperature_decay ** ((40 + g) // 10) for g in range(20)]
+    assert _temperatures(straight) == pytest.approx(expect, rel=1e-6)
+    assert _temperatures(straight) != _temperatures(restart)
+    train(_cooling(scenario="6v6", init=str(cooled), init_exploration="continue", games=10), resumed)
+    train(_cooling(scenario="6v6", init=str(cooled), init_exploration="continue", games=20), resumed)
+    assert (resumed / "games.csv").read_bytes() == (straight / "games.csv").read_bytes()
+    # another start is another run
+    refused(resumed, _cooling(scenario="6v6", init=str(cooled), games=20), "init_exploration='restart'")

@@ -13,6 +13,7 @@ import dataclasses
 import itertools
 import os
 import typing
+from pathlib import Path
 from typing import Any
 
 from starcraft_rl.config import UsageError, one_of
@@ -127,7 +128,10 @@ def check_experiment(cfg: Any, overrides: list[str]) -> None:
         expected = OmegaConf.select(probe, key)  # the file's value, its ${runs} and ${seed} resolved
         same = now == expected
         if key == "init" and now is not None and expected is not None:
-            same = os.path.normpath(str(now)) == os.path.normpath(str(expected))
+            # the file names a run of one experiment and seed under the runs root; the same run of
+            # another runs root (the ablations' incremental variants start from the default's, in
+            # its own folder) is a start of the same kind, so the run is filed rightly
+            same = Path(os.path.normpath(str(now))).parts[-2:] == Path(os.path.normpath(str(expected))).parts[-2:]
         if not same:
             typed = _typed(overrides, key) or f"{key}={now}"
             fixed = "null" if expected is None else expected

@@ -46,13 +46,15 @@ class CheckpointError(RuntimeError):
     pass
 
 
-def save(path: Path, weights, next_game: int, config: dict, store=None, wall_time_s: float = 0.0) -> None:
+def save(path: Path, weights, next_game: int, config: dict, store=None, wall_time_s: float = 0.0,
+         temperature_offset: int = 0) -> None:
     w1, b1, w2, b2 = weights
     blob = {
         "format": FORMAT,
         "version": __version__,
         "next_game": int(next_game),
         "wall_time_s": float(wall_time_s),
+        "temperature_offset": int(temperature_offset),  # run/train.py Trainer.temperature_offset
         "config": config,
         "input_size": int(w1.shape[1]),
         "hidden": int(w1.shape[2]),

@@ -68,7 +68,8 @@ IDENTITY_FILE = "identity.json"
 LOCK_FILE = ".lock"
 IDENTITY_FORMAT = 3
 IDENTITY_FORMATS = (1, 2, 3)
-IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "init_output", "time_limit", "latency",
+IDENTITY_KEYS = ("scenario", "algo", "agent", "seed", "opponent", "init", "init_output",
+                 "init_exploration", "time_limit", "latency",
                  "timing", "formation")
 """what makes two runs different runs; ``games`` may change (a run is extended by raising it), and
 ``checkpoint_every`` and ``progress`` change no game"""

@@ -72,6 +72,9 @@ class Trainer:
         self.next_game = 0
         self.wall_before = 0.0
         """seconds spent on the games before this sitting (from the checkpoint)"""
+        self.temperature_offset = 0
+        """games the temperature schedule is ahead of this run's own (init_exploration=continue: the
+        init run's games; kept in the checkpoint, so a resumed run keeps it)"""
         d = self.ap.input_size
         h = cfg.algo.hidden
         ckpt = checkpoint.latest(self.run_dir)
@@ -82,6 +85,7 @@ class Trainer:
                 raise checkpoint.CheckpointError(f"checkpoint '{ckpt}' does not fit this run's networks")
             self.next_game = int(blob["next_game"])
             self.wall_before = float(blob.get("wall_time_s", 0.0))
+            self.temperature_offset = int(blob.get("temperature_offset", 0))
             if "store" in blob:
                 T, R, P_idx, P_val = blob["store"]
                 self._load_store(T, R, P_idx, P_val)
@@ -90,8 +94,12 @@ class Trainer:
             # layer is carried, and the exploration starts as a fresh run's does (the temperature
             # schedule of this run's own games, from algo.temperature_start); the paper says nothing
             # else about the start, so that is our reading (docs/engine-timing.md section 7).
-            # init_output=zero (an ablation) zeroes the output layer, as a fresh run's.
-            w1, b1, w2, b2 = checkpoint.weights_from_run(Path(cfg.init), d, h).weights
+            # init_output=zero (an ablation) zeroes the output layer, as a fresh run's;
+            # init_exploration=continue (another) starts the schedule where the init run's ended.
+            carried = checkpoint.weights_from_run(Path(cfg.init), d, h)
+            w1, b1, w2, b2 = carried.weights
+            if cfg.init_exploration == "continue":
+                self.temperature_offset = carried.games
             if cfg.init_output == "zero":
                 w2, b2 = np.zeros_like(w2), np.zeros_like(b2)
             self.weights = Weights(w1, b1, w2, b2)
@@ -117,7 +125,7 @@ class Trainer:
 
     def temperature(self, game: int) -> float:
         a = self.cfg.algo
-        return temperature(game, a.temperature_start, a.temperature_decay, a.temperature_every)
+        return temperature(self.temperature_offset + game, a.temperature_start, a.temperature_decay, a.temperature_every)
 
     def play_one(self, game: int) -> GameRow:
         """Play and learn from one game; returns its games.csv row. The first game of a sitting, and
@@ -157,7 +165,7 @@ class Trainer:
         config["init"] = runlog.recorded_init(self.cfg.init, self.run_dir)
         checkpoint.save(self.run_dir / checkpoint.CHECKPOINT, self.weights, self.next_game, config,
                         self.store if self.cfg.algo.name == "nfs" else None,
-                        self.wall_before if wall_time_s is None else wall_time_s)
+                        self.wall_before if wall_time_s is None else wall_time_s, self.temperature_offset)
 
 
 def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:

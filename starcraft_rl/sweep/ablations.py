@@ -3,7 +3,9 @@
 The paper leaves many choices open (README: each is a config value saying it is ours). This command trains
 the four base experiments (3v3 and 6v6, online Sarsa and NFS) against ``builtin`` with today's defaults
 and with one choice changed at a time (a variant: one file of ``conf/ablation/``, its ``scrl train``
-overrides), several seeds each, and writes how far each variant moves the last-1000-game win and draw
+overrides), several seeds each; the default and the variants of the carrying-over (``experiments:`` in
+their files) also run the two 6v6 incremental experiments, each from the default's 3v3 run of its
+learner and seed; and it writes how far each variant moves the last-1000-game win and draw
 ratios from the default, with a 95 % Welch interval over seeds (report/ablations.py).
 
 Every run is the by-hand command ``scrl train experiment=<exp> seed=<k> games=<n> opponent=builtin
@@ -33,6 +35,7 @@ from rich.markup import escape
 
 from starcraft_rl.conf import conf_dir, one_line
 from starcraft_rl.config import (
+    ABLATION_ALL,
     ABLATION_EXPERIMENTS,
     PUBLISHED_ABLATION_GAMES,
     PUBLISHED_ABLATION_SEEDS,
@@ -50,6 +53,9 @@ from starcraft_rl.sweep.pool import GRACE_S, Start, StopSignals, TrainProcess, e
 from starcraft_rl.sweep.sittings import Sitting, SittingLog, now_utc, outcome_counts
 
 BASE_EXPERIMENTS = ABLATION_EXPERIMENTS
+ALL_EXPERIMENTS = ABLATION_ALL
+"""the four base experiments and the two incremental ones (config.py ABLATION_INCREMENTAL: each starts
+from the default's 3v3 run of its learner and seed)"""
 OPPONENT = "builtin"
 """every run's opponent (StarCraft's own AI is the paper's; a variant may change it)"""
 PUBLISHED_GAMES = PUBLISHED_ABLATION_GAMES
@@ -80,6 +86,8 @@ class Variant:
     """``key=value`` overrides of ``scrl train``; ``{games}`` is replaced by the runs' games"""
     learners: tuple[str, ...] = ("sarsa", "nfs")
     """the learners it applies to (``algo.nfs_*`` means nothing to online Sarsa)"""
+    experiments: tuple[str, ...] = ABLATION_EXPERIMENTS
+    """the experiments it applies to (config.py AblationVariant.experiments)"""
 
     def overrides_for(self, games: int) -> tuple[str, ...]:
         return tuple(o.format(games=games) for o in self.overrides)
@@ -107,7 +115,7 @@ def load_variant(path: Path) -> Variant:
         spec.check()
     except UsageError as e:
         raise UsageError(f"ablation variant {path}: {e}") from None
-    return Variant(path.stem, spec.changes, tuple(spec.overrides), tuple(spec.learners))
+    return Variant(path.stem, spec.changes, tuple(spec.overrides), tuple(spec.learners), tuple(spec.experiments))
 
 
 def load_variants(folder: Path | None = None) -> dict[str, Variant]:
@@ -148,9 +156,11 @@ class Plan:
     seeds: int
 
 
-def _scenario_rank(exp: Experiment) -> tuple[int, int]:
+def _launch_rank(exp: Experiment) -> tuple[int, int, int]:
     n_blue, n_red = (int(x) for x in exp.scenario.split("v"))
-    return (-(n_blue + n_red), exp.algo != "nfs")  # the larger games first, NFS (slower) before Sarsa
+    # the runs that start from another after the others (their start must finish first), the larger
+    # games first, NFS (slower) before Sarsa
+    return (exp.init_from is not None, -(n_blue + n_red), exp.algo != "nfs")
 
 
 def plan(
@@ -162,43 +172,65 @@ def plan(
     trainer: Sequence[str] = ("scrl",),
 ) -> Plan:
     """Every (variant, experiment, seed) run. Each variant's overrides are composed over each experiment it
-    applies to and checked as ``scrl train`` does (load_experiments): ValueError in one line naming the
-    variant, experiment and bad value. Launch order: seed by seed (an interrupted sitting has whole seeds),
-    the slowest runs of a seed first (6v6 before 3v3), so the last runs of the sitting are short."""
+    applies to (of ``experiments``) and checked as ``scrl train`` does (load_experiments): ValueError in
+    one line naming the variant, experiment and bad value. An incremental experiment starts from the
+    default's run of its 3v3 experiment and seed (``init=<runs>/default/<experiment>/seed<k>``, which
+    must finish first), whichever variant it is run for; that run is in the plan whether or not
+    ``experiments`` names its experiment. Launch order: seed by seed (an interrupted sitting has whole
+    seeds), the slowest runs of a seed first (6v6 before 3v3), the incremental ones last, so the last
+    runs of the sitting are short."""
     names = [v.name for v in variants]
     if len(set(names)) != len(names):
         raise ValueError(f"variant names must differ: {', '.join(names)}")
+    if DEFAULT not in names:
+        raise ValueError(f"the variants must include {DEFAULT!r}, the baseline of every difference")
     root = Path(runs_root)
     base = [f"games={games}", f"opponent={OPPONENT}"]
     cells: list[Cell] = []
+    sources: set[str] = set()
     for v in variants:
+        asked = [e for e in experiments if e in v.experiments]
+        if not asked:
+            continue
         overrides = merged(base, v.overrides_for(games))
         try:
-            composed = load_experiments(list(experiments), overrides=overrides)
+            composed = load_experiments(asked, overrides=overrides)
         except ValueError as e:
             raise ValueError(f"variant {v.name} ({' '.join(v.overrides_for(games)) or 'no override'}): {e}") from None
-        for exp in experiments:
-            if composed[exp].init_from is not None or composed[exp].init is not None:
-                raise ValueError(f"experiment {exp} starts from another run (init): not a base experiment")
+        for exp in asked:
+            if composed[exp].init is not None:
+                raise ValueError(f"variant {v.name}: experiment {exp} starts from a fixed folder (init), "
+                                 "not from a run of the ablations")
             if composed[exp].algo in v.learners:
                 cells.append(Cell(v, composed[exp]))
-    order = sorted(range(len(cells)), key=lambda i: (_scenario_rank(cells[i].experiment), i))
+                if composed[exp].init_from is not None:
+                    sources.add(composed[exp].init_from)
+    default = next(v for v in variants if v.name == DEFAULT)
+    have = {c.experiment.name for c in cells if c.variant.name == DEFAULT}
+    missing = sorted(sources - have)
+    if missing:  # the default's runs that the incremental ones start from
+        composed = load_experiments(missing, overrides=merged(base, default.overrides_for(games)))
+        cells += [Cell(default, composed[e]) for e in missing]
+    order = sorted(range(len(cells)), key=lambda i: (_launch_rank(cells[i].experiment), i))
     runs = []
     for seed in range(seeds):
         for i in order:
             cell = cells[i]
             exp, v = cell.experiment, cell.variant
+            after = None if exp.init_from is None else f"{DEFAULT}/{exp.init_from}/seed{seed}"
             command = (
                 *trainer,
                 "train",
                 f"experiment={exp.name}",
                 f"seed={seed}",
                 *merged(base, v.overrides_for(games)),
+                *(() if after is None else (f"init={layout.run_folder(root / DEFAULT, exp.init_from, seed)}",)),
                 f"runs={root / v.name}",
             )
             folder = layout.run_folder(root / v.name, exp.name, seed)
             runs.append(
-                Run(f"{v.name}/{exp.name}", seed, folder, exp.games, exp.opponent, exp.scenario, exp.algo, command)
+                Run(f"{v.name}/{exp.name}", seed, folder, exp.games, exp.opponent, exp.scenario, exp.algo, command,
+                    after)
             )
     return Plan(cells, runs, root, games, seeds)
 
@@ -260,10 +292,10 @@ def prepare(
     if unknown:
         raise UsageError(f"variants=[{','.join(unknown)}]: not one of {', '.join(by_name)}")
     names = [DEFAULT, *(n for n in names if n != DEFAULT)]
-    experiments = list(BASE_EXPERIMENTS if cfg.experiments is None else
-                       [e for e in BASE_EXPERIMENTS if e in cfg.experiments])
+    experiments = list(ALL_EXPERIMENTS if cfg.experiments is None else
+                       [e for e in ALL_EXPERIMENTS if e in cfg.experiments])
     published = (cfg.games == PUBLISHED_GAMES and cfg.seeds == PUBLISHED_SEEDS
-                 and set(names) == set(by_name) and len(experiments) == len(BASE_EXPERIMENTS))
+                 and set(names) == set(by_name) and len(experiments) == len(ALL_EXPERIMENTS))
     if cfg.out is not None:
         out = Path(cfg.out)
     elif published:
