@@ -23,10 +23,11 @@ from starcraft_rl.run.workers import pin_threads
 pin_threads()
 
 
-OPT_IN = ("ab", "collisions", "tick")
+OPT_IN = ("ab", "collisions", "frames", "tick")
 """benchmarks that run only when named: ``ab`` checks out another commit and takes many minutes;
 ``tick`` prints cycle counts of the tick's steps, for profiling; ``collisions`` measures how often
-our collision rule blocks a step (a departure from the engine, not a speed)"""
+our collision rule blocks a step (a departure from the engine, not a speed); ``frames`` counts where
+a scripted game's frames go (full ticks, quiet stretches, script turns)"""
 
 
 def benchmark_names() -> list[str]:

@@ -44,11 +44,15 @@ from starcraft_rl.sim.rules import (
     CH_HP_RED,
     CH_ORDER,
     CH_POS,
+    TIMING_ENGINE,
+    TIMING_FRAME,
+    engine_quiet_ticks,
+    engine_skip_quiet_ticks,
     quiet_ticks,
     skip_quiet_ticks,
     tick,
 )
-from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
+from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array, shuffle_unit_list
 from starcraft_rl.sim.scripts import (
     MEM_FIELDS,
     MEM_NEXT,
@@ -148,8 +152,8 @@ def test_the_shortcuts_hold_at_the_time_limit():
         assert fast[:, 1].max() <= limit
 
 
-def _battles(scenario: str, blue: str, red: str, games: int):
-    """Every frame of real games, as (u, ev, reach, dist, rng) just before the tick."""
+def _battles(scenario: str, blue: str, red: str, games: int, timing: int = TIMING_FRAME):
+    """Every frame of real games, as (u, ev, reach, dist, rng, sc, frame) just before the tick."""
     s = make_scenario(scenario)
     sc = scenario_array(s)
     n = s.n_units
@@ -159,16 +163,18 @@ def _battles(scenario: str, blue: str, red: str, games: int):
         rng_b, rng_r = new_state(11, g, BLUE_STREAM), new_state(11, g, RED_STREAM)
         u = np.zeros((n, N_FIELDS))
         reset_battle(u, sc, TABLE, rng)
+        if timing == TIMING_ENGINE:
+            shuffle_unit_list(u, rng)
         ev = empty_events(n)
         reach, dist = np.zeros((n, n)), np.zeros((n, n))
         update_geometry(u, TABLE, reach, dist)
         mem_b, mem_r = np.zeros((n, MEM_FIELDS)), np.zeros((n, MEM_FIELDS))
         mem_b[:, 0] = mem_r[:, 0] = -1.0
         for frame in range(2400):
-            run_script(b, u, ev, BLUE, TABLE, reach, dist, mem_b, rng_b, frame)
-            run_script(r, u, ev, RED, TABLE, reach, dist, mem_r, rng_r, frame)
-            yield u, ev, reach, dist, rng, sc
-            tick(u, ev, TABLE, reach, dist, sc[2], sc[3], rng)
+            run_script(b, u, ev, BLUE, TABLE, reach, dist, mem_b, rng_b, frame, timing)
+            run_script(r, u, ev, RED, TABLE, reach, dist, mem_r, rng_r, frame, timing)
+            yield u, ev, reach, dist, rng, sc, frame
+            tick(u, ev, TABLE, reach, dist, sc[2], sc[3], rng, timing, frame)
             alive = u[:, ALIVE] == 1.0
             if not (alive & (u[:, TEAM] == BLUE)).any() or not (alive & (u[:, TEAM] == RED)).any():
                 break
@@ -178,7 +184,7 @@ def _battles(scenario: str, blue: str, red: str, games: int):
                                                        ("6v6", "attack_weakest", "attack_closest")])
 def test_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, red):
     checked = shots = 0
-    for u, ev, reach, dist, rng, sc in _battles(scenario, blue, red, games=6):
+    for u, ev, reach, dist, rng, sc, _ in _battles(scenario, blue, red, games=6):
         k = quiet_ticks(u, TABLE, reach, 2400)
         if k == 0:
             continue
@@ -192,6 +198,28 @@ def test_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, r
         checked += 1
         shots += bool(changed & CH_EVENTS)
     assert checked > 20 and shots > 5  # the test saw quiet stretches, some ending in shots
+
+
+@pytest.mark.parametrize(("scenario", "blue", "red"), [("3v3", "focus_fire", "focus_fire"),
+                                                       ("6v6", "attack_weakest", "attack_closest"),
+                                                       ("6v6", "no_overkill", "focus_fire")])
+def test_engine_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, red):
+    """timing=engine: the state after engine_skip_quiet_ticks is the state after as many ticks."""
+    checked = shots = 0
+    for u, ev, reach, dist, rng, sc, frame in _battles(scenario, blue, red, games=8, timing=TIMING_ENGINE):
+        k = engine_quiet_ticks(u, TABLE, reach, 2400, frame)
+        if k == 0:
+            continue
+        a = [x.copy() for x in (u, ev, reach, dist, rng)]
+        for f in range(frame, frame + k):
+            tick(a[0], a[1], TABLE, a[2], a[3], sc[2], sc[3], a[4], TIMING_ENGINE, f)
+        b = [x.copy() for x in (u, ev, reach, dist, rng)]
+        changed = engine_skip_quiet_ticks(b[0], b[1], TABLE, b[2], k, b[4])
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(x, y)
+        checked += 1
+        shots += bool(changed & CH_EVENTS)
+    assert checked > 20 and shots > 5, (checked, shots)
 
 
 def test_no_quiet_tick_while_a_unit_walks_or_a_bullet_flies():
