@@ -259,3 +259,45 @@ def test_gym_wrapper_controls_the_blue_side():
             done = terminated or truncated
         assert info["outcome"] in (-1, 0, 1)
         obs, info = env.reset()
+
+
+# --- TorchRL (issue 27): the environment as TorchRL's PettingZoo wrapper takes it ----------------------
+def _torchrl_rollout(seed: int, steps: int = 400):
+    torch = pytest.importorskip("torch")
+    pytest.importorskip("torchrl")
+    from torchrl.envs.libs.pettingzoo import PettingZooWrapper
+
+    torch.manual_seed(seed)
+    # use_mask: a dead marine stays in the group, masked; done_on_any=False: the episode ends with
+    # the game, not with the first death
+    env = PettingZooWrapper(parallel_env(scenario="3v3", opponent="builtin", seed=seed), use_mask=True,
+                            done_on_any=False, categorical_actions=True, seed=seed)
+    return env, env.rollout(steps, break_when_any_done=True)
+
+
+def test_the_env_rolls_out_through_torchrls_pettingzoo_wrapper():
+    env, ro = _torchrl_rollout(3)
+    assert env.group_map == {"marine": ["marine_0", "marine_1", "marine_2"]}
+    n = ro.batch_size[0]
+    nxt = ro["next", "marine"]
+    done = ro["next", "done"].squeeze(-1)
+    assert done[-1] and not done[:-1].any()  # one episode: the game's end, not the first death
+    # the wrapper writes the infos of the agents in the step's dicts: those alive going into it
+    present = ro["marine", "mask"][-1]
+    over = nxt["info", "over"].bool()
+    assert present.any() and over[-1][present].all() and not over[:-1].any()
+    outcome = nxt["info", "outcome"]
+    assert int(outcome[-1][present][0]) in (-1, 0, 1) and not outcome[:-1].any()
+    assert (outcome[-1][present] == outcome[-1][present][0]).all()
+    mask = nxt["mask"]
+    assert mask.shape == (n, 3) and mask[0].all()
+    assert (mask[1:] <= mask[:-1]).all()  # a marine that left the game stays masked
+    obs = nxt["observation", "observation"]
+    assert obs.shape == (n, 3, 7, input_size(9, 6)) and nxt["action_mask"].shape == (n, 3, 7)
+
+
+def test_torchrl_rollouts_of_one_seed_are_the_same():
+    _, a = _torchrl_rollout(5)
+    _, b = _torchrl_rollout(5)
+    assert a.batch_size == b.batch_size
+    assert (a == b).all()

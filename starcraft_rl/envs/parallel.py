@@ -56,6 +56,11 @@ an agent that died before the last step is owed it too, on its last transition, 
 but a PettingZoo env cannot (the agent has left); with ``"living"`` every reward training pays is
 paid here as well. Frames in phase one pay nothing.
 
+Infos: every agent's info has the same keys at reset and in every step (so that wrappers that stack
+them, TorchRL's ``PettingZooWrapper`` among them, can): ``busy`` (above), ``invalid_action`` (a masked
+action replaced by evade), ``frame`` (the game's frame), ``over`` (the game has ended) and ``outcome``
+(once over: 1 blue won, -1 blue lost, 0 a draw or a timeout; 0 before).
+
 Episode end: ``terminated`` when a side has no units left (and for each agent whose unit dies);
 ``truncated`` for the living agents when ``time_limit`` frames have been played with both sides alive.
 ``latency`` (default sim/settings.py LATENCY, 2, as ``scrl train``): frames before an agent's or the
@@ -281,8 +286,6 @@ class MarineParallelEnv(ParallelEnv):
             terminations[a] = (not alive) or (over and not timeout)
             truncations[a] = alive and timeout
             infos[a] = self._info(a, a in invalid)
-            if over:
-                infos[a]["outcome"] = int(self._result[R_OUTCOME])
         self.agents = [a for a in present if not (terminations[a] or truncations[a])]
         reward[:] = 0.0  # paid
         return obs, rewards, terminations, truncations, infos
@@ -311,7 +314,10 @@ class MarineParallelEnv(ParallelEnv):
     def _info(self, agent: str, invalid: bool) -> dict[str, Any]:
         i = self._index[agent]
         busy = not (self._ag.ready[i] or self._over)
-        return {"busy": bool(busy and self._b.u[i, ALIVE] == 1.0), "invalid_action": invalid, "frame": self._frame}
+        # the same keys in every step and at reset: wrappers that stack the infos into arrays
+        # (TorchRL's PettingZooWrapper) take their layout from the first one
+        return {"busy": bool(busy and self._b.u[i, ALIVE] == 1.0), "invalid_action": invalid, "frame": self._frame,
+                "over": self._over, "outcome": int(self._result[R_OUTCOME]) if self._over else 0}
 
     # --- views -----------------------------------------------------------------------------------
     def state(self) -> np.ndarray:
