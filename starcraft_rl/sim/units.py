@@ -98,8 +98,55 @@ def unit_table(names: list[str] | tuple[str, ...] = ("marine",)) -> np.ndarray:
     return table
 
 
+# --- the ground combat units' combat numbers (issue 26) ------------------------------------------------
+# Hit points, shields, armor and size: BWAPI ``bwapi/BWAPILIB/Source/UnitType.cpp`` at commit 5f2e40b
+# (defaultMaxHP l. 559-562, defaultMaxSP l. 572-574, defaultArmorAmount l. 853-855, unitSize
+# l. 1382-1387, groundWeaponHits l. 1362-1364); weapons: ``WeaponType.cpp`` (defaultWpnDamageAmt
+# l. 152-156, wpnDamageCooldowns l. 171-175, wpnMaxRange l. 194-198, splash radii l. 203-219, damageType
+# l. 401-408). ``hits``: the weapon's hits an attack (groundWeaponHits; the zealot's two blades are two
+# separate hits, each through the whole damage rule, sim/damage.py). Only the marine plays yet: the
+# others' movement and attack timing (iscript) come with their rows of UNIT_TYPES.
+COMBAT: dict[str, dict] = {
+    "marine": {"hp": 40, "shields": 0, "armor": 0, "size": "small", "weapon": "Gauss_Rifle", "damage": 6,
+               "damage_type": "normal", "hits": 1, "cooldown": 15, "range": 128, "splash": (0, 0, 0)},
+    # BWAPI: Flame_Thrower 8 concussive, 3 hits, splash 15/20/25 (Enemy_Splash); in the engine each hit is
+    # a bullet placed ahead of the firebat (attack_with_forward_offset) that splashes where it lands, so
+    # how many reach one target depends on where it stands: it is no attacker of shots_to_kill
+    "firebat": {"hp": 50, "shields": 0, "armor": 1, "size": "small", "weapon": "Flame_Thrower", "damage": 8,
+                "damage_type": "concussive", "hits": 3, "cooldown": 22, "range": 32, "splash": (15, 20, 25)},
+    "vulture": {"hp": 80, "shields": 0, "armor": 0, "size": "medium", "weapon": "Fragmentation_Grenade",
+                "damage": 20, "damage_type": "concussive", "hits": 1, "cooldown": 30, "range": 160,
+                "splash": (0, 0, 0)},
+    "zergling": {"hp": 35, "shields": 0, "armor": 0, "size": "small", "weapon": "Claws", "damage": 5,
+                 "damage_type": "normal", "hits": 1, "cooldown": 8, "range": 15, "splash": (0, 0, 0)},
+    "hydralisk": {"hp": 80, "shields": 0, "armor": 0, "size": "medium", "weapon": "Needle_Spines", "damage": 10,
+                  "damage_type": "explosive", "hits": 1, "cooldown": 15, "range": 128, "splash": (0, 0, 0)},
+    "zealot": {"hp": 100, "shields": 60, "armor": 1, "size": "small", "weapon": "Psi_Blades", "damage": 8,
+               "damage_type": "normal", "hits": 2, "cooldown": 22, "range": 15, "splash": (0, 0, 0)},
+    "dragoon": {"hp": 100, "shields": 80, "armor": 1, "size": "large", "weapon": "Phase_Disruptor", "damage": 20,
+                "damage_type": "explosive", "hits": 1, "cooldown": 30, "range": 128, "splash": (0, 0, 0)},
+}
+SPLASH_ATTACKERS = ("firebat",)
+"""weapons whose hits reach a target by splash geometry: no fixed count of shots to kill"""
+
+
 def shots_to_kill(attacker: str, defender: str) -> int:
-    """Hits the attacker needs to kill a full-health defender (OpenBW weapon_deal_damage)."""
-    a, d = UNIT_TYPES[attacker], UNIT_TYPES[defender]
-    per_hit = max(a["damage"] - d["armor"], 0.5)
-    return int(math.ceil(d["hp_max"] / per_hit))  # noqa: RUF046 -- the count of hits, an int whatever the input types
+    """Attacks the attacker needs to kill a full-health defender, every hit landing, no upgrades and
+    no regeneration: the engine's damage rule hit by hit (sim/damage.py, OpenBW weapon_deal_damage)."""
+    from starcraft_rl.sim.damage import DAMAGE_TYPES, FP, SIZES, deal_damage
+
+    if attacker in SPLASH_ATTACKERS:
+        raise ValueError(f"{attacker}: its hits land by splash geometry, not a fixed count an attack")
+    a, d = COMBAT[attacker], COMBAT[defender]
+    hp, shields = d["hp"] * FP, d["shields"] * FP
+    attacks = 0
+    while hp > 0:
+        attacks += 1
+        for _ in range(a["hits"]):
+            lost_shields, lost_hp = deal_damage.py_func(a["damage"] * FP, 1, shields, d["armor"] * FP, 0,
+                                                        SIZES[d["size"]], DAMAGE_TYPES[a["damage_type"]])
+            shields -= lost_shields
+            hp -= lost_hp
+            if hp <= 0:
+                break
+    return attacks
