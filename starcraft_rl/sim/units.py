@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 
+from starcraft_rl.sim.damage import DAMAGE_TYPES, FP, SIZES, deal_damage
+
 # Column indices of the unit table (compile-time constants inside numba code).
 HP_MAX = 0
 ARMOR = 1
@@ -133,8 +135,6 @@ SPLASH_ATTACKERS = ("firebat",)
 def shots_to_kill(attacker: str, defender: str) -> int:
     """Attacks the attacker needs to kill a full-health defender, every hit landing, no upgrades and
     no regeneration: the engine's damage rule hit by hit (sim/damage.py, OpenBW weapon_deal_damage)."""
-    from starcraft_rl.sim.damage import DAMAGE_TYPES, FP, SIZES, deal_damage
-
     if attacker in SPLASH_ATTACKERS:
         raise ValueError(f"{attacker}: its hits land by splash geometry, not a fixed count an attack")
     a, d = COMBAT[attacker], COMBAT[defender]
