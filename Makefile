@@ -78,7 +78,8 @@ calibration: $(STAMP)
 	$(SCRL) calibration seed=0 workers="$(WORKERS)" $(if $(GAMES),games="$(GAMES)") $(if $(OUT),out="$(OUT)")
 
 # make ablations [GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=]: the four base experiments (3v3/6v6 x
-# sarsa/nfs) against builtin with the defaults and with one free choice changed at a time
+# sarsa/nfs) against builtin with the defaults and with one free choice changed at a time, and the two
+# 6v6 incremental experiments for the defaults and the variants of the carrying-over
 # (conf/ablation/<variant>.yaml, the study's list in conf/ablations.yaml), then table.md, table.csv, runs.csv
 # and ablations.png. VARIANTS= names some of them, by spaces or commas (the default is always run).
 # With the published settings (GAMES=20000 SEEDS=3, every variant) the table and figure go to

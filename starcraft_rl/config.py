@@ -412,6 +412,12 @@ class TrainConfig:
             non_empty("init", self.init, "a run folder whose networks start this run")
         one_of("init_output", self.init_output, INIT_OUTPUTS)
         one_of("init_exploration", self.init_exploration, INIT_EXPLORATIONS)
+        if self.init is None:
+            for key, value, default in (("init_output", self.init_output, "keep"),
+                                        ("init_exploration", self.init_exploration, "restart")):
+                if value != default:
+                    raise UsageError(f"{key}={value!r} needs init=<a finished run folder>: it says how a run "
+                                     "that starts from another's networks begins")
         game_limits(self.time_limit, self.latency, self.timing, self.formation)
         count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
         output_root("runs", self.runs, "a folder for the runs (runs/ by default)")

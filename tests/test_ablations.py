@@ -160,6 +160,10 @@ def test_incremental_runs_start_from_the_defaults_3v3_run_of_their_seed_which_co
     assert own.after == "default/3v3_sarsa/seed1" and f"init={start}" in own.command
     with pytest.raises(ValueError, match="must include 'default'"):
         ab.plan(chosen[1:], ["6v6_incremental_sarsa"], 1, 100, tmp_path / "runs")
+    # a variant of the incremental start that changes what the start must share is refused up front
+    other = ab.Variant("incremental_latency_0", "x", ("latency=0",), experiments=("6v6_incremental_sarsa",))
+    with pytest.raises(ValueError, match=r"variant incremental_latency_0: .*latency=2 \(this run: 0\)"):
+        ab.plan([known["default"], other], ["6v6_incremental_sarsa"], 1, 100, tmp_path / "runs")
 
 
 def test_a_variant_may_change_the_opponent_and_the_plan_knows_it(tmp_path):

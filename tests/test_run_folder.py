@@ -377,6 +377,8 @@ def test_init_must_be_a_finished_run(unfinished, tmp_path):
         ({"opponent": "builtin"}, "opponent='focus_fire' (this run: 'builtin')"),
         ({"latency": 0}, "latency=2 (this run: 0)"),
         ({"agent": AgentConfig(end_reward="all")}, "agent.end_reward='living' (this run: 'all')"),
+        ({"timing": "frame"}, "timing='engine' (this run: 'frame')"),
+        ({"formation": "line"}, "formation='placed' (this run: 'line')"),
     ],
 )
 def test_init_must_be_the_run_this_one_starts_from(finished, tmp_path, change, named):
@@ -453,3 +455,15 @@ def test_init_exploration_continue_starts_where_the_init_run_ended_and_a_resume_
     assert (resumed / "games.csv").read_bytes() == (straight / "games.csv").read_bytes()
     # another start is another run
     refused(resumed, _cooling(scenario="6v6", init=str(cooled), games=20), "init_exploration='restart'")
+    # a run that continues a run that continued: where that one's schedule really ended, 40 + 20 games
+    further = tmp_path / "further"
+    train(_cooling(scenario="6v6", init=str(straight), init_exploration="continue", games=10), further)
+    assert _temperatures(further) == pytest.approx(
+        [a.algo.temperature_start * a.algo.temperature_decay ** ((60 + g) // 10) for g in range(10)], rel=1e-6)
+
+
+@pytest.mark.parametrize(("key", "value"), [("init_output", "zero"), ("init_exploration", "continue")])
+def test_how_a_start_begins_needs_a_start(key, value):
+    with pytest.raises(UsageError, match=rf"{key}='{value}' needs init=") as e:
+        cfg(**{key: value}).check()
+    assert "\n" not in str(e.value)

@@ -137,7 +137,10 @@ def check_experiment(cfg: Any, overrides: list[str]) -> None:
             fixed = "null" if expected is None else expected
             raise UsageError(
                 f"{typed}: experiment={name} fixes {key}={fixed} (its runs are filed as {name}); "
-                f"leave {typed.split('=', 1)[0]} out, or leave out experiment= to file the run by its own settings"
+                f"leave {typed.split('=', 1)[0]} out"
+                + (f" (or name its run of the same seed under another runs root, .../{Path(str(expected)).parts[-2]}/"
+                   f"{Path(str(expected)).parts[-1]})" if key == "init" and expected is not None else "")
+                + ", or leave out experiment= to file the run by its own settings"
             )
 
 

@@ -104,9 +104,13 @@ def load(path: Path) -> dict:
     return blob
 
 
-def save_weights(path: Path, weights, games: int, config: dict) -> None:
-    """The final networks ``weights`` (w1, b1, w2, b2) after ``games`` games, compact (see above)."""
+def save_weights(path: Path, weights, games: int, config: dict, temperature_offset: int = 0) -> None:
+    """The final networks ``weights`` (w1, b1, w2, b2) after ``games`` games, compact (see above);
+    ``temperature_offset`` (run/train.py) is kept where it is not 0, so that a run that continues this
+    one's temperature schedule continues it from where it really ended."""
     meta = {"format": WEIGHTS_FORMAT, "version": __version__, "games": int(games), "config": config}
+    if temperature_offset:
+        meta["temperature_offset"] = int(temperature_offset)
     arrays = {name: np.ascontiguousarray(a, dtype=np.float64) for name, a in zip(WEIGHT_NAMES, weights)}
     tmp = path.with_name(path.name + ".tmp")
     with open(tmp, "wb") as f:
@@ -167,6 +171,8 @@ class Networks(NamedTuple):
     games: int
     """games played when they were written"""
     path: Path
+    temperature_offset: int = 0
+    """games its temperature schedule was ahead of its own games (run/train.py; 0 for most runs)"""
 
 
 def final_networks(run_dir: Path, key: str = "run") -> Networks:
@@ -181,13 +187,15 @@ def final_networks(run_dir: Path, key: str = "run") -> Networks:
     found = []
     if (run_dir / WEIGHTS_FILE).is_file():
         weights, meta = load_weights(run_dir / WEIGHTS_FILE)
-        found.append(Networks(weights, meta["config"], int(meta["games"]), run_dir / WEIGHTS_FILE))
+        found.append(Networks(weights, meta["config"], int(meta["games"]), run_dir / WEIGHTS_FILE,
+                              int(meta.get("temperature_offset", 0))))
     last = latest(run_dir)
     if last is not None:
         blob = load(last)
         if not found or int(blob["next_game"]) > found[0].games:
             weights = Weights(*(np.ascontiguousarray(a) for a in blob["weights"]))
-            found = [Networks(weights, blob["config"], int(blob["next_game"]), last)]
+            found = [Networks(weights, blob["config"], int(blob["next_game"]), last,
+                              int(blob.get("temperature_offset", 0)))]
     return found[0]
 
 

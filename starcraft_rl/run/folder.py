@@ -428,9 +428,10 @@ def check_paths(cfg: TrainConfig, run_dir: Path, key: str = "run folder") -> Non
         check_init(cfg)
 
 
-INIT_KEYS = ("algo.name", "algo.precision", "opponent", "time_limit", "latency", "agent")
+INIT_KEYS = ("algo.name", "algo.precision", "opponent", "time_limit", "latency", "timing", "formation", "agent")
 """what a run that starts from another (``init=``) must share with it: the learner, the networks'
-arithmetic, the opponent and the rules (every ``agent.*`` setting, the time limit and the latency;
+arithmetic, the opponent and the rules (every ``agent.*`` setting, the time limit, the latency, the
+timing and the formation (a folder of identity format 2 is read as timing=frame formation=line);
 a folder of identity format 1 is read with the rules it was made under, FORMAT_1_RULES); the scenario
 too where the init folder is named for an experiment (``3v3_nfs/seed0``: that file's scenario)"""
 
@@ -445,6 +446,14 @@ def _init_scenario(init: Path) -> str | None:
         return None
     scenario = conf.experiment_fixes(name).get("scenario")
     return None if scenario is None else str(scenario)
+
+
+def start_differences(cfg: TrainConfig, start: TrainConfig) -> list[str]:
+    """``key=start's (this run: cfg's)`` for each INIT_KEYS setting in which the run ``cfg`` and the
+    run ``start`` it is to start from differ (check_init's rule, before either folder exists)."""
+    now, then = _flat(dataclasses.asdict(cfg)), _flat(dataclasses.asdict(start))
+    return [f"{key}={then[key]!r} (this run: {now[key]!r})" for key in now
+            if key.startswith(INIT_KEYS) and key in then and now[key] != then[key]]
 
 
 def check_init(cfg: TrainConfig) -> None:

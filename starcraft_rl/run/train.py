@@ -98,8 +98,8 @@ class Trainer:
             # init_exploration=continue (another) starts the schedule where the init run's ended.
             carried = checkpoint.weights_from_run(Path(cfg.init), d, h)
             w1, b1, w2, b2 = carried.weights
-            if cfg.init_exploration == "continue":
-                self.temperature_offset = carried.games
+            if cfg.init_exploration == "continue":  # where the init run's own schedule ended
+                self.temperature_offset = carried.temperature_offset + carried.games
             if cfg.init_output == "zero":
                 w2, b2 = np.zeros_like(w2), np.zeros_like(b2)
             self.weights = Weights(w1, b1, w2, b2)
@@ -339,7 +339,8 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: in
         )
     config = dataclasses.asdict(cfg)
     config["init"] = runlog.recorded_init(cfg.init, run_dir)
-    checkpoint.save_weights(run_dir / checkpoint.WEIGHTS_FILE, trainer.weights, cfg.games, config)
+    checkpoint.save_weights(run_dir / checkpoint.WEIGHTS_FILE, trainer.weights, cfg.games, config,
+                            trainer.temperature_offset)
     summary = {
         "games": cfg.games,
         "games_target": cfg.games,

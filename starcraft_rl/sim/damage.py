@@ -19,7 +19,8 @@ Hit points, shields and damage are integers in 1/256 of a point (``FP``), as the
 
 A weapon with several hits an attack (the zealot's two blades) deals each hit through all of this on
 its own. Not here: shield and zerg regeneration (``update_unit_values``), splash geometry, upgrades
-of damage (``weapon_damage_amount``).
+of damage (``weapon_damage_amount``), and what no ground unit of ours meets: a hallucination's double
+damage, acid spores and the defensive matrix (before the floor) and the ignore-armor damage type.
 """
 
 from __future__ import annotations
@@ -38,13 +39,14 @@ SIZE_LARGE = 3
 SIZES = {"small": SIZE_SMALL, "medium": SIZE_MEDIUM, "large": SIZE_LARGE}
 
 # weapon damage types as the engine numbers them (weapons.dat; BWAPI DamageTypes)
-DAMAGE_INDEPENDENT = 0
+DAMAGE_NONE = 0  # the engine's damage_type_none: no damage to anything
 DAMAGE_EXPLOSIVE = 1
 DAMAGE_CONCUSSIVE = 2
 DAMAGE_NORMAL = 3
 DAMAGE_TYPES = {"explosive": DAMAGE_EXPLOSIVE, "concussive": DAMAGE_CONCUSSIVE, "normal": DAMAGE_NORMAL}
 
 SIZE_FACTORS = {
+    DAMAGE_NONE: (0, 0, 0, 0),
     DAMAGE_EXPLOSIVE: (0, 128, 192, 256),  # independent, small, medium, large (l. 13691-13697)
     DAMAGE_CONCUSSIVE: (0, 256, 128, 64),  # l. 13698-13702
     DAMAGE_NORMAL: (256, 256, 256, 256),
@@ -59,6 +61,8 @@ def size_factor(damage_type: int, size: int) -> int:
         return 0 if size == SIZE_INDEPENDENT else (128 if size == SIZE_SMALL else (192 if size == SIZE_MEDIUM else 256))
     if damage_type == DAMAGE_CONCUSSIVE:
         return 0 if size == SIZE_INDEPENDENT else (256 if size == SIZE_SMALL else (128 if size == SIZE_MEDIUM else 64))
+    if damage_type == DAMAGE_NONE:
+        return 0
     return 256
 
 

@@ -9,7 +9,7 @@ learner and seed; and it writes how far each variant moves the last-1000-game wi
 ratios from the default, with a 95 % Welch interval over seeds (report/ablations.py).
 
 Every run is the by-hand command ``scrl train experiment=<exp> seed=<k> games=<n> opponent=builtin
-<overrides> runs=<runs>/<variant>``, so it lives in ``<runs>/<variant>/<exp>/seed<k>`` (run/layout.py).
+<overrides> runs=<runs>/<variant>`` (an incremental one with ``init=<runs>/default/<3v3 exp>/seed<k>``), so it lives in ``<runs>/<variant>/<exp>/seed<k>`` (run/layout.py).
 Before any work every run's overrides are composed and checked as ``scrl train`` composes and checks them
 (sweep/experiments.py ``load_experiments``): a key this checkout does not have fails up front in one line.
 The runs go through the sweep's own machinery (sweep/plan.py folder states, sweep/pool.py ``execute``,
@@ -46,6 +46,7 @@ from starcraft_rl.config import (
 )
 from starcraft_rl.report import ablations as report
 from starcraft_rl.run import layout
+from starcraft_rl.run.folder import start_differences
 from starcraft_rl.sweep.display import STATUS_EVERY_S, Tracker, fmt_seconds, make_display, print_runs
 from starcraft_rl.sweep.experiments import Experiment, load_experiments
 from starcraft_rl.sweep.plan import FolderLock, FolderState, Run, default_trainer, folder_state, refuse_others
@@ -211,6 +212,16 @@ def plan(
     if missing:  # the default's runs that the incremental ones start from
         composed = load_experiments(missing, overrides=merged(base, default.overrides_for(games)))
         cells += [Cell(default, composed[e]) for e in missing]
+    starts = {c.experiment.name: c.experiment for c in cells if c.variant.name == DEFAULT}
+    for c in cells:  # as scrl train will check each start, but before anything runs
+        source = c.experiment.init_from
+        if source is None:
+            continue
+        diff = start_differences(c.experiment.config, starts[source].config)
+        if diff:
+            raise ValueError(f"variant {c.variant.name}: {c.experiment.name} starts from the default's {source} "
+                             f"runs, which differ in {'; '.join(diff)}: a variant of an incremental experiment may "
+                             "change only how it starts from them")
     order = sorted(range(len(cells)), key=lambda i: (_launch_rank(cells[i].experiment), i))
     runs = []
     for seed in range(seeds):

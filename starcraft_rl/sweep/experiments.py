@@ -92,11 +92,11 @@ def load_experiments(
                     raise ValueError(f"experiment {name}: {one_line(e)}") from None
                 except ValueError as e:
                     raise ValueError(f"experiment {name}: {e}") from None
-                obj.init = fixed  # a run of the sweep need not exist yet
                 try:
-                    obj.check()
+                    obj.check()  # with its init as composed (under the stand-in root): it has one
                 except ValueError as e:
                     raise ValueError(f"experiment {name}: {e}") from None
+                obj.init = fixed  # a run of the sweep need not exist yet
                 found[name] = Experiment(
                     name, obj.scenario, obj.algo.name, obj.games, obj.opponent, init_from, fixed, obj
                 )
