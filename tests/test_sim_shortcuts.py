@@ -180,46 +180,35 @@ def _battles(scenario: str, blue: str, red: str, games: int, timing: int = TIMIN
                 break
 
 
-@pytest.mark.parametrize(("scenario", "blue", "red"), [("3v3", "focus_fire", "focus_fire"),
-                                                       ("6v6", "attack_weakest", "attack_closest")])
-def test_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, red):
-    checked = shots = 0
-    for u, ev, reach, dist, rng, sc, _ in _battles(scenario, blue, red, games=6):
-        k = quiet_ticks(u, TABLE, reach, 2400)
-        if k == 0:
-            continue
-        a = [x.copy() for x in (u, ev, reach, dist, rng)]
-        for _ in range(k):
-            tick(a[0], a[1], TABLE, a[2], a[3], sc[2], sc[3], a[4])
-        b = [x.copy() for x in (u, ev, reach, dist, rng)]
-        changed = skip_quiet_ticks(b[0], b[1], TABLE, b[2], k, b[4])
-        for x, y in zip(a, b, strict=True):
-            np.testing.assert_array_equal(x, y)
-        checked += 1
-        shots += bool(changed & CH_EVENTS)
-    assert checked > 20 and shots > 5  # the test saw quiet stretches, some ending in shots
+def _quiet(timing: int):
+    """(how many quiet ticks, play them at once) of ``timing``, with one signature."""
+    if timing == TIMING_ENGINE:
+        return engine_quiet_ticks, engine_skip_quiet_ticks
+    return (lambda u, table, reach, limit, frame: quiet_ticks(u, table, reach, limit)), skip_quiet_ticks
 
 
-@pytest.mark.parametrize(("scenario", "blue", "red"), [("3v3", "focus_fire", "focus_fire"),
-                                                       ("6v6", "attack_weakest", "attack_closest"),
-                                                       ("6v6", "no_overkill", "focus_fire")])
-def test_engine_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, red):
-    """timing=engine: the state after engine_skip_quiet_ticks is the state after as many ticks."""
+@pytest.mark.parametrize(("scenario", "blue", "red", "timing"), [
+    ("3v3", "focus_fire", "focus_fire", TIMING_FRAME), ("6v6", "attack_weakest", "attack_closest", TIMING_FRAME),
+    ("3v3", "focus_fire", "focus_fire", TIMING_ENGINE), ("6v6", "attack_weakest", "attack_closest", TIMING_ENGINE),
+    ("6v6", "no_overkill", "focus_fire", TIMING_ENGINE)])
+def test_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, red, timing):
+    """The state after the quiet ticks played at once is the state after as many ticks, in both timings."""
+    how_many, skip = _quiet(timing)
     checked = shots = 0
-    for u, ev, reach, dist, rng, sc, frame in _battles(scenario, blue, red, games=8, timing=TIMING_ENGINE):
-        k = engine_quiet_ticks(u, TABLE, reach, 2400, frame)
+    for u, ev, reach, dist, rng, sc, frame in _battles(scenario, blue, red, games=8, timing=timing):
+        k = how_many(u, TABLE, reach, 2400, frame)
         if k == 0:
             continue
         a = [x.copy() for x in (u, ev, reach, dist, rng)]
         for f in range(frame, frame + k):
-            tick(a[0], a[1], TABLE, a[2], a[3], sc[2], sc[3], a[4], TIMING_ENGINE, f)
+            tick(a[0], a[1], TABLE, a[2], a[3], sc[2], sc[3], a[4], timing, f)
         b = [x.copy() for x in (u, ev, reach, dist, rng)]
-        changed = engine_skip_quiet_ticks(b[0], b[1], TABLE, b[2], k, b[4])
+        changed = skip(b[0], b[1], TABLE, b[2], k, b[4])
         for x, y in zip(a, b, strict=True):
             np.testing.assert_array_equal(x, y)
         checked += 1
         shots += bool(changed & CH_EVENTS)
-    assert checked > 20 and shots > 5, (checked, shots)
+    assert checked > 20 and shots > 5, (checked, shots)  # quiet stretches seen, some ending in shots
 
 
 def test_no_quiet_tick_while_a_unit_walks_or_a_bullet_flies():
