@@ -127,7 +127,7 @@ def _tick_in_steps(u, ev, table, reach, dist, width, height, rng, cyc) -> int:
     """rules.tick, adding each step's cycles to ``cyc`` (STEPS order)."""
     t0 = _cycles()
     clear_events(ev)
-    cool_down(u, TIMING_FRAME)
+    cool_down(u)
     t1 = _cycles()
     changed = land_bullets(u, ev, table)
     t2 = _cycles()

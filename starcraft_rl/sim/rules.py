@@ -88,6 +88,7 @@ from starcraft_rl.sim.geometry import (
 )
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import next_u64
+from starcraft_rl.sim.settings import TIMINGS
 from starcraft_rl.sim.units import (
     ARMOR,
     BOX_DOWN,
@@ -118,8 +119,8 @@ CH_ORDER = 16  # a rule changed an order (ORDER_STOP on arrival or on a dead tar
 CH_EVENTS = 32  # an event was written (shot, hit)
 CH_ALL = 63
 
-TIMING_FRAME = 0  # sim/settings.py TIMINGS[0]
-TIMING_ENGINE = 1  # sim/settings.py TIMINGS[1]
+TIMING_FRAME = TIMINGS.index("frame")  # the compiled code's index of each of sim/settings.py TIMINGS
+TIMING_ENGINE = TIMINGS.index("engine")
 
 # the engine's order timers (OpenBW bwgame.h, commit 8265ec4); scripts.builtin reads them too
 ORDER_PROCESS_CYCLE = 8  # execute_main_order (l. 7758-7762): an order runs when its timer is 0, which
@@ -141,19 +142,24 @@ def clear_events(ev) -> None:
 
 
 @inline_kernel
-def cool_down(u, timing: int) -> None:
-    """Weapon cooldown and the movement lock after a shot count down one frame; with
-    ``timing=engine`` the chase timer too (``update_unit_values``, l. 1209-1252: ``move_target_timer``
-    counts down before the order runs)."""
+def cool_down(u) -> None:
+    """Weapon cooldown, the movement lock after a shot and the chase timer count down one frame
+    (``update_unit_values``, l. 1209-1252: ``move_target_timer`` counts down before the order runs;
+    only ``timing=engine`` ever sets it, so under ``timing=frame`` it stays 0)."""
     for i in range(u.shape[0]):  # written as selects, which compile without a branch to mispredict
         c = u[i, COOLDOWN]
         u[i, COOLDOWN] = c - 1.0 if c > 0.0 else c
         lock = u[i, LOCK]
         u[i, LOCK] = lock - 1.0 if lock > 0.0 else lock
-    if timing == TIMING_ENGINE:
-        for i in range(u.shape[0]):
-            m = u[i, MOVE_TIMER]
-            u[i, MOVE_TIMER] = m - 1.0 if m > 0.0 else m
+        m = u[i, MOVE_TIMER]
+        u[i, MOVE_TIMER] = m - 1.0 if m > 0.0 else m
+
+
+@inline_kernel
+def _pending_order(u, i: int) -> bool:
+    """Unit i's order differs from the one the last tick saw (``new_orders`` will act on it)."""
+    return (u[i, ORDER] != u[i, SEEN_ORDER] or u[i, ORDER_TARGET] != u[i, SEEN_TARGET]
+            or u[i, ORDER_X] != u[i, SEEN_X] or u[i, ORDER_Y] != u[i, SEEN_Y])
 
 
 @inline_kernel
@@ -172,8 +178,7 @@ def new_orders(u) -> None:
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0:
             continue
-        if (u[i, ORDER] != u[i, SEEN_ORDER] or u[i, ORDER_TARGET] != u[i, SEEN_TARGET]
-                or u[i, ORDER_X] != u[i, SEEN_X] or u[i, ORDER_Y] != u[i, SEEN_Y]):
+        if _pending_order(u, i):
             u[i, SEEN_ORDER] = u[i, ORDER]
             u[i, SEEN_TARGET] = u[i, ORDER_TARGET]
             u[i, SEEN_X] = u[i, ORDER_X]
@@ -264,6 +269,13 @@ def land_bullets(u, ev, table) -> int:
 
 
 @inline_kernel
+def _facing(u, i: int, j: int) -> float:
+    """The cosine between unit i's heading and the direction to unit j, without turning."""
+    dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
+    return (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+
+
+@inline_kernel
 def _turn_unit(u, i: int, tx: float, ty: float, table, t: int) -> float:
     """Turn unit i toward point (tx, ty); return the cosine of the angle left."""
     dx, dy = tx - u[i, X], ty - u[i, Y]
@@ -347,8 +359,7 @@ def fire_weapons(u, ev, table, reach, rng) -> int:
                 continue
         elif u[i, COOLDOWN] == 0.0:
             if locked:  # facing without turning (only needed here, so computed only here)
-                dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
-                facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+                facing = _facing(u, i, j)
             if not facing >= table[t, COS_ATTACK_ANGLE]:
                 continue
             u[i, WINDUP] = _attack_delay(u, i, j, table, t)
@@ -472,8 +483,7 @@ def engine_orders(u, ev, table, reach, rng) -> int:
                 u[i, ORDER_TIMER] = max(c - 1.0, 0.0)
             continue
         if locked:  # facing without turning
-            dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
-            facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+            facing = _facing(u, i, j)
         if not facing >= table[t, COS_ATTACK_ANGLE]:
             u[i, ORDER_TIMER] = 0.0
             continue
@@ -599,8 +609,7 @@ def _attack_plan(u, i: int, j: int, table, facing_free: float):
     else:
         return NEVER, NEVER, NEVER  # COOLDOWN never equals 0: no attack starts
     if _after(u[i, LOCK], t0) != 0.0:  # locked in tick t0: facing without turning
-        dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
-        facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+        facing = _facing(u, i, j)
     else:
         facing = facing_free
     if not facing >= table[t, COS_ATTACK_ANGLE]:
@@ -720,13 +729,6 @@ def skip_quiet_ticks(u, ev, table, reach, k: int, rng) -> int:
 
 
 @inline_kernel
-def _pending_order(u, i: int) -> bool:
-    """Unit i's order differs from the one the last tick saw (``new_orders`` will act on it)."""
-    return (u[i, ORDER] != u[i, SEEN_ORDER] or u[i, ORDER_TARGET] != u[i, SEEN_TARGET]
-            or u[i, ORDER_X] != u[i, SEEN_X] or u[i, ORDER_Y] != u[i, SEEN_Y])
-
-
-@inline_kernel
 def _timer_after(timer: float, k: int) -> float:
     """An order timer after k ticks of engine_orders' ``0 -> ORDER_PROCESS_CYCLE, else - 1`` alone."""
     if k <= timer:
@@ -760,8 +762,7 @@ def _standing_plan(u, i: int, j: int, table, in_reach: bool, facing_free: float,
             continue
         facing = facing_free
         if lock != 0.0:
-            dx, dy = u[j, X] - u[i, X], u[j, Y] - u[i, Y]
-            facing = (u[i, HX] * dx + u[i, HY] * dy) / (math.sqrt(dx * dx + dy * dy) + 1e-12)
+            facing = _facing(u, i, j)
         if not facing >= table[t, COS_ATTACK_ANGLE]:
             timer = 0.0
             continue
@@ -826,26 +827,22 @@ def engine_skip_quiet_ticks(u, ev, table, reach, k: int, rng) -> int:
     for i in range(u.shape[0]):
         if u[i, BULLET_TARGET] >= 0.0:
             u[i, BULLET_TIMER] -= k
-        if u[i, ALIVE] == 0.0:
-            u[i, COOLDOWN] = _after(u[i, COOLDOWN], k)
-            u[i, LOCK] = _after(u[i, LOCK], k)
-            u[i, MOVE_TIMER] = _after(u[i, MOVE_TIMER], k)
-            continue
-        if u[i, ORDER] == ORDER_ATTACK:
+        u[i, MOVE_TIMER] = _after(u[i, MOVE_TIMER], k)  # read by nothing below
+        alive = u[i, ALIVE] == 1.0
+        if alive and u[i, ORDER] == ORDER_ATTACK:
             j = int(u[i, ORDER_TARGET])
             facing = _facing_if_settled(u, i, j, table)
-            _, start, c, timer = _standing_plan(u, i, j, table, reach[i, j] == 1.0, facing, k)
+            _, start, c, timer = _standing_plan(u, i, j, table, reach[i, j] == 1.0, facing, k)  # the LOCK before
             u[i, COOLDOWN] = c
             u[i, ORDER_TIMER] = timer
             u[i, LOCK] = _after(u[i, LOCK], k)
-            u[i, MOVE_TIMER] = _after(u[i, MOVE_TIMER], k)
             if start:
                 changed |= _start_attack(u, ev, table, i, j, int(u[i, TYPE]), rng)
             continue
         u[i, COOLDOWN] = _after(u[i, COOLDOWN], k)
         u[i, LOCK] = _after(u[i, LOCK], k)
-        u[i, MOVE_TIMER] = _after(u[i, MOVE_TIMER], k)
-        u[i, ORDER_TIMER] = _timer_after(u[i, ORDER_TIMER], k)
+        if alive:
+            u[i, ORDER_TIMER] = _timer_after(u[i, ORDER_TIMER], k)
     return changed
 
 
@@ -861,7 +858,7 @@ def tick(u, ev, table, reach, dist, width: float, height: float, rng, timing: in
     if timing == TIMING_ENGINE:
         new_orders(u)
         restagger(u, frame)
-    cool_down(u, timing)
+    cool_down(u)
     changed = land_bullets(u, ev, table)
     if timing == TIMING_ENGINE:
         changed |= engine_orders(u, ev, table, reach, rng)

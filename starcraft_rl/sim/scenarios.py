@@ -66,7 +66,7 @@ __all__ = ["MAX_SIDE", "Scenario", "ScenarioError", "arena_of", "game_of", "make
 COLUMN_UNITS = 8  # a formation=line column holds at most this many units
 DEEP_COLUMN_UNITS = 2  # a formation=columns column
 PLACED_PITCH = 24.0  # px between neighbours of a placed clump (marines: sim/placement.py)
-FORMATION_LINE, FORMATION_PLACED, FORMATION_COLUMNS = (FORMATIONS.index(f) for f in ("line", "placed", "columns"))
+FORMATION_PLACED, FORMATION_COLUMNS = (FORMATIONS.index(f) for f in ("placed", "columns"))
 ROW_SPACING = 32.0  # px between centres within a column (boxes are 20 px tall)
 COLUMN_SPACING = 28.0  # px between columns (boxes are 17 px wide)
 BOX_W, BOX_H = 17.0, 20.0  # the largest unit box; starts must not overlap even with full jitter

@@ -41,7 +41,6 @@ chases to a remembered point (run identity format 3); ``frame``, the rules of fo
 (an attack starts on any frame, a target leaving range cancels it, a chase walks to where the
 target is); the index is the compiled code's ``rules.TIMING_*``"""
 TIMING = "engine"
-assert TIMINGS.index(TIMING) == 1  # Game's default
 FORMATIONS = ("line", "placed", "columns")
 """how each side starts (sim/scenarios.py): ``placed``, around the side's start point as the engine
 places units a map trigger creates (sim/placement.py); ``line``, the formats 1 and 2 start, columns
@@ -74,7 +73,7 @@ class Game(NamedTuple):
     table: np.ndarray  # the unit table (units.py)
     time_limit: int  # frames
     latency: int  # frames before a commanded order takes effect (sim/latency.py)
-    timing: int = 1  # rules.TIMING_FRAME (0) or rules.TIMING_ENGINE (1): TIMINGS.index(settings.timing)
+    timing: int = TIMINGS.index(TIMING)  # rules.TIMING_FRAME or rules.TIMING_ENGINE: TIMINGS.index(settings.timing)
 
 
 @dataclass(frozen=True)
