@@ -82,11 +82,11 @@ class Recording:
     def scenario(self) -> Scenario:
         s = self.header["scenario"]
         return Scenario(s["n_blue"], s["n_red"], s["width"], s["height"], s["start_gap"], s["jitter"], s["mirror"],
-                        s.get("formation", "line"))
+                        s["formation"])  # a format 1 header has it filled in by load
 
     @property
     def timing(self) -> str:
-        return str(self.header.get("timing", "frame"))
+        return str(self.header["timing"])  # likewise
 
     @property
     def agent(self) -> AgentConfig:
