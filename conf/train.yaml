@@ -27,7 +27,7 @@ hydra:
     name: train
   help:
     app_name: scrl train
-    header: "scrl train: train the agent with online Sarsa (algo=sarsa) or neural-fitted Sarsa (algo=nfs)"
+    header: "scrl train: train the agent with online Sarsa (algo=sarsa), neural-fitted Sarsa (algo=nfs) or parameter-shared PPO (algo=ppo)"
     footer: "examples: scrl train algo=nfs scenario=3v3 seed=0   (run folder: runs/3v3_nfs/seed0; runs=... for another root)\n          scrl train experiment=6v6_incremental_nfs seed=3   (runs/6v6_incremental_nfs/seed3, from runs/3v3_nfs/seed3)"
     template: |-
       ${hydra.help.header}

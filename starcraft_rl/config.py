@@ -46,6 +46,8 @@ from starcraft_rl.sim.settings import (
 
 PRECISIONS = ("float64", "float32")
 """``algo.precision``: see LearnerConfig"""
+PPO_CRITICS = ("local", "central")
+"""``algo.ppo_critic``: see LearnerConfig"""
 INIT_OUTPUTS = ("keep", "zero")
 """``init_output``: see TrainConfig"""
 INIT_EXPLORATIONS = ("restart", "continue")
@@ -279,8 +281,9 @@ class LearnerConfig:
     """Online Sarsa (eq. 3) or neural-fitted Sarsa (Algorithm 1); two shared MLPs (Sec. II-B)."""
 
     name: str = "sarsa"
-    """``sarsa`` (online, updates after every game) or ``nfs`` (neural-fitted, every nfs_every games);
-    the names are registry.LEARNERS, one conf/algo/<name>.yaml each"""
+    """``sarsa`` (online, updates after every game), ``nfs`` (neural-fitted, every nfs_every games) or
+    ``ppo`` (parameter-shared PPO from TorchRL, a modern baseline: the ppo_* settings); the names are
+    registry.LEARNERS, one conf/algo/<name>.yaml each"""
     hidden: int = 50
     """tanh hidden units, linear output (Table I)"""
     learning_rate: float = 0.001
@@ -311,6 +314,37 @@ class LearnerConfig:
     precision with fused multiply-adds, each rounded once, so the same numbers on every machine; the
     faster) or ``float64`` (separate multiplies and adds in double precision: the published runs,
     whose experiments/ files pin it until the next republish)"""
+    # PPO (algo=ppo, learn/ppo.py, run/ppo.py): hidden, learning_rate and discount above are its own too
+    # (conf/algo/ppo.yaml sets them); the temperature and nfs settings play no part in it. Defaults: the
+    # MAPPO paper's SMAC settings (Yu et al. 2022, "The Surprising Effectiveness of PPO in Cooperative
+    # Multi-Agent Games", Appendix, Tables of common and SMAC hyperparameters) where it has one
+    ppo_depth: int = 2
+    """PPO: hidden layers of every network, each ``hidden`` wide, tanh (MAPPO: 2 layers of 64)"""
+    ppo_lambda: float = 0.95
+    """PPO: GAE's lambda (MAPPO: 0.95)"""
+    ppo_clip: float = 0.2
+    """PPO: the ratio clip epsilon (MAPPO on SMAC: 0.2 on most maps)"""
+    ppo_epochs: int = 5
+    """PPO: passes over each batch (MAPPO on SMAC: 5 on the hard maps, 15 on the easy ones)"""
+    ppo_minibatches: int = 1
+    """PPO: minibatches a pass (MAPPO on SMAC: 1)"""
+    ppo_entropy: float = 0.01
+    """PPO: the entropy bonus' coefficient (MAPPO: 0.01)"""
+    ppo_value_coeff: float = 1.0
+    """PPO: the critic loss' weight (MAPPO: 1)"""
+    ppo_max_grad_norm: float = 10.0
+    """PPO: the gradient's norm is clipped to this (MAPPO: 10)"""
+    ppo_games_per_batch: int = 32
+    """PPO: games played with the same networks before an update (ours: MAPPO collects 3,200 steps a
+    batch on SMAC; 32 3v3 games against builtin are about 1,900 unit steps, 6v6 about 3,800)"""
+    ppo_decision_interval: int = 8
+    """PPO: frames between the units' decisions (SMAC's step_mul of 8, as MAPPO's runs); 0 is the
+    paper's decision points instead (Sec. III-C: when a unit's action completes), at which the units
+    that are still busy have steps without a decision (envs/parallel.py)"""
+    ppo_critic: str = "local"
+    """PPO: ``local`` (IPPO: each unit's value from its own inputs) or ``central`` (MAPPO: from every
+    unit's, TorchRL's centralised MultiAgentMLP; its size then depends on the scenario, so its networks
+    do not carry to another scenario)"""
 
     def check(self, prefix: str = "algo.") -> None:
         one_of(prefix + "name", self.name, registry.LEARNERS)
@@ -328,6 +362,20 @@ class LearnerConfig:
         above(prefix + "init_scale", self.init_scale, 0)
         at_least(prefix + "output_init_scale", self.output_init_scale, 0)
         one_of(prefix + "precision", self.precision, PRECISIONS)
+        count(prefix + "ppo_depth", self.ppo_depth, 1, 16, "hidden layers")
+        within(prefix + "ppo_lambda", self.ppo_lambda, 0.0, 1.0)
+        above(prefix + "ppo_clip", self.ppo_clip, 0)
+        count(prefix + "ppo_epochs", self.ppo_epochs, 1, MAX_PASSES)
+        count(prefix + "ppo_minibatches", self.ppo_minibatches, 1, MAX_PASSES)
+        at_least(prefix + "ppo_entropy", self.ppo_entropy, 0)
+        at_least(prefix + "ppo_value_coeff", self.ppo_value_coeff, 0)
+        above(prefix + "ppo_max_grad_norm", self.ppo_max_grad_norm, 0)
+        count(prefix + "ppo_games_per_batch", self.ppo_games_per_batch, 1, MAX_TRAIN_GAMES, "games")
+        count(prefix + "ppo_decision_interval", self.ppo_decision_interval, 0, MAX_TIME_LIMIT,
+              "frames, or 0 for the paper's decision points")
+        one_of(prefix + "ppo_critic", self.ppo_critic, PPO_CRITICS)
+        if self.name == "ppo" and self.precision != "float32":
+            raise UsageError(f"{prefix}precision={self.precision!r}: algo=ppo computes in float32 (torch) only")
 
 
 # A game's settings (sim/settings.py: each default and where it comes from). Every command that plays

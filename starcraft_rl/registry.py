@@ -18,8 +18,9 @@ ENGINE_SCRIPTS = ("builtin", "legacy_builtin", "builtin_nochase", "builtin_guard
 applies to them (sim/latency.py)"""
 AGENT_PLAYERS = ("evader",)
 """players that drive blue through the agent's controller, not scripts (agent/evader.py): blue only"""
-LEARNERS = ("sarsa", "nfs")
-"""the learners by name: ``sarsa`` (learn/sarsa.py, eq. 3) and ``nfs`` (learn/nfs.py, Algorithm 1);
+LEARNERS = ("sarsa", "nfs", "ppo")
+"""the learners by name: ``sarsa`` (learn/sarsa.py, eq. 3), ``nfs`` (learn/nfs.py, Algorithm 1) and
+``ppo`` (learn/ppo.py, parameter-shared PPO from TorchRL: a modern baseline beside the paper's);
 each has its conf/algo/<name>.yaml, and run/train.py applies the one a run names"""
 RENDER_FORMATS = (".gif", ".mp4", ".html")
 """what viz/replay/render.py draws a recording as (by the suffix of ``out=``)"""

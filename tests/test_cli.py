@@ -95,7 +95,7 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["duel", "+nonsense=1"], "nonsense"),
         (["duel", "seed=0,1"], "--multirun"),
         (["duel", "--cfg", "everything"], "everything"),
-        (["train", "algo=dqn"], "nfs, sarsa"),
+        (["train", "algo=dqn"], "nfs, ppo, sarsa"),
         (["train", "opponent=foo"], "opponent='foo'"),
         (["train", "algo.hidden=0"], "algo.hidden=0"),
         (["train", "algo.precision=float16"], "float64, float32"),

@@ -419,8 +419,11 @@ def _run_dir_key(overrides, multirun: bool) -> str:
 
 
 def _check_run_dir(cfg: config.TrainConfig, run_dir: Path, key: str):
+    from starcraft_rl.learn import needs_torchrl
     from starcraft_rl.run.folder import check_paths, check_run
 
+    if cfg.algo.name == "ppo":
+        needs_torchrl()
     check_paths(cfg, run_dir, key)
     return check_run(cfg, run_dir)
 

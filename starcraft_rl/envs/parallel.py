@@ -231,6 +231,11 @@ class MarineParallelEnv(ParallelEnv):
     def frame(self) -> int:
         return self._frame
 
+    @property
+    def result(self) -> np.ndarray:
+        """The game's result numbers so far (sim/battle.py R_*: outcome, frames, units alive), a copy."""
+        return self._result.copy()
+
     def reset(self, seed: int | None = None, options: dict[str, Any] | None = None):
         if seed is not None:
             check_seed("seed", seed)

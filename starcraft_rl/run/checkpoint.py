@@ -13,7 +13,11 @@ from them plays exactly the games it would play from the checkpoint; float32 wou
 but could turn a near tie between two actions. Beside them, the run's config and game count as
 JSON. ``final_networks`` reads whichever of the two files is further on.
 
-Both are written atomically (temporary file, then rename), so a kill leaves the previous one intact.
+A PPO run (run/ppo.py) keeps TorchRL's modules instead: its checkpoint (the same path) holds the
+actor's, the critic's and the optimizer's state_dicts, and its final networks are ``policy.pt``
+(save_ppo, load_ppo); ``played`` reads the next game of either kind.
+
+All are written atomically (temporary file, then rename), so a kill leaves the previous one intact.
 """
 
 from __future__ import annotations
@@ -69,6 +73,11 @@ def save(path: Path, weights, next_game: int, config: dict, store=None, wall_tim
             "P_idx": torch.from_numpy(P_idx[: cnt[1]].copy()),
             "P_val": torch.from_numpy(P_val[: cnt[1]].copy()),
         }
+    _save_torch(path, blob)
+
+
+def _save_torch(path: Path, blob: dict) -> None:
+    path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
     with open(tmp, "wb") as f:
@@ -78,15 +87,25 @@ def save(path: Path, weights, next_game: int, config: dict, store=None, wall_tim
     os.replace(tmp, path)
 
 
-def load(path: Path) -> dict:
-    """The checkpoint as a dict with numpy ``weights`` (w1, b1, w2, b2); clear error if damaged."""
+def _load_torch(path: Path, what: str = "checkpoint") -> dict:
     try:
         blob = torch.load(path, map_location="cpu", weights_only=True)
     except FileNotFoundError:
-        raise CheckpointError(f"checkpoint '{path}' does not exist") from None
+        raise CheckpointError(f"{what} '{path}' does not exist") from None
     except Exception as e:  # noqa: BLE001 -- torch raises many kinds for a damaged file
-        raise CheckpointError(f"checkpoint '{path}' is damaged or not a starcraft_rl checkpoint ({type(e).__name__})") from None
-    if not isinstance(blob, dict) or blob.get("format") != FORMAT or not all(n in blob for n in NET_NAMES):
+        raise CheckpointError(f"{what} '{path}' is damaged or not a starcraft_rl {what} ({type(e).__name__})") from None
+    if not isinstance(blob, dict):
+        raise CheckpointError(f"{what} '{path}' is not a starcraft_rl {what}")
+    return blob
+
+
+def load(path: Path) -> dict:
+    """The checkpoint as a dict with numpy ``weights`` (w1, b1, w2, b2); clear error if damaged, or
+    if it is a PPO run's (load_ppo reads those)."""
+    blob = _load_torch(path)
+    if blob.get("learner") == PPO_LEARNER:
+        raise CheckpointError(f"checkpoint '{path}' is an algo=ppo run's: {_PPO_ONLY}")
+    if blob.get("format") != FORMAT or not all(n in blob for n in NET_NAMES):
         raise CheckpointError(f"checkpoint '{path}' is not a starcraft_rl checkpoint of format {FORMAT}")
 
     nets = []
@@ -102,6 +121,60 @@ def load(path: Path) -> dict:
         s = blob["store"]
         blob["store"] = tuple(s[k].numpy().copy() for k in ("T", "R", "P_idx", "P_val"))
     return blob
+
+
+def played(path: Path) -> int:
+    """The next game of a checkpoint of either kind (the Q networks' or a PPO run's)."""
+    blob = _load_torch(path)
+    if blob.get("learner") == PPO_LEARNER:
+        blob = _checked_ppo(blob, path, "checkpoint")
+    elif blob.get("format") != FORMAT or "next_game" not in blob:
+        raise CheckpointError(f"checkpoint '{path}' is not a starcraft_rl checkpoint of format {FORMAT}")
+    return int(blob["next_game"])
+
+
+# --- PPO runs (run/ppo.py): torch state_dicts of TorchRL's modules, not the four weight arrays ---------
+PPO_LEARNER = "ppo"
+PPO_FORMAT = 1
+POLICY_FILE = "policy.pt"
+"""a PPO run's final networks (save_ppo without an optimizer)"""
+PPO_KEYS = ("actor", "critic")
+_PPO_ONLY = ("its networks are TorchRL modules, which scrl train algo=ppo reads; the commands that play a "
+             "run's networks (evaluate, replay, inspect, init= of sarsa and nfs) take algo=sarsa and algo=nfs runs")
+
+
+def save_ppo(path: Path, games: int, config: dict, modules: dict, optimizer: dict | None = None,
+             wall_time_s: float = 0.0) -> None:
+    """A PPO run's networks after ``games`` games: ``modules`` the actor's and the critic's
+    state_dicts (PPO_KEYS); a checkpoint has the optimizer's state and the seconds spent too (the
+    final networks, POLICY_FILE, have neither). Atomic, as the others."""
+    blob = {"format": PPO_FORMAT, "learner": PPO_LEARNER, "version": __version__, "next_game": int(games),
+            "config": config, **{k: modules[k] for k in PPO_KEYS}}
+    if optimizer is not None:
+        blob["optimizer"] = optimizer
+        blob["wall_time_s"] = float(wall_time_s)
+    _save_torch(path, blob)
+
+
+def _checked_ppo(blob: dict, path: Path, what: str) -> dict:
+    if blob.get("learner") != PPO_LEARNER or blob.get("format") != PPO_FORMAT or not all(k in blob for k in PPO_KEYS):
+        raise CheckpointError(f"{what} '{path}' is not an algo=ppo run's networks of format {PPO_FORMAT}")
+    return blob
+
+
+def load_ppo(path: Path) -> dict:
+    """A PPO checkpoint or final networks (save_ppo) as saved; CheckpointError in one line otherwise."""
+    return _checked_ppo(_load_torch(path, "networks"), path, "networks")
+
+
+def final_ppo(run_dir: Path, key: str = "init") -> dict:
+    """The networks a PPO run folder ends with: its POLICY_FILE or its last checkpoint, whichever is
+    further on; CheckpointError saying what it lacks."""
+    run_dir = Path(run_dir)
+    found = [load_ppo(p) for p in (run_dir / POLICY_FILE, run_dir / CHECKPOINT) if p.is_file()]
+    if not found:
+        raise CheckpointError(f"{key}='{run_dir}' holds no algo=ppo networks ({POLICY_FILE} or {CHECKPOINT.as_posix()})")
+    return max(found, key=lambda b: int(b["next_game"]))
 
 
 def save_weights(path: Path, weights, games: int, config: dict, temperature_offset: int = 0) -> None:
@@ -143,7 +216,7 @@ def networks_file(run: str | Path, key: str = "run") -> Path:
     """The file holding a run folder's networks (its weights.npz, else its last checkpoint);
     UsageError (one line) saying what the folder lacks."""
     run_dir = Path(run)
-    for path in (run_dir / WEIGHTS_FILE, run_dir / CHECKPOINT):
+    for path in (run_dir / WEIGHTS_FILE, run_dir / POLICY_FILE, run_dir / CHECKPOINT):
         if path.is_file():
             return path
     if games_file(run_dir).is_file() or (run_dir / "summary.json").is_file():
@@ -184,6 +257,8 @@ def final_networks(run_dir: Path, key: str = "run") -> Networks:
         networks_file(run_dir, key)
     except ValueError as e:
         raise CheckpointError(str(e)) from None
+    if (run_dir / POLICY_FILE).is_file():
+        raise CheckpointError(f"{key}='{run_dir}' is an algo=ppo run: {_PPO_ONLY}")
     found = []
     if (run_dir / WEIGHTS_FILE).is_file():
         weights, meta = load_weights(run_dir / WEIGHTS_FILE)

@@ -466,7 +466,7 @@ def check_init(cfg: TrainConfig) -> None:
     if summary is None or not summary.get("complete") or summary.get("games") != summary.get("games_target", summary.get("games")):
         recorded = recorded_identity(init)[0] or {}
         try:
-            played = int(checkpoint.load(init / CHECKPOINT)["next_game"]) if (init / CHECKPOINT).exists() else 0
+            played = checkpoint.played(init / CHECKPOINT) if (init / CHECKPOINT).exists() else 0
         except checkpoint.CheckpointError:
             played = 0  # damaged: unfinished all the same
         target = recorded.get("games")
@@ -513,7 +513,7 @@ def check_run(cfg: TrainConfig, run_dir: Path) -> RunState:
     damaged = f"{where} is damaged, nothing was changed:"
     if (run_dir / CHECKPOINT).exists():
         try:
-            played = int(checkpoint.load(run_dir / CHECKPOINT)["next_game"])
+            played = checkpoint.played(run_dir / CHECKPOINT)
         except checkpoint.CheckpointError as e:
             raise RunFolderError(f"{damaged} {e}") from None
         if not csv.exists():

@@ -2,8 +2,9 @@
 
 config -> the run folder checked and locked (run/folder.py) -> networks (fresh, from ``init``, or
 resumed) -> games one by one in the agent's compiled loop (agent/controller.py) -> the learner's update (online Sarsa
-after every game, NFS every ``nfs_every`` games) -> games.csv rows and checkpoints -> at the
-target, weights.npz and summary.json. Ctrl-C lets the game under way finish, saves a checkpoint
+after every game, NFS every ``nfs_every`` games; algo=ppo: run/ppo.py's PPOTrainer, TorchRL's rollouts
+and PPO every ``ppo_games_per_batch`` games) -> games.csv rows and checkpoints -> at the target, the
+final networks (weights.npz; a PPO run's policy.pt) and summary.json. Ctrl-C lets the game under way finish, saves a checkpoint
 there and raises ``TrainingInterrupted``; the same call resumes it.
 """
 
@@ -23,6 +24,7 @@ from starcraft_rl.agent.controller import make_setup, play_agent_game
 from starcraft_rl.agent.params import agent_params
 from starcraft_rl.compile_cache import compiling
 from starcraft_rl.config import TrainConfig
+from starcraft_rl.learn import needs_torchrl
 from starcraft_rl.learn.exploration import POLICY_BOLTZMANN, temperature
 from starcraft_rl.learn.nfs import nfs_fit
 from starcraft_rl.learn.qnet import Weights, init_weights
@@ -159,6 +161,13 @@ class Trainer:
         return GameRow(game, int(res[R_OUTCOME] > 0.5), int(res[R_OUTCOME] == 0.0), int(res[R_FRAMES]),
                        int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), float(reward), tau, int(decisions))
 
+    def finish(self, games: int) -> None:
+        """The final networks (weights.npz) at the run's target."""
+        config = dataclasses.asdict(self.cfg)
+        config["init"] = runlog.recorded_init(self.cfg.init, self.run_dir)
+        checkpoint.save_weights(self.run_dir / checkpoint.WEIGHTS_FILE, self.weights, games, config,
+                                self.temperature_offset)
+
     def save(self, wall_time_s: float | None = None) -> None:
         """A checkpoint at ``next_game``, with the seconds spent on all games before it."""
         config = dataclasses.asdict(self.cfg)
@@ -166,6 +175,16 @@ class Trainer:
         checkpoint.save(self.run_dir / checkpoint.CHECKPOINT, self.weights, self.next_game, config,
                         self.store if self.cfg.algo.name == "nfs" else None,
                         self.wall_before if wall_time_s is None else wall_time_s, self.temperature_offset)
+
+
+def make_trainer(cfg: TrainConfig, run_dir: Path):
+    """The run's state between games: Trainer (sarsa, nfs), or run/ppo.py's PPOTrainer (ppo, whose
+    torch and TorchRL are imported only then)."""
+    if cfg.algo.name == "ppo":
+        from starcraft_rl.run.ppo import PPOTrainer
+
+        return PPOTrainer(cfg, run_dir)
+    return Trainer(cfg, run_dir)
 
 
 def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:
@@ -178,6 +197,8 @@ def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:
     Raises TrainingInterrupted after a Ctrl-C (checkpoint saved at the last finished game).
     """
     cfg.check()
+    if cfg.algo.name == "ppo":
+        needs_torchrl()  # before the folder is touched
     run_dir = Path(run_dir)
     runlog.check_paths(cfg, run_dir)
     if runlog.check_run(cfg, run_dir).status == "complete":
@@ -187,7 +208,7 @@ def train(cfg: TrainConfig, run_dir: Path, progress=None) -> dict:
         if state.status == "complete":
             return runlog.read_summary(run_dir)
         with _StopOnInterrupt() as stop:
-            trainer = Trainer(cfg, run_dir)
+            trainer = make_trainer(cfg, run_dir)
             _begin(cfg, run_dir, trainer)
             if progress is None and cfg.progress:
                 with progress_bar(f"{cfg.scenario} {cfg.algo.name} seed {cfg.seed}") as bar:
@@ -337,10 +358,7 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: in
             f"stopped after game {done} of {cfg.games}; run folder '{run_dir}' saved there, "
             "and the same command resumes it"
         )
-    config = dataclasses.asdict(cfg)
-    config["init"] = runlog.recorded_init(cfg.init, run_dir)
-    checkpoint.save_weights(run_dir / checkpoint.WEIGHTS_FILE, trainer.weights, cfg.games, config,
-                            trainer.temperature_offset)
+    trainer.finish(cfg.games)
     summary = {
         "games": cfg.games,
         "games_target": cfg.games,
@@ -354,7 +372,7 @@ def _train(cfg: TrainConfig, run_dir: Path, trainer: Trainer, progress, stop: in
         "algo": cfg.algo.name,
         "seed": cfg.seed,
         "opponent": cfg.opponent,
-        "init": config["init"],
+        "init": runlog.recorded_init(cfg.init, run_dir),
         "version": __version__,
         "machine": machine(),
     }

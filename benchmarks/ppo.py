@@ -1,0 +1,85 @@
+"""PPO's speed on one core (algo=ppo, issue 27): games a second of a 3v3 run against builtin with
+conf/algo/ppo.yaml's settings, and where its time goes.
+
+Over a run's first GAMES games (default 320, ten updates of 32 games), in a scratch folder, by the
+clock (CPU time beside it), the time split into:
+
+- our environment's step (envs/parallel.py: the frames played and the observations written, compiled);
+- the rest of TorchRL's PettingZoo wrapper step (the dicts turned into tensordicts, the masks);
+- the actor's forward pass (the sampling included);
+- the PPO updates (GAE, the epochs' passes);
+- the rest (TorchRL's rollout loop, resets, games.csv, checkpoints).
+
+``python -m benchmarks.ppo [GAMES]``.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+
+def _timed(fn, bucket: dict, key: str):
+    def wrapper(*args, **kwargs):
+        t = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            bucket[key] += time.perf_counter() - t
+    return wrapper
+
+
+def main(games: int = 320) -> None:
+    import yaml
+
+    from starcraft_rl.conf import conf_dir
+    from starcraft_rl.config import LearnerConfig, TrainConfig
+    from starcraft_rl.learn import ppo
+    from starcraft_rl.run import train as train_mod
+    from starcraft_rl.run.ppo import PPOTrainer
+
+    algo = LearnerConfig(**yaml.safe_load((conf_dir() / "algo" / "ppo.yaml").read_text()))  # scrl train algo=ppo's
+    with tempfile.TemporaryDirectory() as tmp:
+        cfg = TrainConfig(scenario="3v3", algo=algo, opponent="builtin", games=games, progress=False,
+                          checkpoint_every=1000, runs=tmp)
+        run = Path(tmp) / "run"
+        t = {"env": 0.0, "wrapper": 0.0, "actor": 0.0, "update": 0.0}
+
+        def make(cfg, run_dir):
+            trainer = PPOTrainer(cfg, run_dir)
+            trainer.base.step = _timed(trainer.base.step, t, "env")
+            trainer.env._step = _timed(trainer.env._step, t, "wrapper")
+            trainer.modules.actor.forward = _timed(trainer.modules.actor.forward, t, "actor")
+            return trainer
+
+        update = ppo.update
+        ppo.update = _timed(update, t, "update")
+        make_trainer = train_mod.make_trainer
+        train_mod.make_trainer = make
+        try:
+            wall, cpu = time.perf_counter(), time.process_time()
+            train_mod.train(cfg, run)  # the environment compiles in make (cached after the first time)
+            wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+        finally:
+            ppo.update = update
+            train_mod.make_trainer = make_trainer
+        summary = json.loads((run / "summary.json").read_text())
+        assert len((run / "games.csv").read_text().splitlines()) - 1 == games
+    played = summary["wall_time_s"]
+    t["wrapper"] -= t["env"]
+    rest = played - sum(t.values())
+    print(f"3v3 PPO against builtin, {games} games, {games // algo.ppo_games_per_batch} updates, one thread")
+    print(f"  games a second: {games / played:.1f} (the run's own clock, compiling left out; "
+          f"{wall:.1f} s wall and {cpu:.1f} s CPU for the whole call)")
+    print(f"  a 50,000-game run at this rate: {50000 / (games / played) / 60:.0f} min")
+    for key, what in (("env", "our environment's steps"), ("wrapper", "TorchRL's wrapper around them"),
+                      ("actor", "the actor's forward passes"), ("update", "the PPO updates")):
+        print(f"  {what:32s} {1000 * t[key] / games:7.1f} ms a game  {100 * t[key] / played:5.1f} %")
+    print(f"  {'the rest (rollout loop, resets, log)':32s} {1000 * rest / games:7.1f} ms a game  {100 * rest / played:5.1f} %")
+
+
+if __name__ == "__main__":
+    main(*(int(a) for a in sys.argv[1:2]))

@@ -1,0 +1,159 @@
+"""Parameter-shared PPO (IPPO; MAPPO's centralised critic with ``algo.ppo_critic=central``), built from
+TorchRL's parts: ``MultiAgentMLP`` with shared parameters, ``ProbabilisticActor`` over a
+``MaskedCategorical``, ``ClipPPOLoss`` and its GAE (Schulman et al. 2017; de Witt et al. 2020 for
+IPPO, Yu et al. 2022 for MAPPO). The run around it (games, checkpoints, games.csv) is run/ppo.py.
+
+The networks read the environment's observation (envs/parallel.py): for each learning unit, one
+input row per candidate action, row 0 "evade" and row 1 + k "attack enemy k", the paper's inputs
+(Sec. II-B). The actor scores each row as the paper's agent does, one network for evade and one for
+every attack (Sec. II-B: "two neural networks", shared by all units), and samples from the softmax of
+the scores over the allowed actions; so it fits every scenario up to ``agent.max_units`` enemies and
+carries from 3v3 to 6v6 unchanged (Sec. III-F). The critic reads the evade row (the unit's own view,
+without a candidate's entries); ``central`` reads every unit's (TorchRL's ``centralized=True``, as its
+MAPPO examples do), and its input then depends on the number of units.
+
+What TorchRL lacks, written here once: the loss over the samples that count. ``ClipPPOLoss``
+averages over every entry, but an entry of a dead unit (masked by the wrapper) is no sample, and a
+step in which a unit was busy (its action ignored by the environment: phase one's rule or an action
+still under way) is no decision of the policy: so the loss is computed per entry
+(``reduction="none"``) and averaged here over the live, deciding entries (actor and entropy) and the
+live entries (critic); the advantages are normalised over the deciding entries (MAPPO's
+normalisation, which TorchRL's ``normalize_advantage`` would take over all entries).
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import NamedTuple
+
+import torch
+from torch import nn
+
+GROUP = "marine"
+"""the group name TorchRL's PettingZoo wrapper gives our agents (marine_0, marine_1, ...)"""
+OBSERVATION = (GROUP, "observation", "observation")
+ACTION_MASK = (GROUP, "action_mask")
+PRESENT = (GROUP, "mask")
+"""the wrapper's per-agent mask: the unit is alive going into the step (use_mask=True)"""
+BUSY = (GROUP, "info", "busy")
+REWARD = (GROUP, "reward")
+"""a unit's reward of a step (under "next" in a rollout)"""
+
+
+def quiet_torchrl() -> None:
+    """TorchRL warns on every PettingZoo version but the one it was tested with (1.24.3); ours passes
+    PettingZoo's API tests and TorchRL's rollouts (tests/test_envs.py), so the warning says nothing."""
+    warnings.filterwarnings("ignore", message="PettingZoo in TorchRL is tested", category=UserWarning)
+
+
+def _mlp(n_in: int, n_agents: int, hidden: int, depth: int, centralized: bool = False):
+    from torchrl.modules import MultiAgentMLP
+
+    return MultiAgentMLP(n_in, 1, n_agents, centralized=centralized, share_params=True, depth=depth,
+                         num_cells=hidden, activation_class=nn.Tanh)
+
+
+class CandidateScores(nn.Module):
+    """logits[..., i, k]: the evade network on row 0 and the attack network on rows 1.., per unit i;
+    ``allowed`` is the action mask with evade always allowed (a dead unit's mask would allow nothing,
+    and a categorical over nothing is undefined; its sample is masked out of the loss)."""
+
+    def __init__(self, d: int, n_agents: int, hidden: int, depth: int):
+        super().__init__()
+        self.evade = _mlp(d, n_agents, hidden, depth)
+        self.attack = _mlp(d, n_agents, hidden, depth)
+
+    def forward(self, obs: torch.Tensor, mask: torch.Tensor):
+        # MultiAgentMLP wants the agents second to last: [..., candidates, agents, inputs]
+        evade = self.evade(obs[..., 0, :])  # [..., agents, 1]
+        attack = self.attack(obs[..., 1:, :].transpose(-3, -2)).squeeze(-1).transpose(-1, -2)  # [..., agents, M]
+        allowed = mask.clone()
+        allowed[..., 0] = True
+        return torch.cat([evade, attack], -1), allowed
+
+
+class StateValue(nn.Module):
+    """V of each unit from the evade rows: its own (local) or every unit's (central)."""
+
+    def __init__(self, d: int, n_agents: int, hidden: int, depth: int, central: bool):
+        super().__init__()
+        self.value = _mlp(d, n_agents, hidden, depth, centralized=central)
+
+    def forward(self, obs: torch.Tensor):
+        return self.value(obs[..., 0, :])
+
+
+class Modules(NamedTuple):
+    actor: nn.Module
+    """a ProbabilisticActor: writes (GROUP, "action") and its log-probability"""
+    critic: nn.Module
+    """a TensorDictModule: writes (GROUP, "state_value")"""
+    loss: nn.Module
+    """ClipPPOLoss with reduction "none" and a GAE value estimator"""
+
+
+def make_modules(n_agents: int, n_actions: int, d: int, algo) -> Modules:
+    """The actor, the critic and the loss for ``n_agents`` units, ``n_actions`` = 1 + max_units and
+    ``d`` inputs a row, with ``algo``'s settings (LearnerConfig: hidden, ppo_*). Parameters are
+    initialised from torch's global generator: seed it first (run/ppo.py does, from the run seed)."""
+    from tensordict.nn import TensorDictModule
+    from torchrl.modules import MaskedCategorical, ProbabilisticActor
+    from torchrl.objectives import ClipPPOLoss, ValueEstimators
+
+    depth = algo.ppo_depth
+    scores = TensorDictModule(CandidateScores(d, n_agents, algo.hidden, depth), in_keys=[OBSERVATION, ACTION_MASK],
+                              out_keys=[(GROUP, "logits"), (GROUP, "allowed")])
+    actor = ProbabilisticActor(scores, in_keys={"logits": (GROUP, "logits"), "mask": (GROUP, "allowed")},
+                               out_keys=[(GROUP, "action")], distribution_class=MaskedCategorical,
+                               return_log_prob=True, log_prob_key=(GROUP, "sample_log_prob"))
+    critic = TensorDictModule(StateValue(d, n_agents, algo.hidden, depth, algo.ppo_critic == "central"),
+                              in_keys=[OBSERVATION], out_keys=[(GROUP, "state_value")])
+    loss = ClipPPOLoss(actor, critic, clip_epsilon=algo.ppo_clip, entropy_coeff=algo.ppo_entropy,
+                       critic_coeff=algo.ppo_value_coeff, loss_critic_type="smooth_l1",
+                       normalize_advantage=False, reduction="none")
+    loss.set_keys(reward=REWARD, action=(GROUP, "action"), sample_log_prob=(GROUP, "sample_log_prob"),
+                  value=(GROUP, "state_value"), done=(GROUP, "done"), terminated=(GROUP, "terminated"))
+    loss.make_value_estimator(ValueEstimators.GAE, gamma=algo.discount, lmbda=algo.ppo_lambda)
+    return Modules(actor, critic, loss)
+
+
+def _masked_mean(x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    x = x.reshape(mask.shape)
+    return (x * mask).sum() / mask.sum().clamp(min=1)
+
+
+def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, generator: torch.Generator) -> dict:
+    """PPO on ``data``, whole episodes concatenated along time (a TensorDict of batch [T] from
+    TorchRL's rollouts): GAE once, then ``algo.ppo_epochs`` passes over ``algo.ppo_minibatches``
+    minibatches of steps (drawn by ``generator``), each an Adam step on the masked loss, the gradient
+    clipped to ``algo.ppo_max_grad_norm``. Returns the last pass's mean losses."""
+    loss = modules.loss
+    with torch.no_grad():
+        loss.value_estimator(data, params=loss.critic_network_params, target_params=loss.target_critic_network_params)
+    live = data.get(PRESENT)  # [T, agents]
+    deciding = live & (data.get(BUSY) < 0.5)
+    adv = data.get("advantage")  # [T, agents, 1]
+    flat = adv.squeeze(-1)[deciding]
+    if flat.numel() > 1:
+        data.set("advantage", (adv - flat.mean()) / (flat.std() + 1e-8))
+    data.set("_live", live)
+    data.set("_deciding", deciding)
+    params = [p for group in optimizer.param_groups for p in group["params"]]
+    n = data.batch_size[0]
+    stats: dict[str, float] = {}
+    for _ in range(algo.ppo_epochs):
+        order = torch.randperm(n, generator=generator)
+        for idx in order.tensor_split(min(algo.ppo_minibatches, n)):
+            batch = data[idx]
+            out = loss(batch)
+            dec, liv = batch.get("_deciding"), batch.get("_live")
+            objective = _masked_mean(out["loss_objective"], dec)
+            entropy = _masked_mean(out["loss_entropy"], dec)
+            critic = _masked_mean(out["loss_critic"], liv)
+            total = objective + entropy + critic
+            optimizer.zero_grad()
+            total.backward()
+            torch.nn.utils.clip_grad_norm_(params, algo.ppo_max_grad_norm)
+            optimizer.step()
+            stats = {"loss_objective": objective.item(), "loss_entropy": entropy.item(), "loss_critic": critic.item()}
+    return stats
