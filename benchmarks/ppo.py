@@ -4,9 +4,10 @@ conf/algo/ppo.yaml's settings, and where its time goes.
 Over a run's first GAMES games (default 320, ten updates of 32 games), in a scratch folder, by the
 clock (CPU time beside it), the time split into:
 
-- our environment's step (envs/parallel.py: the frames played and the observations written, compiled);
-- the rest of TorchRL's PettingZoo wrapper step (the dicts turned into tensordicts, the masks);
-- the actor's forward pass (the sampling included);
+- our environment's steps (envs/parallel.py step_arrays: the frames played and the observations
+  written, compiled), every game's;
+- the rest of the batched environment's step (envs/batched.py: the games' arrays into one tensordict);
+- the actor's forward pass and the sampling (learn/ppo.py GameSampler);
 - the PPO updates (GAE, the epochs' passes);
 - the rest (TorchRL's rollout loop, resets, games.csv, checkpoints).
 
@@ -32,6 +33,17 @@ def _timed(fn, bucket: dict, key: str):
     return wrapper
 
 
+class _TimedSampler:
+    def __init__(self, inner, bucket: dict):
+        self.inner, self.bucket = inner, bucket
+
+    def reset(self, seeds):
+        self.inner.reset(seeds)
+
+    def __call__(self, td):
+        return _timed(self.inner, self.bucket, "actor")(td)
+
+
 def main(games: int = 320) -> None:
     import yaml
 
@@ -50,9 +62,10 @@ def main(games: int = 320) -> None:
 
         def make(cfg, run_dir):
             trainer = PPOTrainer(cfg, run_dir)
-            trainer.base.step = _timed(trainer.base.step, t, "env")
+            for game in trainer.env.games:
+                game.step_arrays = _timed(game.step_arrays, t, "env")
             trainer.env._step = _timed(trainer.env._step, t, "wrapper")
-            trainer.modules.actor.forward = _timed(trainer.modules.actor.forward, t, "actor")
+            trainer.sampler = _TimedSampler(trainer.sampler, t)
             return trainer
 
         update = ppo.update
@@ -75,8 +88,8 @@ def main(games: int = 320) -> None:
     print(f"  games a second: {games / played:.1f} (the run's own clock, compiling left out; "
           f"{wall:.1f} s wall and {cpu:.1f} s CPU for the whole call)")
     print(f"  a 50,000-game run at this rate: {50000 / (games / played) / 60:.0f} min")
-    for key, what in (("env", "our environment's steps"), ("wrapper", "TorchRL's wrapper around them"),
-                      ("actor", "the actor's forward passes"), ("update", "the PPO updates")):
+    for key, what in (("env", "our environment's steps"), ("wrapper", "the batched env around them"),
+                      ("actor", "the actor (scores, sampling)"), ("update", "the PPO updates")):
         print(f"  {what:32s} {1000 * t[key] / games:7.1f} ms a game  {100 * t[key] / played:5.1f} %")
     print(f"  {'the rest (rollout loop, resets, log)':32s} {1000 * rest / games:7.1f} ms a game  {100 * rest / played:5.1f} %")
 

@@ -336,7 +336,8 @@ class LearnerConfig:
     """PPO: the gradient's norm is clipped to this (MAPPO: 10)"""
     ppo_games_per_batch: int = 32
     """PPO: games played with the same networks before an update (ours: MAPPO collects 3,200 steps a
-    batch on SMAC; 32 3v3 games against builtin are about 1,900 unit steps, 6v6 about 3,800)"""
+    batch on SMAC; the first 32 games of a run against builtin hold 1,238 live unit-steps at 3v3 and
+    2,280 at 6v6, seed 0)"""
     ppo_decision_interval: int = 8
     """PPO: frames between the units' decisions (SMAC's step_mul of 8, as MAPPO's runs); 0 is the
     paper's decision points instead (Sec. III-C: when a unit's action completes), at which the units

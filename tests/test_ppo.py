@@ -97,6 +97,16 @@ def test_ctrl_c_in_a_batch_resumes_to_exactly_the_uninterrupted_run(finished, tm
     assert all(torch.equal(a[k], b[k]) for k in a)
 
 
+def test_a_run_stopped_inside_a_batch_and_extended_ends_as_one_long_run(finished, tmp_path):
+    run = tmp_path / "run"
+    train(cfg(games=6), run)  # its last batch, games 4-7, half played
+    train(cfg(), run)
+    straight, _ = finished
+    assert (run / "games.csv").read_bytes() == (straight / "games.csv").read_bytes()
+    a, b = actor_params(straight), actor_params(run)
+    assert all(torch.equal(a[k], b[k]) for k in a)
+
+
 def test_3v3_networks_start_a_6v6_run(finished, tmp_path):
     run, _ = finished
     six = tmp_path / "six"
@@ -130,6 +140,13 @@ def test_bad_ppo_settings_are_refused_naming_the_key(key, value):
 
 
 # --- the loss: learn/ppo.py's masked means against TorchRL's own reduction ------------------------------
+def _modules(seed: int):
+    from starcraft_rl.agent.layout import input_size
+
+    torch.manual_seed(seed)
+    return ppo.make_modules(3, 7, input_size(9, 6), ppo_algo, 3)
+
+
 def _batch(seed: int, games: int = 3):
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
     from torchrl.envs.utils import ExplorationType, set_exploration_type
@@ -139,8 +156,7 @@ def _batch(seed: int, games: int = 3):
     ppo.quiet_torchrl()
     env = PettingZooWrapper(MarineParallelEnv("3v3", "builtin", seed, decision_interval=8), use_mask=True,
                             done_on_any=False, categorical_actions=True)
-    torch.manual_seed(seed)
-    modules = ppo.make_modules(3, 7, env.observation_spec[ppo.OBSERVATION].shape[-1], ppo_algo)
+    modules = _modules(seed)
     with torch.no_grad(), set_exploration_type(ExplorationType.RANDOM):
         episodes = [env.rollout(1000, modules.actor, auto_reset=False, tensordict=env.reset(options={"game": g}),
                                 break_when_any_done=True) for g in range(games)]
@@ -169,12 +185,12 @@ def test_gae_and_the_per_sample_losses_are_the_known_answers():
     for t in reversed(range(v.shape[0])):
         after = r[t] + g * v_next[t] * (1 - term[t]) - v[t] + g * lam * (1 - done[t]) * after
         want[t] = after
-    adv = data.get("advantage").squeeze(-1)
+    adv = data.get(ppo.ADVANTAGE).squeeze(-1)
     assert torch.allclose(adv[live], want[live], atol=1e-5)
     out = loss(data)
     # before any update the new policy is the old one: ratio 1, so the clipped objective is -A
     assert torch.allclose(out["loss_objective"], -adv, atol=1e-5)
-    target = data.get("value_target").squeeze(-1)
+    target = data.get((ppo.GROUP, "value_target")).squeeze(-1)
     huber = torch.nn.functional.smooth_l1_loss(v, target, reduction="none")
     assert torch.allclose(out["loss_critic"], ppo_algo.ppo_value_coeff * huber, atol=1e-6)
     # TorchRL's reduction="mean" is the plain mean of these entries: ours keeps the entries that count
@@ -200,6 +216,63 @@ def test_masked_samples_play_no_part_in_the_update():
         ppo.update(m, opt, d, dataclasses.replace(ppo_algo, ppo_epochs=1, ppo_minibatches=1), torch.Generator().manual_seed(0))
         grads.append([p.grad.clone() for p in m.actor.parameters()])
     assert all(torch.allclose(a, b, atol=1e-6) for a, b in zip(*grads))
+
+
+# --- the batched environment plays exactly the games TorchRL's PettingZoo wrapper plays ----------------
+def _wrapper_game(seed: int, game: int, modules):
+    from torchrl.envs.libs.pettingzoo import PettingZooWrapper
+
+    from starcraft_rl.envs.parallel import MarineParallelEnv
+    from starcraft_rl.run.ppo import PPO_STREAM, torch_seed
+
+    env = PettingZooWrapper(MarineParallelEnv("3v3", "builtin", seed, decision_interval=8), use_mask=True,
+                            done_on_any=False, categorical_actions=True)
+    sampler = ppo.GameSampler(modules.actor)
+    sampler.reset([torch_seed(seed, game, PPO_STREAM)])
+    with torch.no_grad():
+        return env.rollout(1000, sampler, auto_reset=False, tensordict=env.reset(options={"game": game}),
+                           break_when_any_done=True)
+
+
+def _batched_games(seed: int, games: list[int], modules, slots: int = 4):
+    from starcraft_rl.envs.batched import MarineBatchEnv
+    from starcraft_rl.envs.parallel import MarineParallelEnv
+    from starcraft_rl.run.ppo import PPO_STREAM, torch_seed
+
+    env = MarineBatchEnv(lambda: MarineParallelEnv("3v3", "builtin", seed, decision_interval=8), slots)
+    env.next_games = games
+    sampler = ppo.GameSampler(modules.actor)
+    sampler.reset([torch_seed(seed, g, PPO_STREAM) for g in games] + [0] * (slots - len(games)))
+    with torch.no_grad():
+        return env, env.rollout(1000, sampler, auto_reset=False, tensordict=env.reset(), break_when_any_done=True)
+
+
+KEYS = (ppo.OBSERVATION, ppo.ACTION_MASK, ppo.PRESENT, ppo.BUSY, (ppo.GROUP, "action"), (ppo.GROUP, "sample_log_prob"),
+        ("next", *ppo.OBSERVATION), ("next", *ppo.PRESENT), ("next", *ppo.BUSY), ("next", *ppo.REWARD),
+        ("next", ppo.GROUP, "terminated"), ("next", ppo.GROUP, "truncated"), ("next", ppo.GROUP, "done"))
+
+
+def test_the_batched_environment_plays_the_wrappers_games_whatever_shares_its_steps():
+    modules = _modules(0)
+    env, batched = _batched_games(7, [20, 21, 22], modules)
+    for slot, game in enumerate((20, 21, 22)):
+        alone = _wrapper_game(7, game, modules)
+        t = alone.batch_size[0]
+        for key in KEYS:
+            a, b = alone.get(key), batched.get(key)[:t, slot]
+            # the scores of a float32 product of another shape may round otherwise in the last bits
+            assert torch.equal(a, b) if key != (ppo.GROUP, "sample_log_prob") else torch.allclose(a, b, atol=1e-5), (game, key)
+        # after its end a game's units are out of the steps: masked, done
+        assert not batched.get(("next", *ppo.PRESENT))[t - 1:, slot].any()
+        assert batched.get(("next", ppo.GROUP, "done"))[t - 1:, slot].all()
+        assert env.games[slot].over and env.games[slot].game == game
+    assert not batched.get(ppo.PRESENT)[:, 3].any()  # the slot without a game
+    # game 22 in another slot, beside other games: the same episode
+    _, again = _batched_games(7, [22], modules, slots=2)
+    t = _wrapper_game(7, 22, modules).batch_size[0]
+    for key in KEYS:
+        a, b = again.get(key)[:t, 0], batched.get(key)[:t, 2]
+        assert torch.equal(a, b) if key != (ppo.GROUP, "sample_log_prob") else torch.allclose(a, b, atol=1e-5), key
 
 
 def test_scrl_train_algo_ppo_runs_from_the_command_line(tmp_path):

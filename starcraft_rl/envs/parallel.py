@@ -79,7 +79,7 @@ in sim/battle.py, for centralised critics.
 
 from __future__ import annotations
 
-from typing import Any, ClassVar
+from typing import Any, ClassVar, NamedTuple
 
 import gymnasium
 import numba
@@ -125,6 +125,19 @@ def _bound(dispatcher, *args):
         return dispatcher.overloads[sig].entry_point
     except (AttributeError, KeyError):  # pragma: no cover - another numba version
         return dispatcher
+
+
+class StepArrays(NamedTuple):
+    """One step of MarineParallelEnv.step_arrays, unit by unit (n_blue,); a unit not in the step
+    (dead before it) has 0 and False everywhere."""
+
+    rewards: np.ndarray  # float64: paid in this step
+    terminated: np.ndarray  # bool
+    truncated: np.ndarray  # bool
+    present: np.ndarray  # bool: still in the game after the step (env.agents)
+    busy: np.ndarray  # float32: info["busy"]
+    invalid: np.ndarray  # bool: info["invalid_action"]
+    over: bool  # the game has ended
 
 
 class MarineParallelEnv(ParallelEnv):
@@ -213,6 +226,7 @@ class MarineParallelEnv(ParallelEnv):
         self._frame = 0
         self._over = False
         self._mask = np.zeros((n_b, self._n_actions), dtype=np.int8)
+        self._present = np.zeros(n_b, dtype=np.bool_)
 
     # --- spaces --------------------------------------------------------------------------------
     def observation_space(self, agent: str) -> gymnasium.spaces.Space:
@@ -242,7 +256,42 @@ class MarineParallelEnv(ParallelEnv):
             self._seed = int(seed)
             self._game = -1
         options = options or {}
-        self._game = int(options["game"]) if "game" in options else self._game + 1
+        game = int(options["game"]) if "game" in options else self._game + 1
+        obs, mask = self._fresh()
+        present, _ = self.reset_arrays(game, obs, mask)
+        self.agents = [a for a in self.possible_agents if present[self._index[a]]]
+        return self._dicts(self.agents, obs, mask), {a: self._info(a, False) for a in self.agents}
+
+    def step(self, actions: dict[str, Any]):
+        if not self.agents:
+            return {}, {}, {}, {}, {}
+        present = list(self.agents)
+        chosen = np.full(self._n_b, -1, dtype=np.int64)
+        for a in present:
+            i = self._index[a]
+            if not self._ag.ready[i]:
+                continue
+            if a not in actions:
+                raise ValueError(f"{a} must act in this step (info['busy'] is False) but has no action")
+            chosen[i] = int(actions[a])
+        obs, mask = self._fresh()
+        s = self.step_arrays(chosen, obs, mask)
+        rewards, terminations, truncations, infos = {}, {}, {}, {}
+        for a in present:
+            i = self._index[a]
+            rewards[a] = float(s.rewards[i])
+            terminations[a] = bool(s.terminated[i])
+            truncations[a] = bool(s.truncated[i])
+            infos[a] = self._info(a, bool(s.invalid[i]))
+        self.agents = [a for a in present if s.present[self._index[a]]]
+        return self._dicts(present, obs, mask), rewards, terminations, truncations, infos
+
+    # --- the same as arrays (envs/batched.py plays several games so) ---------------------------------
+    def reset_arrays(self, game: int, obs: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Start episode ``game`` of this env's seed; write every living unit's observation and action
+        mask into ``obs`` (n_blue, 1 + M, D) and ``mask`` (n_blue, 1 + M), zero on entry; returns
+        (present, busy): bool (n_blue,), the units in the game, and each one's ``info["busy"]``."""
+        self._game = int(game)
         self._start_game(self._seed, self._game, self._setup.game, self._b)
         self._frame = 0
         self._over = False
@@ -251,27 +300,22 @@ class MarineParallelEnv(ParallelEnv):
         # until the first must
         self._frame, why = self._advance(interval=0)
         self._over = why == GAME_OVER  # only with a time limit shorter than the walk
-        self.agents = [a for a in self.possible_agents if self._b.u[self._index[a], ALIVE] == 1.0]
-        obs = self._observe(self.agents)
-        infos = {a: self._info(a, False) for a in self.agents}
-        return obs, infos
+        self._present = self._b.u[: self._n_b, ALIVE] == 1.0
+        self._observe_into(self._present, obs, mask)
+        return self._present.copy(), self._busy(self._present)
 
-    def step(self, actions: dict[str, Any]):
-        if not self.agents:
-            return {}, {}, {}, {}, {}
-        present = list(self.agents)
+    def step_arrays(self, actions: np.ndarray, obs: np.ndarray, mask: np.ndarray) -> StepArrays:
+        """``step`` with ``actions`` int (n_blue,), unit i's action (ignored for a unit that is busy or
+        out of the game; one that is masked is evade), and the observations of the units in the step
+        (those present going into it) written into ``obs`` and ``mask`` as by reset_arrays."""
+        present = self._present.copy()
         self._actions[:] = -1
-        invalid = set()
-        for a in present:
-            i = self._index[a]
-            if not self._ag.ready[i]:
-                continue
-            if a not in actions:
-                raise ValueError(f"{a} must act in this step (info['busy'] is False) but has no action")
-            k = int(actions[a])
+        invalid = np.zeros(self._n_b, dtype=np.bool_)
+        for i in np.flatnonzero(present & self._ag.ready[: self._n_b]):
+            k = int(actions[i])
             if not (0 <= k < self._n_actions and self._mask[i, k]):
                 k = 0  # masked: evade, which is always allowed
-                invalid.add(a)
+                invalid[i] = True
             self._actions[i] = k
         if self._over:
             why = GAME_OVER
@@ -281,19 +325,21 @@ class MarineParallelEnv(ParallelEnv):
         over = why == GAME_OVER
         timeout = over and self._result[R_TIMEOUT] > 0.5
         self._over = self._over or over
-        obs = self._observe(present)
-        rewards, terminations, truncations, infos = {}, {}, {}, {}
+        self._observe_into(present, obs, mask)
+        alive = self._b.u[: self._n_b, ALIVE] == 1.0
         reward = self._ag.reward
-        for a in present:
-            i = self._index[a]
-            alive = bool(self._b.u[i, ALIVE] == 1.0)
-            rewards[a] = float(reward[i])
-            terminations[a] = (not alive) or (over and not timeout)
-            truncations[a] = alive and timeout
-            infos[a] = self._info(a, a in invalid)
-        self.agents = [a for a in present if not (terminations[a] or truncations[a])]
+        rewards = np.where(present, reward[: self._n_b], 0.0)
+        terminated = present & (~alive | (over and not timeout))
+        truncated = present & alive & timeout
+        busy = self._busy(present)
+        self._present = present & ~(terminated | truncated)
         reward[:] = 0.0  # paid
-        return obs, rewards, terminations, truncations, infos
+        return StepArrays(rewards, terminated, truncated, self._present.copy(), busy, invalid, self._over)
+
+    @property
+    def over(self) -> bool:
+        """The game has ended."""
+        return self._over
 
     def _advance(self, interval: int):
         # Ctrl-C in a step: a KeyboardInterrupt once the compiled frames return (starcraft_rl/interrupt.py)
@@ -302,25 +348,31 @@ class MarineParallelEnv(ParallelEnv):
                                              self._frame, interval, self._result)
         return int(frame), int(why)
 
-    def _observe(self, agents: list[str]) -> dict[str, dict[str, np.ndarray]]:
-        which = np.zeros(self._n_b, dtype=np.bool_)
-        for a in agents:
-            which[self._index[a]] = True
+    def _fresh(self) -> tuple[np.ndarray, np.ndarray]:
         # fresh arrays every step: the dicts handed out are never overwritten later
-        out = np.zeros((self._n_b, self._n_actions, self._d), dtype=np.float32)
-        mask = np.zeros((self._n_b, self._n_actions), dtype=np.int8)
+        return (np.zeros((self._n_b, self._n_actions, self._d), dtype=np.float32),
+                np.zeros((self._n_b, self._n_actions), dtype=np.int8))
+
+    def _observe_into(self, which: np.ndarray, obs: np.ndarray, mask: np.ndarray) -> None:
         setup = self._setup
         with interrupt.deferred():
             self._observe_bound(self._b.u, setup.game.table, setup.ap, setup.game.sc, setup.diag, self._ag.prev_target,
-                                which, out, mask, self._decider.scratch)
+                                np.ascontiguousarray(which, dtype=np.bool_), obs, mask, self._decider.scratch)
         self._mask = mask
-        return {a: {"observation": out[self._index[a]], "action_mask": mask[self._index[a]]} for a in agents}
+
+    def _dicts(self, agents: list[str], obs: np.ndarray, mask: np.ndarray) -> dict[str, dict[str, np.ndarray]]:
+        return {a: {"observation": obs[self._index[a]], "action_mask": mask[self._index[a]]} for a in agents}
+
+    def _busy(self, which: np.ndarray) -> np.ndarray:
+        """info["busy"] of the units ``which``: alive, in the game, and their action still under way."""
+        alive = self._b.u[: self._n_b, ALIVE] == 1.0
+        return (which & alive & ~self._ag.ready[: self._n_b] & (not self._over)).astype(np.float32)
 
     def _info(self, agent: str, invalid: bool) -> dict[str, Any]:
         i = self._index[agent]
         busy = not (self._ag.ready[i] or self._over)
         # the same keys in every step and at reset: wrappers that stack the infos into arrays
-        # (TorchRL's PettingZooWrapper) take their layout from the first one
+        # (TorchRL's PettingZooWrapper) take their layout from the first one; busy is _busy's rule
         return {"busy": bool(busy and self._b.u[i, ALIVE] == 1.0), "invalid_action": invalid, "frame": self._frame,
                 "over": self._over, "outcome": int(self._result[R_OUTCOME]) if self._over else 0}
 

@@ -38,6 +38,7 @@ PRESENT = (GROUP, "mask")
 BUSY = (GROUP, "info", "busy")
 REWARD = (GROUP, "reward")
 """a unit's reward of a step (under "next" in a rollout)"""
+ADVANTAGE = (GROUP, "advantage")
 
 
 def quiet_torchrl() -> None:
@@ -58,18 +59,23 @@ class CandidateScores(nn.Module):
     ``allowed`` is the action mask with evade always allowed (a dead unit's mask would allow nothing,
     and a categorical over nothing is undefined; its sample is masked out of the loss)."""
 
-    def __init__(self, d: int, n_agents: int, hidden: int, depth: int):
+    def __init__(self, d: int, n_agents: int, hidden: int, depth: int, n_enemies: int):
         super().__init__()
         self.evade = _mlp(d, n_agents, hidden, depth)
         self.attack = _mlp(d, n_agents, hidden, depth)
+        self.n_enemies = n_enemies
+        """the scenario's enemies: the rows of the slots past them are zero and masked in every step, so
+        they are not scored (their logits are 0, never drawn; 3v3 has 3 of 6 slots so)"""
 
     def forward(self, obs: torch.Tensor, mask: torch.Tensor):
         # MultiAgentMLP wants the agents second to last: [..., candidates, agents, inputs]
         evade = self.evade(obs[..., 0, :])  # [..., agents, 1]
-        attack = self.attack(obs[..., 1:, :].transpose(-3, -2)).squeeze(-1).transpose(-1, -2)  # [..., agents, M]
+        rows = obs[..., 1 : 1 + self.n_enemies, :].transpose(-3, -2)
+        attack = self.attack(rows).squeeze(-1).transpose(-1, -2)  # [..., agents, n_enemies]
+        empty = evade.new_zeros(*evade.shape[:-1], obs.shape[-2] - 1 - self.n_enemies)
         allowed = mask.clone()
         allowed[..., 0] = True
-        return torch.cat([evade, attack], -1), allowed
+        return torch.cat([evade, attack, empty], -1), allowed
 
 
 class StateValue(nn.Module):
@@ -92,16 +98,19 @@ class Modules(NamedTuple):
     """ClipPPOLoss with reduction "none" and a GAE value estimator"""
 
 
-def make_modules(n_agents: int, n_actions: int, d: int, algo) -> Modules:
-    """The actor, the critic and the loss for ``n_agents`` units, ``n_actions`` = 1 + max_units and
-    ``d`` inputs a row, with ``algo``'s settings (LearnerConfig: hidden, ppo_*). Parameters are
-    initialised from torch's global generator: seed it first (run/ppo.py does, from the run seed)."""
+def make_modules(n_agents: int, n_actions: int, d: int, algo, n_enemies: int | None = None) -> Modules:
+    """The actor, the critic and the loss for ``n_agents`` units against ``n_enemies`` (default: one
+    in every slot), ``n_actions`` = 1 + max_units and ``d`` inputs a row, with ``algo``'s settings
+    (LearnerConfig: hidden, ppo_*). The parameters do not depend on the two counts (but for a central
+    critic's); they are initialised from torch's global generator: seed it first (run/ppo.py does,
+    from the run seed)."""
     from tensordict.nn import TensorDictModule
     from torchrl.modules import MaskedCategorical, ProbabilisticActor
     from torchrl.objectives import ClipPPOLoss, ValueEstimators
 
     depth = algo.ppo_depth
-    scores = TensorDictModule(CandidateScores(d, n_agents, algo.hidden, depth), in_keys=[OBSERVATION, ACTION_MASK],
+    n_enemies = n_actions - 1 if n_enemies is None else n_enemies
+    scores = TensorDictModule(CandidateScores(d, n_agents, algo.hidden, depth, n_enemies), in_keys=[OBSERVATION, ACTION_MASK],
                               out_keys=[(GROUP, "logits"), (GROUP, "allowed")])
     actor = ProbabilisticActor(scores, in_keys={"logits": (GROUP, "logits"), "mask": (GROUP, "allowed")},
                                out_keys=[(GROUP, "action")], distribution_class=MaskedCategorical,
@@ -111,10 +120,46 @@ def make_modules(n_agents: int, n_actions: int, d: int, algo) -> Modules:
     loss = ClipPPOLoss(actor, critic, clip_epsilon=algo.ppo_clip, entropy_coeff=algo.ppo_entropy,
                        critic_coeff=algo.ppo_value_coeff, loss_critic_type="smooth_l1",
                        normalize_advantage=False, reduction="none")
+    # the advantages and value targets in the group, beside the samples they belong to (update())
     loss.set_keys(reward=REWARD, action=(GROUP, "action"), sample_log_prob=(GROUP, "sample_log_prob"),
-                  value=(GROUP, "state_value"), done=(GROUP, "done"), terminated=(GROUP, "terminated"))
+                  value=(GROUP, "state_value"), done=(GROUP, "done"), terminated=(GROUP, "terminated"),
+                  advantage=ADVANTAGE, value_target=(GROUP, "value_target"))
     loss.make_value_estimator(ValueEstimators.GAE, gamma=algo.discount, lmbda=algo.ppo_lambda)
     return Modules(actor, critic, loss)
+
+
+class GameSampler:
+    """The rollouts' policy: the actor's scores, an action drawn for each unit, and its log-probability
+    under the actor's distribution, as ProbabilisticActor writes them; but each game's draws come from
+    its own generator (``reset``), by the Gumbel-max trick (argmax of the scores plus Gumbel noise is
+    a draw from their softmax; Gumbel 1954, Maddison et al. 2014). Written here because TorchRL's
+    sampling draws from torch's one global generator: a game's actions would depend on which games
+    share its steps (envs/batched.py plays several at once), and so would every game after it. With
+    one generator a game, game k is the same played alone or among any others (up to the last bits
+    of its scores, which a float32 product of another shape may round otherwise: so run/ppo.py plays
+    the same games together every time)."""
+
+    def __init__(self, actor):
+        self.scores = actor.module[0]  # the TensorDictModule writing the logits and the allowed actions
+        self.generators: list[torch.Generator] = []
+
+    def reset(self, seeds: list[int]) -> None:
+        """One generator per game slot, seeded with ``seeds`` (run/ppo.py: from (seed, game))."""
+        self.generators = [torch.Generator().manual_seed(s) for s in seeds]
+
+    def __call__(self, td):
+        from torchrl.modules import MaskedCategorical
+
+        td = self.scores(td)
+        logits, allowed = td.get((GROUP, "logits")), td.get((GROUP, "allowed"))
+        lead = logits.shape[:-2]  # (games,) from envs/batched.py, () from one game
+        noise = torch.stack([torch.rand(logits.shape[-2:], generator=g) for g in self.generators])
+        noise = noise.reshape(*lead, *logits.shape[-2:]) if lead else noise[0]
+        gumbel = -torch.log(-torch.log(noise.clamp(min=torch.finfo(noise.dtype).tiny)))
+        action = (logits.masked_fill(~allowed, float("-inf")) + gumbel).argmax(-1)
+        td.set((GROUP, "action"), action)
+        td.set((GROUP, "sample_log_prob"), MaskedCategorical(logits=logits, mask=allowed).log_prob(action))
+        return td
 
 
 def _masked_mean(x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
@@ -124,27 +169,35 @@ def _masked_mean(x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
 
 def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, generator: torch.Generator) -> dict:
     """PPO on ``data``, whole episodes concatenated along time (a TensorDict of batch [T] from
-    TorchRL's rollouts): GAE once, then ``algo.ppo_epochs`` passes over ``algo.ppo_minibatches``
-    minibatches of steps (drawn by ``generator``), each an Adam step on the masked loss, the gradient
+    TorchRL's rollouts; the group's batch [T, agents], or [T, games, agents] from envs/batched.py):
+    GAE once, then the steps in which a game had a unit alive (a batch of games in one rollout runs
+    until its longest game ends), ``algo.ppo_epochs`` passes over ``algo.ppo_minibatches``
+    minibatches of them (drawn by ``generator``), each an Adam step on the masked loss, the gradient
     clipped to ``algo.ppo_max_grad_norm``. Returns the last pass's mean losses."""
+    from tensordict import TensorDict
+
     loss = modules.loss
     with torch.no_grad():
         loss.value_estimator(data, params=loss.critic_network_params, target_params=loss.target_critic_network_params)
-    live = data.get(PRESENT)  # [T, agents]
-    deciding = live & (data.get(BUSY) < 0.5)
-    adv = data.get("advantage")  # [T, agents, 1]
+    group = data.get(GROUP)
+    live = group.get("mask")  # [T, (games,) agents]
+    group = group[live.any(-1)]  # [steps, agents]
+    live = group.get("mask")
+    deciding = live & (group.get(("info", "busy")) < 0.5)
+    adv = group.get("advantage")  # [steps, agents, 1]
     flat = adv.squeeze(-1)[deciding]
     if flat.numel() > 1:
-        data.set("advantage", (adv - flat.mean()) / (flat.std() + 1e-8))
-    data.set("_live", live)
-    data.set("_deciding", deciding)
-    params = [p for group in optimizer.param_groups for p in group["params"]]
-    n = data.batch_size[0]
+        group.set("advantage", (adv - flat.mean()) / (flat.std() + 1e-8))
+    samples = TensorDict({GROUP: group, "_live": live, "_deciding": deciding}, batch_size=group.batch_size[:1])
+    params = [p for g in optimizer.param_groups for p in g["params"]]
+    n = samples.batch_size[0]
     stats: dict[str, float] = {}
     for _ in range(algo.ppo_epochs):
+        # one minibatch is the whole batch, in any order: no copy of it (the order is drawn all the same)
         order = torch.randperm(n, generator=generator)
-        for idx in order.tensor_split(min(algo.ppo_minibatches, n)):
-            batch = data[idx]
+        parts = min(algo.ppo_minibatches, n)
+        for idx in order.tensor_split(parts):
+            batch = samples if parts == 1 else samples[idx]
             out = loss(batch)
             dec, liv = batch.get("_deciding"), batch.get("_live")
             objective = _masked_mean(out["loss_objective"], dec)

@@ -1,20 +1,23 @@
-"""One PPO run's games (``algo=ppo``): TorchRL's PettingZoo wrapper around our environment, played one
-game at a time so that a PPO run has a Sarsa run's folder and guarantees (run/train.py drives both).
+"""One PPO run's games (``algo=ppo``), played so that a PPO run has a Sarsa run's folder and
+guarantees (run/train.py drives both).
 
 Game k is the environment's episode k (envs/parallel.py: the random streams of (seed, k), so its
-start, engine dice and opponent dice are game k of any other learner's run), rolled out to its end by
-TorchRL's ``EnvBase.rollout`` with the actor sampling. Every ``ppo_games_per_batch`` games the
-episodes so far are one PPO batch (learn/ppo.py ``update``). TorchRL's collectors count frames, not
-games, and run episodes across their batches; a run here counts games, saves checkpoints between
-them and must play game k from game k's streams after a resume, so the rollout is per game.
+start, engine dice and opponent dice are game k of any other learner's run). Every
+``ppo_games_per_batch`` games are one PPO batch (learn/ppo.py ``update``), played with the same
+networks, GAMES_AT_ONCE at a time in one TorchRL environment (envs/batched.py; rolled out to the
+last game's end by TorchRL's ``EnvBase.rollout``), each game's actions drawn from its own generator
+of (seed, game, PPO_STREAM) (learn/ppo.py GameSampler). So game k is the same whichever games share
+its steps: TorchRL's PettingZooWrapper around our PettingZoo environment, one game at a time, plays
+the same episodes (tests/test_ppo.py), at a quarter of the speed (benchmarks/ppo.py). TorchRL's
+collectors count frames, not games, and run episodes across their batches; a run here counts games,
+saves checkpoints between them and must play game k from game k's streams after a resume, so the
+rollouts are per batch of games.
 
-Randomness: TorchRL's sampling draws from torch's global generator, so each game is played with it
-seeded from (run seed, game, PPO_STREAM) and restored afterwards (torch.random.fork_rng); the
-networks' initialisation from (seed, 0, INIT_STREAM), each update's minibatches from a generator of
-(seed, update, UPDATE_STREAM). Torch runs on one thread here (the same numbers every time: a
-multi-threaded sum may add in another order). So a run's games follow from its seed alone.
+Other randomness: the networks' initialisation from (seed, 0, INIT_STREAM), each update's minibatch
+order from (seed, update, UPDATE_STREAM); torch on one thread (a multi-threaded sum may add in
+another order). So a run's games follow from its seed alone.
 
-Checkpoints hold the networks and the optimizer, taken between games; games of a batch not yet
+Checkpoints hold the networks and the optimizer, taken between games; the games of a batch not yet
 learned from are played again at a resume (same networks, same seeds: the same episodes) instead
 of being stored, so a resumed run learns from exactly the batches of an uninterrupted one.
 """
@@ -49,13 +52,18 @@ def torch_seed(seed: int, index: int, stream: int) -> int:
     return int(new_state(seed, index, stream)[0]) & (2**63 - 1)
 
 
+GAMES_AT_ONCE = 32
+"""games played side by side in one environment step (envs/batched.py); the games do not depend on it
+(learn/ppo.py GameSampler), but for the last bits of the scores (so it is fixed), and it sets the
+memory: a 6v6 step of 32 games holds 4 MB of observations, and a rollout keeps each step's twice"""
+
+
 class PPOTrainer:
     """The state of one PPO run between games (run/train.py's loop calls play_one, save and finish,
     as it does the Sarsa and NFS Trainer's)."""
 
     def __init__(self, cfg: TrainConfig, run_dir: Path):
-        from torchrl.envs.libs.pettingzoo import PettingZooWrapper
-
+        from starcraft_rl.envs.batched import MarineBatchEnv
         from starcraft_rl.envs.parallel import MarineParallelEnv
 
         cfg.check()
@@ -64,22 +72,26 @@ class PPOTrainer:
         self.cfg = cfg
         self.run_dir = Path(run_dir)
         a = cfg.algo
-        self.base = MarineParallelEnv(cfg.scenario, cfg.opponent, cfg.seed, a.ppo_decision_interval or None,
-                                      cfg.agent, cfg.time_limit, None, "rule", cfg.latency, cfg.timing, cfg.formation)
-        # use_mask: a dead unit stays in the group, masked; done_on_any=False: the episode is the game
-        self.env = PettingZooWrapper(self.base, use_mask=True, done_on_any=False, categorical_actions=True)
-        n_agents = self.base.scenario.n_blue
-        n_actions = self.base.action_space(self.base.possible_agents[0]).n
-        d = self.base.observation_space(self.base.possible_agents[0])["observation"].shape[1]
+
+        def one_game() -> MarineParallelEnv:
+            return MarineParallelEnv(cfg.scenario, cfg.opponent, cfg.seed, a.ppo_decision_interval or None, cfg.agent,
+                                     cfg.time_limit, None, "rule", cfg.latency, cfg.timing, cfg.formation)
+
+        self.at_once = min(GAMES_AT_ONCE, a.ppo_games_per_batch)
+        self.env = MarineBatchEnv(one_game, self.at_once)
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(torch_seed(cfg.seed, 0, INIT_STREAM))
-            self.modules = ppo.make_modules(n_agents, n_actions, d, a)
+            self.modules = ppo.make_modules(self.env.n_agents, self.env.n_actions, self.env.d, a,
+                                            self.env.games[0].scenario.n_red)
+        self.sampler = ppo.GameSampler(self.modules.actor)
         self.optimizer = torch.optim.Adam(self.modules.loss.parameters(), lr=a.learning_rate, eps=ADAM_EPS)
         self.next_game = 0
         self.wall_before = 0.0
         self.temperature_offset = 0  # no temperature schedule: the run/train.py interface
         self.batch: list = []
-        """this batch's episodes so far (TensorDicts of TorchRL's rollouts)"""
+        """this batch's rollouts so far (TensorDicts of TorchRL's rollouts, GAMES_AT_ONCE games each)"""
+        self.rows: dict[int, GameRow] = {}
+        """the rows of the games played and not yet handed out"""
         self.last_stats: dict[str, float] = {}
         ckpt = checkpoint.latest(self.run_dir)
         if ckpt is not None:
@@ -87,9 +99,11 @@ class PPOTrainer:
             self._load(blob, ckpt, optimizer=True)
             self.next_game = int(blob["next_game"])
             self.wall_before = float(blob.get("wall_time_s", 0.0))
-            # the games of the unfinished batch, played again for their episodes (not for their rows)
-            for game in range(self.next_game - self.next_game % a.ppo_games_per_batch, self.next_game):
-                self.batch.append(self._rollout(game))
+            # the games of the unfinished batch, played again for their episodes (their rows are written)
+            first = self.next_game - self.next_game % a.ppo_games_per_batch
+            for start in range(first, self.next_game, self.at_once):
+                self._play(start)
+            self.rows = {g: r for g, r in self.rows.items() if g >= self.next_game}
         elif cfg.init:
             # Sec. III-F's "reuse the trained neural networks", as for the paper's learners: both
             # networks carried, a fresh optimizer
@@ -108,32 +122,48 @@ class PPOTrainer:
                 f"agent.max_units and agent.grid_cells must match; a central critic fits one scenario): {first}"
             ) from None
 
-    def _rollout(self, game: int):
+    def _play(self, start: int) -> None:
+        """Play the games from ``start`` to the end of its chunk of GAMES_AT_ONCE within its batch in one
+        rollout; keep the rollout for the update and each game's row. The chunks do not depend on the
+        run's target (games past it are played and not kept): the same games share the same steps
+        whatever ``games=`` says, so a run extended later, or resumed, computes exactly what one long
+        run does (a float32 product of another shape could round otherwise in its last bits)."""
         from torchrl.envs.utils import ExplorationType, set_exploration_type
 
-        with torch.random.fork_rng(devices=[]), torch.no_grad(), set_exploration_type(ExplorationType.RANDOM):
-            torch.manual_seed(torch_seed(self.cfg.seed, game, PPO_STREAM))
-            start = self.env.reset(options={"game": game})
+        a = self.cfg.algo
+        end = min(start + self.at_once, start - start % a.ppo_games_per_batch + a.ppo_games_per_batch)
+        games = list(range(start, end))
+        self.env.next_games = games
+        # each game slot's own draws; a slot without a game draws from a stream no game uses
+        self.sampler.reset([torch_seed(self.cfg.seed, g, PPO_STREAM) for g in games]
+                           + [0] * (self.at_once - len(games)))
+        with torch.no_grad(), set_exploration_type(ExplorationType.RANDOM):
             # at most time_limit steps: each plays at least one frame
-            return self.env.rollout(self.cfg.time_limit + 1, self.modules.actor, auto_reset=False, tensordict=start,
-                                    break_when_any_done=True)
+            data = self.env.rollout(self.cfg.time_limit + 1, self.sampler, auto_reset=False,
+                                    tensordict=self.env.reset(), break_when_any_done=True)
+        self.batch.append(data)
+        deciding = (data.get(ppo.PRESENT) & (data.get(ppo.BUSY) < 0.5)).sum((0, 2))  # a game slot's decisions
+        rewards = data.get(("next", *ppo.REWARD)).sum((0, 2, 3))
+        for b, game in enumerate(games):
+            res = self.env.games[b].result
+            # temperature: PPO samples from the softmax of its scores, a Boltzmann policy at temperature 1
+            self.rows[game] = GameRow(game, int(res[R_OUTCOME] > 0.5), int(res[R_OUTCOME] == 0.0), int(res[R_FRAMES]),
+                                      int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), float(rewards[b]), 1.0,
+                                      int(deciding[b]))
 
     def play_one(self, game: int) -> GameRow:
-        """Play game ``game`` and, at the end of a batch, learn from the batch; its games.csv row."""
-        episode = self._rollout(game)
-        res = self.base.result
-        deciding = episode.get(ppo.PRESENT) & (episode.get(ppo.BUSY) < 0.5)
-        reward = float(episode.get(("next", *ppo.REWARD)).sum())
-        self.batch.append(episode)
+        """Game ``game``'s row (its chunk of games played first if it has not been); at the end of a
+        batch, PPO on the batch."""
+        if game not in self.rows:
+            self._play(game)
+        row = self.rows.pop(game)
         a = self.cfg.algo
         if (game + 1) % a.ppo_games_per_batch == 0:
             data = torch.cat(self.batch, 0)
             gen = torch.Generator().manual_seed(torch_seed(self.cfg.seed, game // a.ppo_games_per_batch, UPDATE_STREAM))
             self.last_stats = ppo.update(self.modules, self.optimizer, data, a, gen)
             self.batch = []
-        # temperature: PPO samples from the softmax of its scores, a Boltzmann policy at temperature 1
-        return GameRow(game, int(res[R_OUTCOME] > 0.5), int(res[R_OUTCOME] == 0.0), int(res[R_FRAMES]),
-                       int(res[R_BLUE_ALIVE]), int(res[R_RED_ALIVE]), reward, 1.0, int(deciding.sum()))
+        return row
 
     def _state(self) -> dict:
         return {"actor": self.modules.actor.state_dict(), "critic": self.modules.critic.state_dict()}

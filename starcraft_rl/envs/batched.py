@@ -1,0 +1,119 @@
+"""Several games in one TorchRL environment step: ``MarineBatchEnv``, for PPO's rollouts (run/ppo.py).
+
+TorchRL's ``PettingZooWrapper`` turns our environment's per-agent dicts into tensordicts at every
+step; on one core that took ten times as long as the step itself (benchmarks/ppo.py), and the actor's
+forward pass on one game's three units cost as much again. This environment plays ``n_games`` games
+(MarineParallelEnv's, each with its own episode index) side by side and writes their arrays straight
+into one tensordict, so both costs are paid once for all of them. Its layout is the wrapper's with a
+games dimension before the agents': the group ``marine`` has batch [n_games, n_blue] and the keys
+the wrapper writes with ``use_mask=True, done_on_any=False`` (``observation/observation``,
+``action_mask``, ``mask``, ``info/busy``, ``reward``, ``done``, ``terminated``, ``truncated``), with
+the same values (tests/test_ppo.py plays a game both ways). The environment itself is unbatched: its
+``done`` is "every game is over"; a game that is over stays so, its units masked, until the next
+``reset``. A reset starts the episodes ``next_games`` names, one a slot (slots beyond them stay over
+and masked).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+from tensordict import TensorDict
+from torchrl.data import Categorical, Composite, Unbounded
+from torchrl.envs import EnvBase
+
+GROUP = "marine"
+
+
+class MarineBatchEnv(EnvBase):
+    """``n_games`` MarineParallelEnv games (built by ``make()``) in one step; see the module docstring."""
+
+    def __init__(self, make, n_games: int):
+        super().__init__(batch_size=torch.Size([]), allow_done_after_reset=True)
+        self.games = [make() for _ in range(n_games)]
+        g = self.games[0]
+        self.n_games, self.n_agents = n_games, g.scenario.n_blue
+        space = g.observation_space(g.possible_agents[0])["observation"]
+        self.n_actions, self.d = space.shape
+        shape = (n_games, self.n_agents)
+        obs = Composite(observation=Unbounded((*shape, self.n_actions, self.d), dtype=torch.float32), shape=shape)
+        info = Composite(busy=Unbounded(shape, dtype=torch.float32), shape=shape)
+        self.full_observation_spec = Composite({GROUP: Composite(
+            observation=obs, action_mask=Categorical(2, (*shape, self.n_actions), dtype=torch.bool),
+            mask=Categorical(2, shape, dtype=torch.bool), info=info, shape=shape)})
+        self.full_action_spec = Composite({GROUP: Composite(action=Categorical(self.n_actions, shape), shape=shape)})
+        self.full_reward_spec = Composite({GROUP: Composite(reward=Unbounded((*shape, 1)), shape=shape)})
+        flag = Categorical(2, (*shape, 1), dtype=torch.bool)
+        root = Categorical(2, (1,), dtype=torch.bool)
+        self.full_done_spec = Composite(done=root, terminated=root.clone(), truncated=root.clone(),
+                                        **{GROUP: Composite(done=flag, terminated=flag.clone(), truncated=flag.clone(),
+                                                            shape=shape)})
+        self._over = np.ones(n_games, dtype=bool)
+        self._term = np.zeros(shape, dtype=bool)
+        self._trunc = np.zeros(shape, dtype=bool)
+        self._present = np.zeros(shape, dtype=bool)
+        self.next_games: list[int] = []
+        """the episodes the next reset starts, slot by slot (at most n_games)"""
+
+    def _out(self, obs, mask, written, present, busy, reward=None):
+        over = bool(self._over.all())
+        # as the wrapper's: the action mask of a unit out of the game allows every action (its sample is
+        # masked), and a unit not in the step is terminated and truncated
+        allowed = mask.astype(bool) | ~present[..., None]
+        self._term |= ~written
+        self._trunc |= ~written
+        self._present = present
+        g = {"observation": {"observation": torch.from_numpy(obs)}, "action_mask": torch.from_numpy(allowed),
+             "mask": torch.from_numpy(present), "info": {"busy": torch.from_numpy(busy)},
+             "done": torch.from_numpy((self._term | self._trunc)[..., None]),
+             "terminated": torch.from_numpy(self._term[..., None].copy()),
+             "truncated": torch.from_numpy(self._trunc[..., None].copy())}
+        if reward is not None:
+            g["reward"] = torch.from_numpy(reward[..., None])
+        shape = (self.n_games, self.n_agents)
+        flag = torch.tensor([over])
+        return TensorDict({GROUP: TensorDict(g, batch_size=shape), "done": flag, "terminated": flag.clone(),
+                           "truncated": torch.zeros(1, dtype=torch.bool)}, batch_size=[])
+
+    def _reset(self, tensordict=None, **kwargs):
+        games = list(self.next_games)
+        if len(games) > self.n_games:
+            raise ValueError(f"next_games names {len(games)} episodes; this environment has {self.n_games} slots")
+        shape = (self.n_games, self.n_agents)
+        obs = np.zeros((*shape, self.n_actions, self.d), np.float32)
+        mask = np.zeros((*shape, self.n_actions), np.int8)
+        present = np.zeros(shape, bool)
+        busy = np.zeros(shape, np.float32)
+        self._over[:] = True
+        for b, game in enumerate(games):
+            env = self.games[b]
+            p, bz = env.reset_arrays(game, obs[b], mask[b])
+            present[b], busy[b] = p, bz
+            self._over[b] = env.over
+        self._term[:] = False
+        self._trunc[:] = False
+        return self._out(obs, mask, present, present, busy)
+
+    def _step(self, tensordict):
+        actions = tensordict.get((GROUP, "action")).numpy()
+        shape = (self.n_games, self.n_agents)
+        obs = np.zeros((*shape, self.n_actions, self.d), np.float32)
+        mask = np.zeros((*shape, self.n_actions), np.int8)
+        present = np.zeros(shape, bool)
+        busy = np.zeros(shape, np.float32)
+        reward = np.zeros(shape, np.float32)
+        written = self._present.copy()  # the units going into the step: their observations are written
+        for b in range(self.n_games):
+            if self._over[b]:
+                continue
+            s = self.games[b].step_arrays(actions[b], obs[b], mask[b])
+            reward[b] = s.rewards
+            self._term[b] = s.terminated
+            self._trunc[b] = s.truncated
+            present[b] = s.present
+            busy[b] = s.busy
+            self._over[b] = s.over
+        return self._out(obs, mask, written, present, busy, reward)
+
+    def _set_seed(self, seed):
+        return seed
