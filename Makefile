@@ -8,6 +8,7 @@
 # make calibration  every scripted player against builtin, a markdown table (GAMES= WORKERS= OUT=)
 # make publish    compress the published runs' games, keep seed 0's networks (after a republishing sweep)
 # make ablations  one-at-a-time variants of our free choices against builtin (GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=)
+# make baselines  PPO from TorchRL (algo=ppo) beside the paper's learners, against builtin and focus_fire (GAMES= SEEDS= WORKERS=)
 # Each study target is `scrl <command> key=value ...` (conf/<command>.yaml); run it by hand for other keys.
 VENV ?= .venv
 PYTHON ?= python3
@@ -97,6 +98,22 @@ ablations: $(STAMP)
 	    $(if $(OUT),out="$(OUT)") $(if $(RUNS),runs="$(RUNS)") \
 	    $(if $(VARIANTS),variants="[$(subst $(space),$(comma),$(strip $(subst $(comma), ,$(VARIANTS))))]") \
 	    $(if $(REPLACE),replace=true)
+
+# make baselines [GAMES= SEEDS= WORKERS= BASELINE_OPPONENTS=]: the modern baseline, algo=ppo (issue 27: the
+# experiments 3v3_ppo, 6v6_ppo, 6v6_incremental_ppo) x seeds against each opponent, one scrl sweep an
+# opponent into results/baselines/<opponent> (the published settings: 50000 games, SEEDS=5; any others go to
+# outputs/baselines_<games>games_<seeds>seeds_<opponent>), whose report shows the paper's learners' published
+# runs beside (results/builtin/runs against builtin, results/runs against focus_fire). A rerun skips
+# finished runs.
+BASELINE_OPPONENTS ?= builtin focus_fire
+.PHONY: baselines
+baselines: $(STAMP)
+	for opp in $(BASELINE_OPPONENTS); do \
+	    beside=results/runs; if [ "$$opp" = builtin ]; then beside=results/builtin/runs; fi; \
+	    $(SCRL) sweep experiments="[3v3_ppo,6v6_ppo,6v6_incremental_ppo]" opponent="$$opp" beside="$$beside" \
+	        seeds="$(SEEDS)" workers="$(WORKERS)" $(if $(GAMES),games="$(GAMES)") $(if $(REPLACE),replace=true) \
+	        || exit $$?; \
+	done
 
 # make publish: after a sweep into results/ (make reproduce-table2 [OPPONENT=builtin]), store its runs as
 # published (scrl publish, run/publish.py): games.csv.gz, weights.npz of seed 0 only. Refused while a run is

@@ -1,4 +1,4 @@
-"""PPO's speed on one core (algo=ppo, issue 27): games a second of a 3v3 run against builtin with
+"""PPO's speed on one core (algo=ppo, issue 27): games a second of a 3v3 (or another) run against builtin with
 conf/algo/ppo.yaml's settings, and where its time goes.
 
 Over a run's first GAMES games (default 320, ten updates of 32 games), in a scratch folder, by the
@@ -11,7 +11,7 @@ clock (CPU time beside it), the time split into:
 - the PPO updates (GAE, the epochs' passes);
 - the rest (TorchRL's rollout loop, resets, games.csv, checkpoints).
 
-``python -m benchmarks.ppo [GAMES]``.
+``python -m benchmarks.ppo [GAMES] [SCENARIO]`` (``python -m benchmarks.run ppo``: 320 games, 3v3).
 """
 
 from __future__ import annotations
@@ -44,7 +44,7 @@ class _TimedSampler:
         return _timed(self.inner, self.bucket, "actor")(td)
 
 
-def main(games: int = 320) -> None:
+def main(games: int = 320, scenario: str = "3v3") -> None:
     import yaml
 
     from starcraft_rl.conf import conf_dir
@@ -55,7 +55,7 @@ def main(games: int = 320) -> None:
 
     algo = LearnerConfig(**yaml.safe_load((conf_dir() / "algo" / "ppo.yaml").read_text()))  # scrl train algo=ppo's
     with tempfile.TemporaryDirectory() as tmp:
-        cfg = TrainConfig(scenario="3v3", algo=algo, opponent="builtin", games=games, progress=False,
+        cfg = TrainConfig(scenario=scenario, algo=algo, opponent="builtin", games=games, progress=False,
                           checkpoint_every=1000, runs=tmp)
         run = Path(tmp) / "run"
         t = {"env": 0.0, "wrapper": 0.0, "actor": 0.0, "update": 0.0}
@@ -84,7 +84,7 @@ def main(games: int = 320) -> None:
     played = summary["wall_time_s"]
     t["wrapper"] -= t["env"]
     rest = played - sum(t.values())
-    print(f"3v3 PPO against builtin, {games} games, {games // algo.ppo_games_per_batch} updates, one thread")
+    print(f"{scenario} PPO against builtin, {games} games, {games // algo.ppo_games_per_batch} updates, one thread")
     print(f"  games a second: {games / played:.1f} (the run's own clock, compiling left out; "
           f"{wall:.1f} s wall and {cpu:.1f} s CPU for the whole call)")
     print(f"  a 50,000-game run at this rate: {50000 / (games / played) / 60:.0f} min")
@@ -95,4 +95,4 @@ def main(games: int = 320) -> None:
 
 
 if __name__ == "__main__":
-    main(*(int(a) for a in sys.argv[1:2]))
+    main(*(int(a) for a in sys.argv[1:2]), *sys.argv[2:3])

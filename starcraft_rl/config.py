@@ -343,9 +343,10 @@ class LearnerConfig:
     paper's decision points instead (Sec. III-C: when a unit's action completes), at which the units
     that are still busy have steps without a decision (envs/parallel.py)"""
     ppo_critic: str = "local"
-    """PPO: ``local`` (IPPO: each unit's value from its own inputs) or ``central`` (MAPPO: from every
-    unit's, TorchRL's centralised MultiAgentMLP; its size then depends on the scenario, so its networks
-    do not carry to another scenario)"""
+    """PPO: ``local`` (IPPO: each unit's value from its own inputs, one network for all) or ``central``
+    (MAPPO: each unit's value from every unit's inputs, TorchRL's centralised MultiAgentMLP with a head
+    a unit, as the rewards are a unit's; its size then depends on the scenario, so its networks do not
+    carry to another scenario)"""
 
     def check(self, prefix: str = "algo.") -> None:
         one_of(prefix + "name", self.name, registry.LEARNERS)
@@ -365,11 +366,12 @@ class LearnerConfig:
         one_of(prefix + "precision", self.precision, PRECISIONS)
         count(prefix + "ppo_depth", self.ppo_depth, 1, 16, "hidden layers")
         within(prefix + "ppo_lambda", self.ppo_lambda, 0.0, 1.0)
-        above(prefix + "ppo_clip", self.ppo_clip, 0)
+        above(prefix + "ppo_clip", self.ppo_clip, 0, "the ratio is clipped to [1 - clip, 1 + clip]")
+        within(prefix + "ppo_clip", self.ppo_clip, 0.0, 0.999, "below 1: 1 - clip must stay positive")
         count(prefix + "ppo_epochs", self.ppo_epochs, 1, MAX_PASSES)
         count(prefix + "ppo_minibatches", self.ppo_minibatches, 1, MAX_PASSES)
         at_least(prefix + "ppo_entropy", self.ppo_entropy, 0)
-        at_least(prefix + "ppo_value_coeff", self.ppo_value_coeff, 0)
+        above(prefix + "ppo_value_coeff", self.ppo_value_coeff, 0, "the critic must learn: GAE needs its values")
         above(prefix + "ppo_max_grad_norm", self.ppo_max_grad_norm, 0)
         count(prefix + "ppo_games_per_batch", self.ppo_games_per_batch, 1, MAX_TRAIN_GAMES, "games")
         count(prefix + "ppo_decision_interval", self.ppo_decision_interval, 0, MAX_TIME_LIMIT,
@@ -625,9 +627,14 @@ class ReportConfig:
     games: Optional[int] = None
     """compare every finished run over its first ``games`` games (runs with fewer are refused);
     null: each run's own games, refused where an experiment's finished seeds played different numbers"""
+    beside: Optional[str] = None
+    """another folder of runs, read only: its finished runs of the experiments ``runs`` has none of are
+    reported too (the paper's learners' published runs beside the baselines'); null: none"""
 
     def check(self) -> None:
         non_empty("runs", self.runs, "the folder holding `scrl train` runs")
+        if self.beside is not None:
+            non_empty("beside", self.beside, "a folder of `scrl train` runs to show beside them")
         output_root("out", self.out, "a folder for the tables and figures")
         if self.games is not None:
             count("games", self.games, 1, MAX_GAMES, "the games of each run to compare over")
@@ -732,6 +739,10 @@ class ReplayConfig:
 PUBLISHED_SWEEP_SEEDS = 5
 """seeds of every experiment (Sec. IV-A) in the published results"""
 MAX_SWEEP_SEEDS = 1000
+PAPER_EXPERIMENTS = ("3v3_sarsa", "3v3_nfs", "6v6_sarsa", "6v6_nfs", "6v6_incremental_sarsa", "6v6_incremental_nfs")
+"""the paper's six experiments (Table II): what ``scrl sweep`` runs unless ``experiments=`` names others"""
+BASELINE_EXPERIMENTS = ("3v3_ppo", "6v6_ppo", "6v6_incremental_ppo")
+"""the modern baseline's experiments (algo=ppo, issue 27): ``make baselines``"""
 ABLATION_EXPERIMENTS = ("3v3_sarsa", "3v3_nfs", "6v6_sarsa", "6v6_nfs")
 """the experiment files (conf/experiment) an ablation variant is run on unless it names others"""
 ABLATION_INCREMENTAL = ("6v6_incremental_sarsa", "6v6_incremental_nfs")
@@ -779,7 +790,12 @@ class SweepConfig:
     opponent: Optional[str] = None
     """scripted opponent of every run; null: the experiment files' (focus_fire)"""
     experiments: Optional[list[str]] = None
-    """only these experiment files (and the runs they start from); null: every file in experiments/"""
+    """only these experiment files (and the runs they start from); null: the paper's six
+    (PAPER_EXPERIMENTS; the baselines, BASELINE_EXPERIMENTS, are ``make baselines``)"""
+    beside: Optional[str] = None
+    """another runs folder whose finished runs the report shows too, for the experiments this sweep
+    has none of (read only; ReportConfig.beside): ``make baselines`` puts the published runs of the
+    paper's learners beside PPO's"""
     replace: bool = False
     """delete run folders under OUT that hold a run of another games count, opponent or learner, and
     train them again (without it the sweep refuses to start)"""
@@ -802,6 +818,8 @@ class SweepConfig:
         if self.opponent is not None:
             script("opponent", self.opponent)
         file_names("experiments", self.experiments, "an experiment file's name")
+        if self.beside is not None:
+            non_empty("beside", self.beside, "a runs folder to show beside this sweep's, or leave it out")
         if not self.launcher or not all(c.isalnum() or c == "_" for c in self.launcher):
             raise UsageError(f"launcher={self.launcher!r}: 'local' or a Hydra launcher's name")
         for o in self.launcher_overrides:

@@ -131,3 +131,11 @@ def test_a_run_of_scrl_train_lands_where_the_report_and_the_sweep_look(tmp_path)
         "runs/6v6_incremental_sarsa/seed2"
     )
     assert composed(["runs=elsewhere", "algo=nfs"])[1] == Path("elsewhere/3v3_nfs/seed0")
+
+
+def test_the_sweep_runs_the_papers_six_and_make_baselines_the_ppo_three():
+    assert set(config.PAPER_EXPERIMENTS) == PAPER_SIX
+    assert set(config.BASELINE_EXPERIMENTS) | PAPER_SIX == {f.stem for f in FILES}
+    conf.register_configs()
+    (job,) = cli.preflight("sweep", ["dry_run=true"])
+    assert job.config.experiments is None  # null: the paper's six (sweep/cli.py prepare)

@@ -78,3 +78,24 @@ def test_scrl_train_then_scrl_report_of_its_runs_folder_reports_the_run(tmp_path
     assert (rows["3v3_nfs"]["seeds"], rows["3v3_nfs"]["games_min"]) == ("1", "200")
     assert rows["3v3_sarsa"]["seeds"] == "0"
     assert "3v3 NFS" in reported.stdout and "wrote fig3.png" in reported.stdout
+
+
+def test_make_baselines_on_a_tiny_budget_reports_ppo_beside_the_papers_learners(tmp_path, capsys):
+    # the Makefile's command for one opponent, with a tiny budget and a folder of fake paper runs beside
+    import fakeruns
+
+    paper = tmp_path / "paper" / "runs"
+    fakeruns.write_fake_sweep(paper, games=1000, seeds=2)
+    argv = ["sweep", "experiments=[3v3_ppo,6v6_incremental_ppo]", "opponent=builtin", "games=8", "seeds=2",
+            "workers=2", f"out={tmp_path / 'b'}", f"beside={paper}"]
+    assert cli.main(argv) == 0, capsys.readouterr().out
+    runs = tmp_path / "b" / "runs"
+    assert sorted(p.name for p in runs.iterdir()) == ["3v3_ppo", "6v6_incremental_ppo"]  # beside: read only
+    summary = json.loads((runs / "6v6_incremental_ppo" / "seed1" / "summary.json").read_text())
+    assert (summary["algo"], summary["opponent"], summary["init"]) == ("ppo", "builtin", "runs/3v3_ppo/seed1")
+    table = {r["experiment"]: r for r in csv.DictReader((tmp_path / "b" / "table2.csv").read_text().splitlines())}
+    assert table["3v3_ppo"]["seeds"] == "2" and table["3v3_sarsa"]["seeds"] == "2"  # the latter from beside
+    md = (tmp_path / "b" / "table2.md").read_text()
+    assert "PPO vs online Sarsa, 3v3" in md and "PPO vs NFS, 6v6 incremental" in md and "3v3 PPO" in md
+    assert f"are those in `{paper}`" in md
+    assert (tmp_path / "b" / "fig3.png").stat().st_size > 0

@@ -286,3 +286,33 @@ def test_scrl_train_algo_ppo_runs_from_the_command_line(tmp_path):
                           f"runs={tmp_path / 'bad'}"], cwd=tmp_path, capture_output=True, text=True, timeout=300, check=False)
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "ppo_critic" in bad.stderr
     assert not (tmp_path / "bad").exists()
+
+
+def test_a_central_critic_gives_each_unit_its_own_value():
+    from starcraft_rl.agent.layout import input_size
+
+    torch.manual_seed(0)
+    central = dataclasses.replace(ppo_algo, ppo_critic="central")
+    modules = ppo.make_modules(3, 7, input_size(9, 6), central, 3)
+    obs = torch.rand(5, 3, 7, input_size(9, 6))
+    from tensordict import TensorDict
+
+    value = modules.critic(TensorDict({ppo.OBSERVATION: obs}, batch_size=[5])).get((ppo.GROUP, "state_value"))
+    assert value.shape == (5, 3, 1) and not torch.allclose(value[:, 0], value[:, 1])
+
+
+def test_a_game_over_at_its_reset_still_ends_its_units_in_the_batched_environment():
+    from starcraft_rl.envs.batched import MarineBatchEnv
+    from starcraft_rl.envs.parallel import MarineParallelEnv
+
+    # a time limit shorter than the opening walk: the game is over before anyone decides
+    env = MarineBatchEnv(lambda: MarineParallelEnv("3v3", "builtin", 0, decision_interval=8, time_limit=5), 2)
+    env.next_games = [0]
+    modules = _modules(0)
+    sampler = ppo.GameSampler(modules.actor)
+    sampler.reset([1, 2])
+    with torch.no_grad():
+        ro = env.rollout(10, sampler, auto_reset=False, tensordict=env.reset(), break_when_any_done=True)
+    assert ro.batch_size[0] == 1 and bool(ro.get(("next", "done")).all())
+    assert ro.get(ppo.PRESENT)[0, 0].all() and not ro.get(("next", *ppo.PRESENT)).any()
+    assert ro.get(("next", ppo.GROUP, "done"))[0, 0].all()

@@ -19,6 +19,7 @@ import pytest
 from fakeruns import bernoulli_games, write_fake_run, write_fake_sweep
 
 from starcraft_rl import cli, sweep
+from starcraft_rl.config import BASELINE_EXPERIMENTS, PAPER_EXPERIMENTS
 from starcraft_rl.run import layout
 from starcraft_rl.sweep.display import LineDisplay, Tracker
 from starcraft_rl.sweep.plan import FolderLock
@@ -37,7 +38,8 @@ def scrl_sweep(argv: list[str], **hooks) -> int:
 
 @pytest.fixture(scope="module")
 def experiments():
-    return sweep.load_experiments()
+    """The paper's six, as the sweep runs them by default (PAPER_EXPERIMENTS)."""
+    return sweep.select(sweep.load_experiments(), PAPER_EXPERIMENTS)
 
 
 def quick(experiments, games: int):
@@ -114,7 +116,7 @@ def test_the_plan_is_six_experiments_times_five_seeds_incremental_last(experimen
 
 
 def test_the_knobs_of_a_quick_sweep_go_into_every_command(tmp_path):
-    experiments = sweep.load_experiments(overrides=["games=3000", "opponent=kiter"])
+    experiments = sweep.select(sweep.load_experiments(overrides=["games=3000", "opponent=kiter"]), PAPER_EXPERIMENTS)
     runs = sweep.plan(experiments, seeds=2, out=tmp_path, games=3000, opponent="kiter")
     assert len(runs) == 12
     assert all("games=3000" in r.command and "opponent=kiter" in r.command for r in runs)
@@ -131,8 +133,15 @@ def test_selecting_an_incremental_experiment_brings_its_3v3_runs(experiments):
 def test_the_default_out_is_the_published_folder_only_for_the_published_settings(experiments):
     assert sweep.default_out(experiments, 5, None, None) == Path("results")
     assert sweep.default_out(experiments, 5, 50000, "focus_fire") == Path("results")
-    builtin = sweep.load_experiments(overrides=["opponent=builtin"])
+    builtin = sweep.select(sweep.load_experiments(overrides=["opponent=builtin"]), PAPER_EXPERIMENTS)
     assert sweep.default_out(builtin, 5, None, "builtin") == Path("results/builtin")
+    # the baselines (make baselines) have folders of their own; a mix of both goes under outputs/
+    every = sweep.load_experiments(overrides=["opponent=builtin"])
+    ppo = sweep.select(every, list(BASELINE_EXPERIMENTS))
+    assert set(ppo) == set(BASELINE_EXPERIMENTS)
+    assert sweep.default_out(ppo, 5, None, "builtin") == Path("results/baselines/builtin")
+    assert sweep.default_out(quick(ppo, 1000), 1, 1000, "builtin") == Path("outputs/baselines_1000games_1seeds_builtin")
+    assert sweep.default_out(every, 5, None, "builtin") == Path("outputs/sweep_50000games_5seeds_builtin")
     # the Makefile's quick version, GAMES=1000 SEEDS=1: never results/
     assert sweep.default_out(quick(experiments, 1000), 1, 1000, None) == Path(
         "outputs/sweep_1000games_1seeds"

@@ -248,7 +248,7 @@ def report_command(cfg) -> None:
     report = _entry_point("starcraft_rl.report", "report")
 
     report_cfg = _to_object(cfg)
-    _user_errors(report, report_cfg.runs, report_cfg.out, report_cfg.games)
+    _user_errors(report, report_cfg.runs, report_cfg.out, report_cfg.games, report_cfg.beside)
 
 
 def replay_command(cfg) -> None:

@@ -104,7 +104,7 @@ class MarineBatchEnv(EnvBase):
         reward = np.zeros(shape, np.float32)
         written = self._present.copy()  # the units going into the step: their observations are written
         for b in range(self.n_games):
-            if self._over[b]:
+            if not written[b].any():  # no game, or its end already stepped (a game over at its reset is not)
                 continue
             s = self.games[b].step_arrays(actions[b], obs[b], mask[b])
             reward[b] = s.rewards

@@ -14,6 +14,6 @@ def needs_torchrl() -> None:
 
     from starcraft_rl.config import UsageError
 
-    missing = [m for m in ("torchrl", "tensordict", "pettingzoo") if importlib.util.find_spec(m) is None]
+    missing = [m for m in ("torchrl", "tensordict", "pettingzoo", "gymnasium") if importlib.util.find_spec(m) is None]
     if missing:
         raise UsageError(f"algo=ppo needs {', '.join(missing)}, not installed here: pip install -e '.[torchrl]'")

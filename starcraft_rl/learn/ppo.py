@@ -9,8 +9,8 @@ input row per candidate action, row 0 "evade" and row 1 + k "attack enemy k", th
 every attack (Sec. II-B: "two neural networks", shared by all units), and samples from the softmax of
 the scores over the allowed actions; so it fits every scenario up to ``agent.max_units`` enemies and
 carries from 3v3 to 6v6 unchanged (Sec. III-F). The critic reads the evade row (the unit's own view,
-without a candidate's entries); ``central`` reads every unit's (TorchRL's ``centralized=True``, as its
-MAPPO examples do), and its input then depends on the number of units.
+without a candidate's entries); ``central`` reads every unit's (TorchRL's ``centralized=True``, with a
+network a unit since the rewards are a unit's), and its input then depends on the number of units.
 
 What TorchRL lacks, written here once: the loss over the samples that count. ``ClipPPOLoss``
 averages over every entry, but an entry of a dead unit (masked by the wrapper) is no sample, and a
@@ -50,14 +50,17 @@ def quiet_torchrl() -> None:
 def _mlp(n_in: int, n_agents: int, hidden: int, depth: int, centralized: bool = False):
     from torchrl.modules import MultiAgentMLP
 
-    return MultiAgentMLP(n_in, 1, n_agents, centralized=centralized, share_params=True, depth=depth,
+    # a centralised MultiAgentMLP with shared parameters gives every unit one and the same output (a
+    # team value); our rewards are a unit's, so the central critic has one network a unit
+    return MultiAgentMLP(n_in, 1, n_agents, centralized=centralized, share_params=not centralized, depth=depth,
                          num_cells=hidden, activation_class=nn.Tanh)
 
 
 class CandidateScores(nn.Module):
     """logits[..., i, k]: the evade network on row 0 and the attack network on rows 1.., per unit i;
-    ``allowed`` is the action mask with evade always allowed (a dead unit's mask would allow nothing,
-    and a categorical over nothing is undefined; its sample is masked out of the loss)."""
+    ``allowed`` is the action mask with evade always allowed (the environment's own rule; so no row
+    of the mask ever allows nothing, whatever a wrapper writes for a unit out of the game, whose
+    sample is masked out of the loss)."""
 
     def __init__(self, d: int, n_agents: int, hidden: int, depth: int, n_enemies: int):
         super().__init__()
@@ -79,7 +82,8 @@ class CandidateScores(nn.Module):
 
 
 class StateValue(nn.Module):
-    """V of each unit from the evade rows: its own (local) or every unit's (central)."""
+    """V of each unit from the evade rows: its own, by one network for all (local), or every unit's, by
+    a network of its own (central)."""
 
     def __init__(self, d: int, n_agents: int, hidden: int, depth: int, central: bool):
         super().__init__()
@@ -173,7 +177,7 @@ def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, gener
     GAE once, then the steps in which a game had a unit alive (a batch of games in one rollout runs
     until its longest game ends), ``algo.ppo_epochs`` passes over ``algo.ppo_minibatches``
     minibatches of them (drawn by ``generator``), each an Adam step on the masked loss, the gradient
-    clipped to ``algo.ppo_max_grad_norm``. Returns the last pass's mean losses."""
+    clipped to ``algo.ppo_max_grad_norm``. Returns the last minibatch's mean losses."""
     from tensordict import TensorDict
 
     loss = modules.loss

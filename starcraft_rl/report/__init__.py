@@ -77,8 +77,9 @@ class ReportError(ValueError):
     """Nothing to report, or nowhere to write it: one line naming the value (``scrl report`` exits 2)."""
 
 
-def check_report(runs: str | Path, out: str | Path) -> Path:
-    """Everything about ``runs`` and ``out`` that can be known before reading a run; ReportError if bad.
+def check_report(runs: str | Path, out: str | Path, beside: str | Path | None = None) -> Path:
+    """Everything about ``runs``, ``out`` and ``beside`` that can be known before reading a run;
+    ReportError if bad.
 
     ``out`` must be a folder that can be written, and not a sweep's folder (it holds ``runs/`` and a
     report) unless these are its runs: the report of other runs would replace the sweep's own.
@@ -86,6 +87,8 @@ def check_report(runs: str | Path, out: str | Path) -> Path:
     runs_dir = Path(str(runs))
     if not str(runs).strip() or not runs_dir.is_dir():
         raise ReportError(f"runs={str(runs)!r}: no such folder (the folder holding `scrl train` runs)")
+    if beside is not None and not Path(str(beside)).is_dir():
+        raise ReportError(f"beside={str(beside)!r}: no such folder (a folder of `scrl train` runs to show beside them)")
     try:
         out_dir = layout.check_output_folder("out", out)
     except ValueError as e:
@@ -103,7 +106,7 @@ def check_report(runs: str | Path, out: str | Path) -> Path:
 def check_paths(cfg) -> None:
     """``scrl report``'s paths (a config.ReportConfig), before anything is read: check_report."""
     try:
-        check_report(cfg.runs, cfg.out)
+        check_report(cfg.runs, cfg.out, cfg.beside)
     except ReportError as e:
         raise UsageError(str(e)) from None
 
@@ -179,21 +182,29 @@ def _console():
     return console
 
 
-def report(runs: str, out: str, games: int | None = None) -> None:
+def report(runs: str, out: str, games: int | None = None, beside: str | None = None) -> None:
     """Write the figures and Table II for the finished runs under ``runs`` to ``out``; print Table II
     (a narrower layout on a narrow terminal, table2.rich_table) and the unfinished runs.
 
     Checks first (check_report), then reads; with no finished run, or seeds that cannot be compared
     (finished_runs), it raises ReportError and writes nothing. ``games``: compare every finished run
-    over its first ``games`` games. The files are made in a temporary folder inside ``out`` and moved
-    into place at the end.
+    over its first ``games`` games. ``beside``: another folder of runs (read only), whose runs of the
+    experiments ``runs`` has none of are reported as if they were there (``make baselines``: the
+    paper's learners' published runs beside PPO's). The files are made in a temporary folder inside
+    ``out`` and moved into place at the end.
     """
     from rich.console import Console
 
-    out_dir = check_report(runs, out)
+    out_dir = check_report(runs, out, beside)
     console = _console()
     errors = Console(stderr=True, highlight=False)
     records, warnings = load_runs(Path(runs))
+    taken: list[str] = []
+    if beside is not None:
+        more, more_warnings = load_runs(Path(beside))
+        taken = sorted(name for name in more if name not in records)
+        records.update({name: more[name] for name in taken})
+        warnings += more_warnings
     finished, unfinished = finished_runs(records, games)
     if not finished:
         raise ReportError(_no_runs_message(Path(runs), unfinished))
@@ -209,6 +220,8 @@ def report(runs: str, out: str, games: int | None = None) -> None:
     rows = table2.table_rows(last, counts, complete, seeds)
     comps = table2.comparisons(last)
     notes = []
+    if taken:
+        notes.append(f"The runs of {', '.join(f'`{n}`' for n in taken)} are those in `{beside}` (`beside=`).")
     if games is not None:
         notes.append(f"Every run is compared over its first {games} games (`games={games}`).")
     if any(b.block != stats.BLOCK for b in bands.values()):

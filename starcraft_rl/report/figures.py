@@ -16,6 +16,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from starcraft_rl.config import BASELINE_EXPERIMENTS
 from starcraft_rl.report.stats import Band
 
 MEAN_COLOR = "tab:blue"  # the paper's mean line is blue, its 68% interval red (Fig. 3 caption)
@@ -37,17 +38,18 @@ FIGURES = (
     FigureSpec(
         "fig3.png",
         "Fig. 3: 3v3, from random weights",
-        (("3v3_sarsa", "Online Sarsa"), ("3v3_nfs", "Neural-fitted Sarsa")),
+        (("3v3_sarsa", "Online Sarsa"), ("3v3_nfs", "Neural-fitted Sarsa"), ("3v3_ppo", "PPO (TorchRL)")),
     ),
     FigureSpec(
         "fig4.png",
         "Fig. 4: 6v6, from random weights (non-incremental)",
-        (("6v6_sarsa", "Online Sarsa"), ("6v6_nfs", "Neural-fitted Sarsa")),
+        (("6v6_sarsa", "Online Sarsa"), ("6v6_nfs", "Neural-fitted Sarsa"), ("6v6_ppo", "PPO (TorchRL)")),
     ),
     FigureSpec(
         "fig5.png",
         "Fig. 5: 6v6, starting from the 3v3 networks (incremental)",
-        (("6v6_incremental_sarsa", "Online Sarsa"), ("6v6_incremental_nfs", "Neural-fitted Sarsa")),
+        (("6v6_incremental_sarsa", "Online Sarsa"), ("6v6_incremental_nfs", "Neural-fitted Sarsa"),
+         ("6v6_incremental_ppo", "PPO (TorchRL)")),
     ),
 )
 
@@ -138,22 +140,24 @@ def learning_figure(
     """One panel per learner of ``spec`` from ``bands`` keyed by experiment (absent: an empty panel);
     given ``draws`` (keyed the same way), a lower panel under each with its draw ratio."""
     rows = 1 if draws is None else 2
-    fig = Figure(figsize=(5.2 * len(spec.panels), 4.0 + 1.4 * (rows - 1)), layout="constrained")
+    # a baseline's panel only where its runs are: the paper's figures stay the paper's two panels
+    panels = [p for p in spec.panels if p[0] not in BASELINE_EXPERIMENTS or p[0] in bands]
+    fig = Figure(figsize=(5.2 * len(panels), 4.0 + 1.4 * (rows - 1)), layout="constrained")
     grid = fig.subplots(
-        rows, len(spec.panels), sharex="col", squeeze=False, gridspec_kw={"height_ratios": [3.0, 1.0][:rows]}
+        rows, len(panels), sharex="col", squeeze=False, gridspec_kw={"height_ratios": [3.0, 1.0][:rows]}
     )
     axes: Sequence[Axes] = grid[0]
     for ax in axes[1:]:
         ax.sharey(axes[0])
     blocks = {b.block for b in bands.values()}
-    for ax, (experiment, title) in zip(axes, spec.panels):
+    for ax, (experiment, title) in zip(axes, panels):
         if experiment in bands and len(bands[experiment].games):
             plot_learning_curve(ax, bands[experiment], title, paper_means.get(experiment))
         else:
             reason = (missing or {}).get(experiment, f"no runs of {experiment}")
             plot_missing(ax, title, reason, min(blocks, default=500))
     if draws is not None:
-        for ax, low, (experiment, _) in zip(axes, grid[1], spec.panels):
+        for ax, low, (experiment, _) in zip(axes, grid[1], panels):
             ax.set_xlabel("")
             ax.tick_params(labelbottom=False)
             if experiment in draws and len(draws[experiment].games) and experiment in bands:

@@ -81,6 +81,21 @@ COMPARISONS: tuple[tuple[str, str, str], ...] = (
 )
 
 
+BASELINE_LABELS = {"3v3_ppo": "3v3 PPO", "6v6_ppo": "6v6 PPO", "6v6_incremental_ppo": "6v6 Incremental PPO"}
+"""the modern baseline's rows (algo=ppo, not in the paper)"""
+BASELINE_COMPARISONS: tuple[tuple[str, str, str], ...] = (
+    # the modern baseline (algo=ppo, issue 27) against the paper's learners, where its runs are there
+    ("PPO vs online Sarsa, 3v3", "3v3_ppo", "3v3_sarsa"),
+    ("PPO vs NFS, 3v3", "3v3_ppo", "3v3_nfs"),
+    ("PPO vs online Sarsa, 6v6", "6v6_ppo", "6v6_sarsa"),
+    ("PPO vs NFS, 6v6", "6v6_ppo", "6v6_nfs"),
+    ("PPO vs online Sarsa, 6v6 incremental", "6v6_incremental_ppo", "6v6_incremental_sarsa"),
+    ("PPO vs NFS, 6v6 incremental", "6v6_incremental_ppo", "6v6_incremental_nfs"),
+    ("3v3 vs 6v6, PPO", "3v3_ppo", "6v6_ppo"),
+    ("incremental vs non-incremental 6v6, PPO", "6v6_incremental_ppo", "6v6_ppo"),
+)
+
+
 @dataclass(frozen=True)
 class SeedRow:
     """One seed of an experiment: its last-WINDOW win and draw ratios and its games stopped by the time limit."""
@@ -180,7 +195,7 @@ def table_rows(
     rows = []
     for name in names:
         values = last_window.get(name, np.array([]))
-        label = paper[name].label if name in paper else name
+        label = paper[name].label if name in paper else BASELINE_LABELS.get(name, name)
         rows.append(
             Row(
                 name,
@@ -196,10 +211,12 @@ def table_rows(
 
 
 def comparisons(last_window: Mapping[str, np.ndarray], confidence: float = 0.95) -> list[Comparison]:
-    """The paper's comparisons as Welch differences of our per-seed values, beside the paper's difference."""
+    """The paper's comparisons as Welch differences of our per-seed values, beside the paper's difference;
+    and the baseline's against the paper's learners (BASELINE_COMPARISONS) where a baseline's runs are."""
     paper = paper_table2()
     out = []
-    for label, a, b in COMPARISONS:
+    baselines = tuple(c for c in BASELINE_COMPARISONS if c[1] in last_window)
+    for label, a, b in COMPARISONS + baselines:
         ours = welch_difference(
             last_window.get(a, np.array([])), last_window.get(b, np.array([])), confidence
         )
@@ -421,7 +438,7 @@ def write_markdown(
             "",
         ]
     parts += [
-        "## The paper's comparisons",
+        "## The paper's comparisons" + (" and the baseline's" if any(c.a in BASELINE_LABELS for c in comps) else ""),
         "",
         (
             "Difference of the experiments' mean last-1000 win ratios with a 95% interval from Welch's t "

@@ -127,10 +127,8 @@ def played(path: Path) -> int:
     """The next game of a checkpoint of either kind (the Q networks' or a PPO run's)."""
     blob = _load_torch(path)
     if blob.get("learner") == PPO_LEARNER:
-        blob = _checked_ppo(blob, path, "checkpoint")
-    elif blob.get("format") != FORMAT or "next_game" not in blob:
-        raise CheckpointError(f"checkpoint '{path}' is not a starcraft_rl checkpoint of format {FORMAT}")
-    return int(blob["next_game"])
+        return int(_checked_ppo(blob, path, "checkpoint")["next_game"])
+    return int(load(path)["next_game"])  # every network checked, as before PPO
 
 
 # --- PPO runs (run/ppo.py): torch state_dicts of TorchRL's modules, not the four weight arrays ---------
@@ -140,7 +138,7 @@ POLICY_FILE = "policy.pt"
 """a PPO run's final networks (save_ppo without an optimizer)"""
 PPO_KEYS = ("actor", "critic")
 _PPO_ONLY = ("its networks are TorchRL modules, which scrl train algo=ppo reads; the commands that play a "
-             "run's networks (evaluate, replay, inspect, init= of sarsa and nfs) take algo=sarsa and algo=nfs runs")
+             "run's networks (evaluate, replay, init= of sarsa and nfs) take algo=sarsa and algo=nfs runs")
 
 
 def save_ppo(path: Path, games: int, config: dict, modules: dict, optimizer: dict | None = None,
@@ -225,7 +223,7 @@ def networks_file(run: str | Path, key: str = "run") -> Path:
             how = (f"the published sweeps keep seed 0's only; `scrl train experiment={run_dir.parent.name} "
                    f"seed={run_dir.name[4:]}` trains them again, bit for bit")
         raise UsageError(
-            f"{key}='{run}' holds the run's games but not its networks (no {WEIGHTS_FILE}, no "
+            f"{key}='{run}' holds the run's games but not its networks (no {WEIGHTS_FILE} or {POLICY_FILE}, no "
             f"{CHECKPOINT.as_posix()}): {how}"
         )
     raise UsageError(

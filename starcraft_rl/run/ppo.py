@@ -55,7 +55,9 @@ def torch_seed(seed: int, index: int, stream: int) -> int:
 GAMES_AT_ONCE = 32
 """games played side by side in one environment step (envs/batched.py); the games do not depend on it
 (learn/ppo.py GameSampler), but for the last bits of the scores (so it is fixed), and it sets the
-memory: a 6v6 step of 32 games holds 4 MB of observations, and a rollout keeps each step's twice"""
+memory: a 6v6 step of 32 games holds 4 MB of observations, and a rollout keeps each step's twice, so
+one game that runs to the time limit (2,400 frames, 300 steps of 8) holds the chunk's at 2.4 GB; with
+``ppo_decision_interval=0`` (a step a decision) the steps are more and so is the memory"""
 
 
 class PPOTrainer:
@@ -67,7 +69,6 @@ class PPOTrainer:
         from starcraft_rl.envs.parallel import MarineParallelEnv
 
         cfg.check()
-        ppo.quiet_torchrl()
         torch.set_num_threads(1)
         self.cfg = cfg
         self.run_dir = Path(run_dir)
@@ -87,12 +88,10 @@ class PPOTrainer:
         self.optimizer = torch.optim.Adam(self.modules.loss.parameters(), lr=a.learning_rate, eps=ADAM_EPS)
         self.next_game = 0
         self.wall_before = 0.0
-        self.temperature_offset = 0  # no temperature schedule: the run/train.py interface
         self.batch: list = []
         """this batch's rollouts so far (TensorDicts of TorchRL's rollouts, GAMES_AT_ONCE games each)"""
         self.rows: dict[int, GameRow] = {}
         """the rows of the games played and not yet handed out"""
-        self.last_stats: dict[str, float] = {}
         ckpt = checkpoint.latest(self.run_dir)
         if ckpt is not None:
             blob = checkpoint.load_ppo(ckpt)
@@ -161,7 +160,7 @@ class PPOTrainer:
         if (game + 1) % a.ppo_games_per_batch == 0:
             data = torch.cat(self.batch, 0)
             gen = torch.Generator().manual_seed(torch_seed(self.cfg.seed, game // a.ppo_games_per_batch, UPDATE_STREAM))
-            self.last_stats = ppo.update(self.modules, self.optimizer, data, a, gen)
+            ppo.update(self.modules, self.optimizer, data, a, gen)
             self.batch = []
         return row
 

@@ -106,16 +106,16 @@ def publish(runs: str | Path) -> tuple[list[Path], list[Path]]:
 
 
 def drop_weights(runs: str | Path, keep_seeds: set[int]) -> list[Path]:
-    """Remove ``weights.npz`` from every finished run folder under ``runs`` whose seed is not in
-    ``keep_seeds``; returns the files removed. The published sweeps keep the networks of seed 0 only:
+    """Remove the final networks (``weights.npz``, a PPO run's ``policy.pt``) from every finished run
+    folder under ``runs`` whose seed is not in ``keep_seeds``; returns the files removed. The published sweeps keep the networks of seed 0 only:
     a republish then adds about 7 MB of networks, not 35, and any other seed's networks come back bit
     for bit by retraining it with its recorded command."""
     removed = []
     for run in layout.find_runs(Path(runs)):
-        weights = run.folder / "weights.npz"
-        if run.seed not in keep_seeds and weights.exists():
-            weights.unlink()
-            removed.append(weights)
+        for weights in (run.folder / "weights.npz", run.folder / "policy.pt"):
+            if run.seed not in keep_seeds and weights.exists():
+                weights.unlink()
+                removed.append(weights)
     return removed
 
 

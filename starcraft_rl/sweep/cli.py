@@ -22,7 +22,13 @@ from rich.console import Console
 from rich.markup import escape
 
 from starcraft_rl.conf import conf_dir
-from starcraft_rl.config import PUBLISHED_SWEEP_SEEDS, SweepConfig, UsageError
+from starcraft_rl.config import (
+    BASELINE_EXPERIMENTS,
+    PAPER_EXPERIMENTS,
+    PUBLISHED_SWEEP_SEEDS,
+    SweepConfig,
+    UsageError,
+)
 from starcraft_rl.run import layout
 from starcraft_rl.sweep.display import (
     STATUS_EVERY_S,
@@ -50,6 +56,8 @@ from starcraft_rl.sweep.sittings import Sitting, SittingLog, now_utc, outcome_co
 
 PUBLISHED_OUT = {"focus_fire": Path("results"), "builtin": Path("results/builtin")}
 """the published sweeps' folders, by opponent"""
+BASELINES_OUT = Path("results/baselines")
+"""the published baselines (BASELINE_EXPERIMENTS), one folder an opponent: results/baselines/<opponent>"""
 
 
 def default_out(
@@ -58,12 +66,16 @@ def default_out(
     """The published folder for the published settings, else ``outputs/sweep_<games>games_<seeds>seeds[_<opponent>]``."""
     run_games = {e.games for e in experiments.values()}
     opponents = {e.opponent for e in experiments.values()}
+    baselines = set(experiments) <= set(BASELINE_EXPERIMENTS)
     if seeds == PUBLISHED_SWEEP_SEEDS and run_games == {50000} and len(opponents) == 1:
         (opp,) = opponents
-        if opp in PUBLISHED_OUT:
+        if opp in PUBLISHED_OUT and baselines:
+            return BASELINES_OUT / opp
+        if opp in PUBLISHED_OUT and set(experiments) <= set(PAPER_EXPERIMENTS):
             return PUBLISHED_OUT[opp]
     games_part = f"{games}games" if games is not None else "_".join(f"{g}games" for g in sorted(run_games))
-    return Path("outputs") / f"sweep_{games_part}_{seeds}seeds{'_' + opponent if opponent else ''}"
+    name = "baselines" if baselines else "sweep"
+    return Path("outputs") / f"{name}_{games_part}_{seeds}seeds{'_' + opponent if opponent else ''}"
 
 
 def available_launchers() -> tuple[str, ...]:
@@ -109,9 +121,11 @@ def prepare(cfg: SweepConfig, trainer: Sequence[str] | None = None) -> Setup:
         )
     try:
         everything = load_experiments(overrides=knob_overrides(cfg.games, cfg.opponent))
-        experiments = select(everything, cfg.experiments)
+        experiments = select(everything, PAPER_EXPERIMENTS if cfg.experiments is None else cfg.experiments)
     except ValueError as e:
         raise UsageError(str(e)) from None
+    if cfg.beside is not None and not Path(cfg.beside).is_dir():
+        raise UsageError(f"beside={cfg.beside!r}: no such folder (a folder of runs for the report to show beside)")
     out = Path(cfg.out) if cfg.out is not None else default_out(experiments, cfg.seeds, cfg.games, cfg.opponent)
     try:
         layout.check_output_folder("out", cfg.out if cfg.out is not None else out)
@@ -257,7 +271,7 @@ def _run(console: Console, setup: Setup, start: Start, status_every_s: float, gr
         from starcraft_rl.report import report
 
         try:
-            report(str(out / "runs"), str(out))
+            report(str(out / "runs"), str(out), beside=cfg.beside)
         except ValueError as e:
             console.print(f"[red]no report[/]: {escape(str(e))}", soft_wrap=True)
     return 1 if failed else 0
