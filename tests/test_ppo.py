@@ -22,6 +22,10 @@ from starcraft_rl.run import checkpoint
 from starcraft_rl.run.folder import COLUMNS, HEADER
 from starcraft_rl.run.train import TrainingInterrupted, train
 
+# TorchRL warns on every PettingZoo version but the one it was tested with (1.24.3); ours passes
+# PettingZoo's API tests and TorchRL's rollouts
+pytestmark = pytest.mark.filterwarnings("ignore:PettingZoo in TorchRL is tested:UserWarning")
+
 ppo_algo = LearnerConfig(name="ppo", hidden=16, learning_rate=5e-4, discount=0.99, ppo_games_per_batch=4,
                          ppo_epochs=2, ppo_minibatches=2)
 
@@ -153,7 +157,6 @@ def _batch(seed: int, games: int = 3):
 
     from starcraft_rl.envs.parallel import MarineParallelEnv
 
-    ppo.quiet_torchrl()
     env = PettingZooWrapper(MarineParallelEnv("3v3", "builtin", seed, decision_interval=8), use_mask=True,
                             done_on_any=False, categorical_actions=True)
     modules = _modules(seed)
@@ -171,7 +174,7 @@ def test_gae_and_the_per_sample_losses_are_the_known_answers():
     with torch.no_grad():
         loss.value_estimator(data, params=loss.critic_network_params, target_params=loss.target_critic_network_params)
     live = data.get(ppo.PRESENT)
-    deciding = live & (data.get(ppo.BUSY) < 0.5)
+    deciding = ppo.decisions(data)
     assert 0 < deciding.sum() < live.sum() < live.numel()  # dead units and phase one's busy steps are there
     # GAE by hand, unit by unit: delta = r + gamma V' (1 - terminated) - V, A = delta + gamma lambda (1 - done) A'
     g, lam = ppo_algo.discount, ppo_algo.ppo_lambda

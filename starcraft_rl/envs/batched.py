@@ -9,7 +9,7 @@ games dimension before the agents': the group ``marine`` has batch [n_games, n_b
 the wrapper writes with ``use_mask=True, done_on_any=False`` (``observation/observation``,
 ``action_mask``, ``mask``, ``info/busy``, ``reward``, ``done``, ``terminated``, ``truncated``), with
 the same values (tests/test_ppo.py plays a game both ways). The environment itself is unbatched: its
-``done`` is "every game is over"; a game that is over stays so, its units masked, until the next
+``done`` is "every game's units have left it"; a game that is over stays so, its units masked, until the next
 ``reset``. A reset starts the episodes ``next_games`` names, one a slot (slots beyond them stay over
 and masked).
 """
@@ -48,15 +48,19 @@ class MarineBatchEnv(EnvBase):
         self.full_done_spec = Composite(done=root, terminated=root.clone(), truncated=root.clone(),
                                         **{GROUP: Composite(done=flag, terminated=flag.clone(), truncated=flag.clone(),
                                                             shape=shape)})
-        self._over = np.ones(n_games, dtype=bool)
         self._term = np.zeros(shape, dtype=bool)
         self._trunc = np.zeros(shape, dtype=bool)
         self._present = np.zeros(shape, dtype=bool)
         self.next_games: list[int] = []
         """the episodes the next reset starts, slot by slot (at most n_games)"""
 
+    def _blank(self):
+        shape = (self.n_games, self.n_agents)
+        return (np.zeros((*shape, self.n_actions, self.d), np.float32), np.zeros((*shape, self.n_actions), np.int8),
+                np.zeros(shape, bool), np.zeros(shape, np.float32))
+
     def _out(self, obs, mask, written, present, busy, reward=None):
-        over = bool(self._over.all())
+        over = not present.any()  # every game's units have left it (a game over at its reset: after a step)
         # as the wrapper's: the action mask of a unit out of the game allows every action (its sample is
         # masked), and a unit not in the step is terminated and truncated
         allowed = mask.astype(bool) | ~present[..., None]
@@ -79,29 +83,17 @@ class MarineBatchEnv(EnvBase):
         games = list(self.next_games)
         if len(games) > self.n_games:
             raise ValueError(f"next_games names {len(games)} episodes; this environment has {self.n_games} slots")
-        shape = (self.n_games, self.n_agents)
-        obs = np.zeros((*shape, self.n_actions, self.d), np.float32)
-        mask = np.zeros((*shape, self.n_actions), np.int8)
-        present = np.zeros(shape, bool)
-        busy = np.zeros(shape, np.float32)
-        self._over[:] = True
+        obs, mask, present, busy = self._blank()
         for b, game in enumerate(games):
-            env = self.games[b]
-            p, bz = env.reset_arrays(game, obs[b], mask[b])
-            present[b], busy[b] = p, bz
-            self._over[b] = env.over
+            present[b], busy[b] = self.games[b].reset_arrays(game, obs[b], mask[b])
         self._term[:] = False
         self._trunc[:] = False
         return self._out(obs, mask, present, present, busy)
 
     def _step(self, tensordict):
         actions = tensordict.get((GROUP, "action")).numpy()
-        shape = (self.n_games, self.n_agents)
-        obs = np.zeros((*shape, self.n_actions, self.d), np.float32)
-        mask = np.zeros((*shape, self.n_actions), np.int8)
-        present = np.zeros(shape, bool)
-        busy = np.zeros(shape, np.float32)
-        reward = np.zeros(shape, np.float32)
+        obs, mask, present, busy = self._blank()
+        reward = np.zeros(present.shape, np.float32)
         written = self._present.copy()  # the units going into the step: their observations are written
         for b in range(self.n_games):
             if not written[b].any():  # no game, or its end already stepped (a game over at its reset is not)
@@ -112,7 +104,6 @@ class MarineBatchEnv(EnvBase):
             self._trunc[b] = s.truncated
             present[b] = s.present
             busy[b] = s.busy
-            self._over[b] = s.over
         return self._out(obs, mask, written, present, busy, reward)
 
     def _set_seed(self, seed):

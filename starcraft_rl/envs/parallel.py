@@ -137,7 +137,6 @@ class StepArrays(NamedTuple):
     present: np.ndarray  # bool: still in the game after the step (env.agents)
     busy: np.ndarray  # float32: info["busy"]
     invalid: np.ndarray  # bool: info["invalid_action"]
-    over: bool  # the game has ended
 
 
 class MarineParallelEnv(ParallelEnv):
@@ -334,7 +333,7 @@ class MarineParallelEnv(ParallelEnv):
         busy = self._busy(present)
         self._present = present & ~(terminated | truncated)
         reward[:] = 0.0  # paid
-        return StepArrays(rewards, terminated, truncated, self._present.copy(), busy, invalid, self._over)
+        return StepArrays(rewards, terminated, truncated, self._present.copy(), busy, invalid)
 
     @property
     def over(self) -> bool:

@@ -23,7 +23,6 @@ normalisation, which TorchRL's ``normalize_advantage`` would take over all entri
 
 from __future__ import annotations
 
-import warnings
 from typing import NamedTuple
 
 import torch
@@ -39,12 +38,6 @@ BUSY = (GROUP, "info", "busy")
 REWARD = (GROUP, "reward")
 """a unit's reward of a step (under "next" in a rollout)"""
 ADVANTAGE = (GROUP, "advantage")
-
-
-def quiet_torchrl() -> None:
-    """TorchRL warns on every PettingZoo version but the one it was tested with (1.24.3); ours passes
-    PettingZoo's API tests and TorchRL's rollouts (tests/test_envs.py), so the warning says nothing."""
-    warnings.filterwarnings("ignore", message="PettingZoo in TorchRL is tested", category=UserWarning)
 
 
 def _mlp(n_in: int, n_agents: int, hidden: int, depth: int, centralized: bool = False):
@@ -166,28 +159,31 @@ class GameSampler:
         return td
 
 
+def decisions(data) -> torch.Tensor:
+    """Where a unit decided: alive going into the step and not busy (bool, the group's batch shape)."""
+    return data.get(PRESENT) & (data.get(BUSY) < 0.5)
+
+
 def _masked_mean(x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     x = x.reshape(mask.shape)
     return (x * mask).sum() / mask.sum().clamp(min=1)
 
 
-def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, generator: torch.Generator) -> dict:
+def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, generator: torch.Generator) -> None:
     """PPO on ``data``, whole episodes concatenated along time (a TensorDict of batch [T] from
     TorchRL's rollouts; the group's batch [T, agents], or [T, games, agents] from envs/batched.py):
     GAE once, then the steps in which a game had a unit alive (a batch of games in one rollout runs
     until its longest game ends), ``algo.ppo_epochs`` passes over ``algo.ppo_minibatches``
     minibatches of them (drawn by ``generator``), each an Adam step on the masked loss, the gradient
-    clipped to ``algo.ppo_max_grad_norm``. Returns the last minibatch's mean losses."""
+    clipped to ``algo.ppo_max_grad_norm``."""
     from tensordict import TensorDict
 
     loss = modules.loss
     with torch.no_grad():
         loss.value_estimator(data, params=loss.critic_network_params, target_params=loss.target_critic_network_params)
-    group = data.get(GROUP)
-    live = group.get("mask")  # [T, (games,) agents]
-    group = group[live.any(-1)]  # [steps, agents]
-    live = group.get("mask")
-    deciding = live & (group.get(("info", "busy")) < 0.5)
+    keep = data.get(PRESENT).any(-1)  # [T, (games,)]
+    group = data.get(GROUP)[keep]  # [steps, agents]
+    live, deciding = group.get("mask"), decisions(data)[keep]
     adv = group.get("advantage")  # [steps, agents, 1]
     flat = adv.squeeze(-1)[deciding]
     if flat.numel() > 1:
@@ -195,7 +191,6 @@ def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, gener
     samples = TensorDict({GROUP: group, "_live": live, "_deciding": deciding}, batch_size=group.batch_size[:1])
     params = [p for g in optimizer.param_groups for p in g["params"]]
     n = samples.batch_size[0]
-    stats: dict[str, float] = {}
     for _ in range(algo.ppo_epochs):
         # one minibatch is the whole batch, in any order: no copy of it (the order is drawn all the same)
         order = torch.randperm(n, generator=generator)
@@ -212,5 +207,3 @@ def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, gener
             total.backward()
             torch.nn.utils.clip_grad_norm_(params, algo.ppo_max_grad_norm)
             optimizer.step()
-            stats = {"loss_objective": objective.item(), "loss_entropy": entropy.item(), "loss_critic": critic.item()}
-    return stats

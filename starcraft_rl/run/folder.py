@@ -209,6 +209,13 @@ def recorded_init(init: str | None, run_dir: Path) -> str | None:
     return Path(os.path.relpath(target, run_dir)).as_posix()
 
 
+def recorded_config(cfg: TrainConfig, run_dir: Path) -> dict:
+    """``cfg`` as a run's checkpoints and final networks record it: a dict, ``init`` as recorded_init."""
+    config = dataclasses.asdict(cfg)
+    config["init"] = recorded_init(cfg.init, run_dir)
+    return config
+
+
 def resolve_init(recorded: str, run_dir: Path) -> Path:
     """The folder a recorded ``init`` names (the inverse of ``recorded_init``)."""
     root = results_root(run_dir)

@@ -24,7 +24,6 @@ of being stored, so a resumed run learns from exactly the batches of an uninterr
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 
 import torch
@@ -141,7 +140,7 @@ class PPOTrainer:
             data = self.env.rollout(self.cfg.time_limit + 1, self.sampler, auto_reset=False,
                                     tensordict=self.env.reset(), break_when_any_done=True)
         self.batch.append(data)
-        deciding = (data.get(ppo.PRESENT) & (data.get(ppo.BUSY) < 0.5)).sum((0, 2))  # a game slot's decisions
+        deciding = ppo.decisions(data).sum((0, 2))  # a game slot's decisions
         rewards = data.get(("next", *ppo.REWARD)).sum((0, 2, 3))
         for b, game in enumerate(games):
             res = self.env.games[b].result
@@ -167,17 +166,14 @@ class PPOTrainer:
     def _state(self) -> dict:
         return {"actor": self.modules.actor.state_dict(), "critic": self.modules.critic.state_dict()}
 
-    def _config(self) -> dict:
-        config = dataclasses.asdict(self.cfg)
-        config["init"] = runlog.recorded_init(self.cfg.init, self.run_dir)
-        return config
-
     def save(self, wall_time_s: float | None = None) -> None:
         """A checkpoint at ``next_game`` (networks and optimizer; the batch's games are played again)."""
-        checkpoint.save_ppo(self.run_dir / checkpoint.CHECKPOINT, self.next_game, self._config(), self._state(),
+        checkpoint.save_ppo(self.run_dir / checkpoint.CHECKPOINT, self.next_game,
+                            runlog.recorded_config(self.cfg, self.run_dir), self._state(),
                             self.optimizer.state_dict(), self.wall_before if wall_time_s is None else wall_time_s)
 
     def finish(self, games: int) -> None:
         """The final networks (checkpoint.POLICY_FILE) at the run's target."""
-        checkpoint.save_ppo(self.run_dir / checkpoint.POLICY_FILE, games, self._config(), self._state())
+        checkpoint.save_ppo(self.run_dir / checkpoint.POLICY_FILE, games, runlog.recorded_config(self.cfg, self.run_dir),
+                            self._state())
 

@@ -10,7 +10,6 @@ there and raises ``TrainingInterrupted``; the same call resumes it.
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import platform
 import time
@@ -163,16 +162,13 @@ class Trainer:
 
     def finish(self, games: int) -> None:
         """The final networks (weights.npz) at the run's target."""
-        config = dataclasses.asdict(self.cfg)
-        config["init"] = runlog.recorded_init(self.cfg.init, self.run_dir)
-        checkpoint.save_weights(self.run_dir / checkpoint.WEIGHTS_FILE, self.weights, games, config,
-                                self.temperature_offset)
+        checkpoint.save_weights(self.run_dir / checkpoint.WEIGHTS_FILE, self.weights, games,
+                                runlog.recorded_config(self.cfg, self.run_dir), self.temperature_offset)
 
     def save(self, wall_time_s: float | None = None) -> None:
         """A checkpoint at ``next_game``, with the seconds spent on all games before it."""
-        config = dataclasses.asdict(self.cfg)
-        config["init"] = runlog.recorded_init(self.cfg.init, self.run_dir)
-        checkpoint.save(self.run_dir / checkpoint.CHECKPOINT, self.weights, self.next_game, config,
+        checkpoint.save(self.run_dir / checkpoint.CHECKPOINT, self.weights, self.next_game,
+                        runlog.recorded_config(self.cfg, self.run_dir),
                         self.store if self.cfg.algo.name == "nfs" else None,
                         self.wall_before if wall_time_s is None else wall_time_s, self.temperature_offset)
 
