@@ -171,8 +171,7 @@ def test_gae_and_the_per_sample_losses_are_the_known_answers():
 
     modules, data = _batch(1, games=1)
     loss = modules.loss
-    with torch.no_grad():
-        loss.value_estimator(data, params=loss.critic_network_params, target_params=loss.target_critic_network_params)
+    ppo.estimate(modules, data)
     live = data.get(ppo.PRESENT)
     deciding = ppo.decisions(data)
     assert 0 < deciding.sum() < live.sum() < live.numel()  # dead units and phase one's busy steps are there
@@ -204,6 +203,47 @@ def test_gae_and_the_per_sample_losses_are_the_known_answers():
                   terminated=(ppo.GROUP, "terminated"))
     assert torch.allclose(mean(data)["loss_objective"], out["loss_objective"].mean(), atol=1e-6)
     assert torch.allclose(ppo._masked_mean(out["loss_objective"], deciding), -adv[deciding].mean(), atol=1e-6)
+
+
+def test_a_candidates_row_is_the_evade_row_but_for_its_candidate_blocks():
+    # the premise of the attack network's first layer (learn/ppo.py CandidateScores), in real games
+    from starcraft_rl.agent.layout import candidate_blocks
+
+    # (a row the action mask forbids is zero: its score is never used)
+    _, data = _batch(4, games=2)
+    obs = data.get(ppo.OBSERVATION)
+    allowed = data.get(ppo.ACTION_MASK) & data.get(ppo.PRESENT)[..., None]
+    outside = torch.ones(obs.shape[-1], dtype=torch.bool)
+    for b in candidate_blocks():
+        outside[b] = False
+    rows = obs[..., 1:, :][allowed[..., 1:]]  # every allowed attack's row, [rows, inputs]
+    evade = obs[..., :1, :].expand_as(obs[..., 1:, :])[allowed[..., 1:]]
+    assert rows.shape[0] > 100 and rows[:, ~outside].any()
+    assert torch.equal(rows[:, outside], evade[:, outside])
+
+
+def test_the_attack_network_is_the_mlp_on_every_row():
+    modules = _modules(5)
+    scores = modules.actor.module[0].module  # CandidateScores
+    obs = torch.rand(4, 3, 7, scores.attack_in.in_features)
+    obs[..., 1:, :] = obs[..., :1, :]  # candidates differ from the evade row only in their blocks
+    for b in scores.blocks:
+        obs[..., 0, b] = 0.0
+        obs[..., 1:, b] = torch.rand(4, 3, 6, b.stop - b.start)
+    mask = torch.ones(4, 3, 7, dtype=torch.bool)
+    logits, _ = scores(obs, mask)
+    # by hand: the whole first layer on each candidate's row, then the rest of the network
+    hidden = torch.tanh(obs[..., 1:4, :] @ scores.attack_in.weight.T + scores.attack_in.bias)
+    want = scores.attack(hidden.transpose(-3, -2)).squeeze(-1).transpose(-1, -2)
+    assert torch.allclose(logits[..., 1:4], want, atol=1e-5) and not logits[..., 4:].any()
+    assert torch.allclose(logits[..., 0], scores.evade(obs[..., 0, :]).squeeze(-1))
+    # the batched environment's compact observation: the same scores
+    from starcraft_rl.envs.batched import compact
+
+    packed = compact(obs, 3, scores.blocks)
+    assert packed.shape == (4, 3, 747 + 3 * 86) and torch.equal(scores(packed, mask)[0], logits)
+    critic = modules.critic.module
+    assert torch.equal(critic(packed), critic(obs))
 
 
 def test_masked_samples_play_no_part_in_the_update():
@@ -255,14 +295,28 @@ KEYS = (ppo.OBSERVATION, ppo.ACTION_MASK, ppo.PRESENT, ppo.BUSY, (ppo.GROUP, "ac
         ("next", ppo.GROUP, "terminated"), ("next", ppo.GROUP, "truncated"), ("next", ppo.GROUP, "done"))
 
 
+def _same_rows(alone, key):
+    """The wrapper's value of ``key``, an observation compacted as the batched environment's (its rows
+    past the scenario's 3 enemies checked zero)."""
+    from starcraft_rl.agent.layout import candidate_blocks
+    from starcraft_rl.envs.batched import compact
+
+    a = alone.get(key)
+    if key[-1] == "observation":
+        assert not a[..., 4:, :].any(), key
+        a = compact(a, 3, candidate_blocks())
+    return a
+
+
 def test_the_batched_environment_plays_the_wrappers_games_whatever_shares_its_steps():
     modules = _modules(0)
     env, batched = _batched_games(7, [20, 21, 22], modules)
+    assert batched.get(ppo.OBSERVATION).shape[-1] == 747 + 3 * 86
     for slot, game in enumerate((20, 21, 22)):
         alone = _wrapper_game(7, game, modules)
         t = alone.batch_size[0]
         for key in KEYS:
-            a, b = alone.get(key), batched.get(key)[:t, slot]
+            a, b = _same_rows(alone, key), batched.get(key)[:t, slot]
             # the scores of a float32 product of another shape may round otherwise in the last bits
             assert torch.equal(a, b) if key != (ppo.GROUP, "sample_log_prob") else torch.allclose(a, b, atol=1e-5), (game, key)
         # after its end a game's units are out of the steps: masked, done

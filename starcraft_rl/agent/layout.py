@@ -35,6 +35,8 @@ Per-unit slots beyond the scenario's size are zero, so a network for M = 6 plays
 
 from __future__ import annotations
 
+import math
+
 N_GRIDS = 9
 G_ENEMY_POS, G_ALLY_POS, G_ENEMY_HP, G_ALLY_HP, G_ALLY_TARGETS, G_ENEMY_TARGETS, G_CANDIDATE, G_DANGER, G_SUPPORT = range(9)
 GRID_NAMES = (
@@ -68,3 +70,23 @@ def describe(grid_cells: int = 9, max_units: int = 6) -> list[tuple[int, int, st
     out.append((base + N_SCALARS, max_units - 1, "ally hit points, nearest first"))
     out.append((base + N_SCALARS + max_units - 1, max_units, "enemy hit points, nearest first"))
     return out
+
+
+def candidate_blocks(grid_cells: int = 9) -> tuple[slice, slice]:
+    """Two blocks of the input that hold every attack-only entry (sensing.candidate_features): the
+    candidate's grid, and the scalars from the distance to the candidate to its hit points (the one
+    shared scalar among them, enemies attacking me, is the same in every row). Outside them a
+    candidate's vector is the evade vector, so a linear layer's output for a candidate is its output
+    for the evade row plus the layer on these entries' difference (learn/ppo.py)."""
+    g2 = grid_cells * grid_cells
+    base = N_GRIDS * g2
+    return slice(G_CANDIDATE * g2, (G_CANDIDATE + 1) * g2), slice(base + S_DIST, base + S_TARGET_HP + 1)
+
+
+def grid_cells_of(size: int, max_units: int) -> int:
+    """The grid size G of an input vector of ``size`` entries for M = ``max_units`` (input_size's
+    inverse)."""
+    g = math.isqrt(max(0, size - N_SCALARS - (max_units - 1) - max_units) // N_GRIDS)
+    if input_size(g, max_units) != size:
+        raise ValueError(f"{size} inputs fit no grid size with max_units={max_units}")
+    return g

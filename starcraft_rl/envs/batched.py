@@ -8,7 +8,13 @@ into one tensordict, so both costs are paid once for all of them. Its layout is 
 games dimension before the agents': the group ``marine`` has batch [n_games, n_blue] and the keys
 the wrapper writes with ``use_mask=True, done_on_any=False`` (``observation/observation``,
 ``action_mask``, ``mask``, ``info/busy``, ``reward``, ``done``, ``terminated``, ``truncated``), with
-the same values (tests/test_ppo.py plays a game both ways). The environment itself is unbatched: its
+the same values (tests/test_ppo.py plays a game both ways), but for the observation, which is compact
+(``compact``): a unit's evade row, then for each of the scenario's enemies only what its candidate's
+row adds to the evade row, in the entries where they may differ. Every other entry of a candidate's row is the evade
+row's (sensing.candidate_features), and the rows past the scenario's enemies are zero and masked in
+every step, so the actor (learn/ppo.py) computes the same scores from either; the rollouts' largest
+tensor is a quarter of the rows' at 6v6 (1,263 entries a unit against 5,229) and a third at 3v3. The
+environment itself is unbatched: its
 ``done`` is "every game's units have left it"; a game that is over stays so, its units masked, until the next
 ``reset``. A reset starts the episodes ``next_games`` names, one a slot (slots beyond them stay over
 and masked).
@@ -22,7 +28,18 @@ from tensordict import TensorDict
 from torchrl.data import Categorical, Composite, Unbounded
 from torchrl.envs import EnvBase
 
+from starcraft_rl.agent.layout import candidate_blocks, grid_cells_of
+
 GROUP = "marine"
+
+
+def compact(rows: torch.Tensor, n_enemies: int, blocks: tuple[slice, ...]) -> torch.Tensor:
+    """The compact observation of units' rows (envs/parallel.py: [..., 1 + M, d], or at least
+    1 + ``n_enemies`` rows): [..., d + n_enemies * C], the evade row (row 0), then for each enemy k what
+    row 1 + k adds to it in ``blocks`` (agent/layout.py candidate_blocks; C entries in all): the
+    entries there less the evade row's. Row 1 + k is the evade row plus these, where it is allowed."""
+    cand = torch.cat([rows[..., 1 : 1 + n_enemies, b] - rows[..., :1, b] for b in blocks], -1)  # [..., n_enemies, C]
+    return torch.cat([rows[..., 0, :], cand.flatten(-2)], -1)
 
 
 class MarineBatchEnv(EnvBase):
@@ -35,8 +52,11 @@ class MarineBatchEnv(EnvBase):
         self.n_games, self.n_agents = n_games, g.scenario.n_blue
         space = g.observation_space(g.possible_agents[0])["observation"]
         self.n_actions, self.d = space.shape
+        self.n_enemies = g.scenario.n_red
+        self.blocks = candidate_blocks(grid_cells_of(self.d, self.n_actions - 1))
         shape = (n_games, self.n_agents)
-        obs = Composite(observation=Unbounded((*shape, self.n_actions, self.d), dtype=torch.float32), shape=shape)
+        size = self.d + self.n_enemies * sum(b.stop - b.start for b in self.blocks)
+        obs = Composite(observation=Unbounded((*shape, size), dtype=torch.float32), shape=shape)
         info = Composite(busy=Unbounded(shape, dtype=torch.float32), shape=shape)
         self.full_observation_spec = Composite({GROUP: Composite(
             observation=obs, action_mask=Categorical(2, (*shape, self.n_actions), dtype=torch.bool),
@@ -56,7 +76,8 @@ class MarineBatchEnv(EnvBase):
 
     def _blank(self):
         shape = (self.n_games, self.n_agents)
-        return (np.zeros((*shape, self.n_actions, self.d), np.float32), np.zeros((*shape, self.n_actions), np.int8),
+        # the rows the games write (the evade row and the scenario's enemies', envs/observe.py), compacted in _out
+        return (np.zeros((*shape, 1 + self.n_enemies, self.d), np.float32), np.zeros((*shape, self.n_actions), np.int8),
                 np.zeros(shape, bool), np.zeros(shape, np.float32))
 
     def _out(self, obs, mask, written, present, busy, reward=None):
@@ -67,7 +88,7 @@ class MarineBatchEnv(EnvBase):
         self._term |= ~written
         self._trunc |= ~written
         self._present = present
-        g = {"observation": {"observation": torch.from_numpy(obs)}, "action_mask": torch.from_numpy(allowed),
+        g = {"observation": {"observation": compact(torch.from_numpy(obs), self.n_enemies, self.blocks)}, "action_mask": torch.from_numpy(allowed),
              "mask": torch.from_numpy(present), "info": {"busy": torch.from_numpy(busy)},
              "done": torch.from_numpy((self._term | self._trunc)[..., None]),
              "terminated": torch.from_numpy(self._term[..., None].copy()),

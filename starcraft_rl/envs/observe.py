@@ -14,8 +14,8 @@ from starcraft_rl.sim.scenarios import SC_N_BLUE, SC_N_RED
 def observe(u, table, ap, sc, diag: float, prev_target, which, obs, mask, s) -> None:
     """Write the observation and action mask of every blue unit i with which[i].
 
-    obs (n_blue, 1 + max_units, input_size) float32 and mask (n_blue, 1 + max_units) int8 must be
-    zero on entry. Row 0 is the evade input (sense_shared: the attack-only entries zero); row 1 + k
+    obs (n_blue, 1 + max_units, input_size) float32 (or 1 + n_red rows: no row past them is written)
+    and mask (n_blue, 1 + max_units) int8 must be zero on entry. Row 0 is the evade input (sense_shared: the attack-only entries zero); row 1 + k
     is the input for attacking enemy k (row n_blue + k): the shared part plus candidate_features
     (``prev_target``: each unit's last attack target). Rows of dead or absent enemies stay zero and
     masked. A dead unit's last observation has its evade row only, and a mask that allows evade

@@ -288,8 +288,8 @@ class MarineParallelEnv(ParallelEnv):
     # --- the same as arrays (envs/batched.py plays several games so) ---------------------------------
     def reset_arrays(self, game: int, obs: np.ndarray, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Start episode ``game`` of this env's seed; write every living unit's observation and action
-        mask into ``obs`` (n_blue, 1 + M, D) and ``mask`` (n_blue, 1 + M), zero on entry; returns
-        (present, busy): bool (n_blue,), the units in the game, and each one's ``info["busy"]``."""
+        mask into ``obs`` (n_blue, 1 + M, D; or 1 + n_red rows, envs/batched.py) and ``mask``
+        (n_blue, 1 + M), zero on entry; returns (present, busy): bool (n_blue,), the units in the game, and each one's ``info["busy"]``."""
         self._game = int(game)
         self._start_game(self._seed, self._game, self._setup.game, self._b)
         self._frame = 0

@@ -28,6 +28,8 @@ from typing import NamedTuple
 import torch
 from torch import nn
 
+from starcraft_rl.agent.layout import candidate_blocks, grid_cells_of
+
 GROUP = "marine"
 """the group name TorchRL's PettingZoo wrapper gives our agents (marine_0, marine_1, ...)"""
 OBSERVATION = (GROUP, "observation", "observation")
@@ -53,22 +55,48 @@ class CandidateScores(nn.Module):
     """logits[..., i, k]: the evade network on row 0 and the attack network on rows 1.., per unit i;
     ``allowed`` is the action mask with evade always allowed (the environment's own rule; so no row
     of the mask ever allows nothing, whatever a wrapper writes for a unit out of the game, whose
-    sample is masked out of the loss)."""
+    sample is masked out of the loss).
 
-    def __init__(self, d: int, n_agents: int, hidden: int, depth: int, n_enemies: int):
+    The attack network is an MLP like the evade network, its first layer written here and the rest a
+    MultiAgentMLP: a candidate's row is the evade row but for its candidate's entries (``blocks``,
+    agent/layout.py candidate_blocks), so its first layer is computed once on the evade row and, for
+    each candidate, only on the difference in those 86 of 747 entries. The same function as the MLP on
+    every row (up to float rounding; tests/test_ppo.py), with a unit's first layers reading 747 + 86 n
+    inputs, not 747 (1 + n), for n enemies.
+
+    ``obs`` is either envs/batched.py's compact observation ([..., agents, d + n_enemies * C], its
+    ``compact``) or the PettingZoo environment's rows ([..., agents, 1 + max_units, d], through
+    TorchRL's wrapper), which it compacts first."""
+
+    def __init__(self, d: int, n_agents: int, hidden: int, depth: int, n_enemies: int, blocks: tuple[slice, ...]):
+        from torchrl.modules import MultiAgentMLP
+
         super().__init__()
         self.evade = _mlp(d, n_agents, hidden, depth)
-        self.attack = _mlp(d, n_agents, hidden, depth)
+        self.attack_in = nn.Linear(d, hidden)
+        self.attack = MultiAgentMLP(hidden, 1, n_agents, centralized=False, share_params=True, depth=depth - 1,
+                                    num_cells=hidden, activation_class=nn.Tanh)
+        self.d = d
+        self.blocks = blocks
         self.n_enemies = n_enemies
         """the scenario's enemies: the rows of the slots past them are zero and masked in every step, so
         they are not scored (their logits are 0, never drawn; 3v3 has 3 of 6 slots so)"""
 
     def forward(self, obs: torch.Tensor, mask: torch.Tensor):
-        # MultiAgentMLP wants the agents second to last: [..., candidates, agents, inputs]
-        evade = self.evade(obs[..., 0, :])  # [..., agents, 1]
-        rows = obs[..., 1 : 1 + self.n_enemies, :].transpose(-3, -2)
-        attack = self.attack(rows).squeeze(-1).transpose(-1, -2)  # [..., agents, n_enemies]
-        empty = evade.new_zeros(*evade.shape[:-1], obs.shape[-2] - 1 - self.n_enemies)
+        if obs.dim() > mask.dim():  # rows
+            from starcraft_rl.envs.batched import compact
+
+            obs = compact(obs, self.n_enemies, self.blocks)
+        d = self.d
+        x0 = obs[..., :d]  # [..., agents, inputs]
+        evade = self.evade(x0)  # [..., agents, 1]
+        # MultiAgentMLP wants the agents second to last: [..., candidates, agents, ...]
+        cand = obs[..., d:].unflatten(-1, (self.n_enemies, -1)).transpose(-3, -2)  # [..., n_enemies, agents, C]
+        w = self.attack_in.weight
+        w_cand = torch.cat([w[:, b] for b in self.blocks], 1)  # [hidden, C]
+        first = self.attack_in(x0).unsqueeze(-3) + cand @ w_cand.T  # [..., n_enemies, agents, hidden]
+        attack = self.attack(torch.tanh(first)).squeeze(-1).transpose(-1, -2)  # [..., agents, n_enemies]
+        empty = evade.new_zeros(*evade.shape[:-1], mask.shape[-1] - 1 - self.n_enemies)
         allowed = mask.clone()
         allowed[..., 0] = True
         return torch.cat([evade, attack, empty], -1), allowed
@@ -81,9 +109,12 @@ class StateValue(nn.Module):
     def __init__(self, d: int, n_agents: int, hidden: int, depth: int, central: bool):
         super().__init__()
         self.value = _mlp(d, n_agents, hidden, depth, centralized=central)
+        self.d = d
+        self.central = central
 
     def forward(self, obs: torch.Tensor):
-        return self.value(obs[..., 0, :])
+        # the compact observation starts with the evade row (envs/batched.py); rows: row 0
+        return self.value(obs[..., 0, :] if obs.shape[-1] == self.d else obs[..., : self.d])
 
 
 class Modules(NamedTuple):
@@ -92,7 +123,9 @@ class Modules(NamedTuple):
     critic: nn.Module
     """a TensorDictModule: writes (GROUP, "state_value")"""
     loss: nn.Module
-    """ClipPPOLoss with reduction "none" and a GAE value estimator"""
+    """ClipPPOLoss with reduction "none" (its advantages from ``estimate``)"""
+    gae: nn.Module
+    """TorchRL's GAE on values already in the data (``estimate``)"""
 
 
 def make_modules(n_agents: int, n_actions: int, d: int, algo, n_enemies: int | None = None) -> Modules:
@@ -103,11 +136,13 @@ def make_modules(n_agents: int, n_actions: int, d: int, algo, n_enemies: int | N
     from the run seed)."""
     from tensordict.nn import TensorDictModule
     from torchrl.modules import MaskedCategorical, ProbabilisticActor
-    from torchrl.objectives import ClipPPOLoss, ValueEstimators
+    from torchrl.objectives import ClipPPOLoss
+    from torchrl.objectives.value import GAE
 
     depth = algo.ppo_depth
     n_enemies = n_actions - 1 if n_enemies is None else n_enemies
-    scores = TensorDictModule(CandidateScores(d, n_agents, algo.hidden, depth, n_enemies), in_keys=[OBSERVATION, ACTION_MASK],
+    blocks = candidate_blocks(grid_cells_of(d, n_actions - 1))
+    scores = TensorDictModule(CandidateScores(d, n_agents, algo.hidden, depth, n_enemies, blocks), in_keys=[OBSERVATION, ACTION_MASK],
                               out_keys=[(GROUP, "logits"), (GROUP, "allowed")])
     actor = ProbabilisticActor(scores, in_keys={"logits": (GROUP, "logits"), "mask": (GROUP, "allowed")},
                                out_keys=[(GROUP, "action")], distribution_class=MaskedCategorical,
@@ -121,8 +156,11 @@ def make_modules(n_agents: int, n_actions: int, d: int, algo, n_enemies: int | N
     loss.set_keys(reward=REWARD, action=(GROUP, "action"), sample_log_prob=(GROUP, "sample_log_prob"),
                   value=(GROUP, "state_value"), done=(GROUP, "done"), terminated=(GROUP, "terminated"),
                   advantage=ADVANTAGE, value_target=(GROUP, "value_target"))
-    loss.make_value_estimator(ValueEstimators.GAE, gamma=algo.discount, lmbda=algo.ppo_lambda)
-    return Modules(actor, critic, loss)
+    # no value network in the estimator: estimate() computes the values on the evade rows alone
+    gae = GAE(gamma=algo.discount, lmbda=algo.ppo_lambda, value_network=None)
+    gae.set_keys(reward=REWARD, value=(GROUP, "state_value"), done=(GROUP, "done"), terminated=(GROUP, "terminated"),
+                 advantage=ADVANTAGE, value_target=(GROUP, "value_target"))
+    return Modules(actor, critic, loss, gae)
 
 
 class GameSampler:
@@ -137,7 +175,7 @@ class GameSampler:
     the same games together every time)."""
 
     def __init__(self, actor):
-        self.scores = actor.module[0]  # the TensorDictModule writing the logits and the allowed actions
+        self.scores = actor.module[0].module  # CandidateScores, in the TensorDictModule writing the logits
         self.generators: list[torch.Generator] = []
 
     def reset(self, seeds: list[int]) -> None:
@@ -147,8 +185,21 @@ class GameSampler:
     def __call__(self, td):
         from torchrl.modules import MaskedCategorical
 
-        td = self.scores(td)
-        logits, allowed = td.get((GROUP, "logits")), td.get((GROUP, "allowed"))
+        # the scores of the units in the game only (packed as in update: a unit's scores are its rows'
+        # alone); a unit out of the game scores 0 everywhere, and its draw is masked out of the loss
+        obs, mask, present = td.get(OBSERVATION), td.get(ACTION_MASK), td.get(PRESENT)
+        n_agents, n_actions = mask.shape[-2:]
+        take, n = _packing(present)
+        logits = obs.new_zeros(mask.shape)
+        if n:
+            k = present.dim() - 1  # the entries' dimensions: [(games,) agents]
+            rows = obs.flatten(0, k)[take].unflatten(0, (-1, n_agents))
+            part, _ = self.scores(rows, mask.flatten(0, k)[take].unflatten(0, (-1, n_agents)))
+            logits.view(-1, n_actions)[take[:n]] = part.flatten(0, -2)[:n]
+        allowed = mask.clone()
+        allowed[..., 0] = True  # CandidateScores' rule
+        td.set((GROUP, "logits"), logits)
+        td.set((GROUP, "allowed"), allowed)
         lead = logits.shape[:-2]  # (games,) from envs/batched.py, () from one game
         noise = torch.stack([torch.rand(logits.shape[-2:], generator=g) for g in self.generators])
         noise = noise.reshape(*lead, *logits.shape[-2:]) if lead else noise[0]
@@ -157,6 +208,17 @@ class GameSampler:
         td.set((GROUP, "action"), action)
         td.set((GROUP, "sample_log_prob"), MaskedCategorical(logits=logits, mask=allowed).log_prob(action))
         return td
+
+
+def _packing(present: torch.Tensor) -> tuple[torch.Tensor, int]:
+    """Indices into the flattened entries of ``present`` (bool, [..., agents]) that pack its true ones
+    ``agents`` to a row: theirs in order, then copies of the first to fill the last row; and how many
+    are real (0: none, and no indices)."""
+    n_agents = present.shape[-1]
+    idx = present.flatten().nonzero().squeeze(-1)
+    n = idx.numel()
+    pad = (-n) % n_agents if n else 0
+    return torch.cat([idx, idx[:1].expand(pad)]), n
 
 
 def decisions(data) -> torch.Tensor:
@@ -169,26 +231,62 @@ def _masked_mean(x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
     return (x * mask).sum() / mask.sum().clamp(min=1)
 
 
+def estimate(modules: Modules, data) -> None:
+    """GAE (TorchRL's) on ``data`` (as ``update`` takes it): the critic's values of every step's
+    observation and of the next, then the advantages and value targets, all written into the group.
+    The values are computed here, on the evade rows the critic reads, because TorchRL's estimator with
+    a value network stacks every observation with the next one to call the critic once: a copy of the
+    batch's largest tensor, which cost a fifth of an update (benchmarks/ppo.py)."""
+    value = modules.critic.module  # StateValue: reads row 0 of the observation it is given
+    with torch.no_grad():
+        data.set((GROUP, "state_value"), value(data.get(OBSERVATION)))
+        data.set(("next", GROUP, "state_value"), value(data.get(("next", *OBSERVATION))))
+        modules.gae(data)
+
+
+def _samples(modules: Modules, data):
+    """The update's samples from ``data`` (as ``update`` takes it): the group's entries of live units,
+    with their masks "_live" and "_deciding", as a TensorDict of batch [rows] whose group has batch
+    [rows, agents]. With a local critic every network reads one unit's rows alone and shares its
+    parameters across units, so the live entries are packed ``agents`` to a row, whoever they belong
+    to (the last row padded with copies of the first, masked): a third of a 6v6 batch's entries are
+    of dead units, which the loss leaves out anyway. A central critic reads a step's units together,
+    so then the rows are the steps in which a game had a unit alive (a batch of games in one rollout
+    runs until its longest game ends), dead units' entries masked."""
+    from tensordict import TensorDict
+
+    group, present = data.get(GROUP), data.get(PRESENT)
+    n_agents = present.shape[-1]
+    if modules.critic.module.central:
+        keep = present.any(-1)  # [T, (games,)]
+        group, deciding = group[keep], decisions(data)[keep]  # [steps, agents]
+        live = group.get("mask")
+    else:
+        idx, n = _packing(present)
+        # (index_select: a row copy, where TensorDict's indexing takes the slower path of advanced indexing)
+        group = group.reshape(-1).apply(lambda x: x.index_select(0, idx), batch_size=[idx.numel()])
+        live = torch.arange(idx.numel()) < n
+        deciding = decisions(data).flatten()[idx] & live
+        rows = idx.numel() // n_agents
+        group, live, deciding = group.reshape(rows, n_agents), live.reshape(rows, n_agents), deciding.reshape(rows, n_agents)
+    return TensorDict({GROUP: group, "_live": live, "_deciding": deciding}, batch_size=group.batch_size[:1])
+
+
 def update(modules: Modules, optimizer: torch.optim.Optimizer, data, algo, generator: torch.Generator) -> None:
     """PPO on ``data``, whole episodes concatenated along time (a TensorDict of batch [T] from
     TorchRL's rollouts; the group's batch [T, agents], or [T, games, agents] from envs/batched.py):
-    GAE once, then the steps in which a game had a unit alive (a batch of games in one rollout runs
-    until its longest game ends), ``algo.ppo_epochs`` passes over ``algo.ppo_minibatches``
-    minibatches of them (drawn by ``generator``), each an Adam step on the masked loss, the gradient
-    clipped to ``algo.ppo_max_grad_norm``."""
-    from tensordict import TensorDict
-
+    GAE once, then ``algo.ppo_epochs`` passes over ``algo.ppo_minibatches`` minibatches of the live
+    units' samples (``_samples``; drawn by ``generator``), each an Adam step on the masked loss, the
+    gradient clipped to ``algo.ppo_max_grad_norm``; the advantages normalised over the deciding
+    samples."""
     loss = modules.loss
-    with torch.no_grad():
-        loss.value_estimator(data, params=loss.critic_network_params, target_params=loss.target_critic_network_params)
-    keep = data.get(PRESENT).any(-1)  # [T, (games,)]
-    group = data.get(GROUP)[keep]  # [steps, agents]
-    live, deciding = group.get("mask"), decisions(data)[keep]
-    adv = group.get("advantage")  # [steps, agents, 1]
+    estimate(modules, data)
+    samples = _samples(modules, data)
+    group, deciding = samples.get(GROUP), samples.get("_deciding")
+    adv = group.get("advantage")  # [rows, agents, 1]
     flat = adv.squeeze(-1)[deciding]
     if flat.numel() > 1:
         group.set("advantage", (adv - flat.mean()) / (flat.std() + 1e-8))
-    samples = TensorDict({GROUP: group, "_live": live, "_deciding": deciding}, batch_size=group.batch_size[:1])
     params = [p for g in optimizer.param_groups for p in g["params"]]
     n = samples.batch_size[0]
     for _ in range(algo.ppo_epochs):

@@ -54,9 +54,9 @@ def torch_seed(seed: int, index: int, stream: int) -> int:
 GAMES_AT_ONCE = 32
 """games played side by side in one environment step (envs/batched.py); the games do not depend on it
 (learn/ppo.py GameSampler), but for the last bits of the scores (so it is fixed), and it sets the
-memory: a 6v6 step of 32 games holds 4 MB of observations, and a rollout keeps each step's twice, so
-one game that runs to the time limit (2,400 frames, 300 steps of 8) holds the chunk's at 2.4 GB; with
-``ppo_decision_interval=0`` (a step a decision) the steps are more and so is the memory"""
+memory: a 6v6 step of 32 games holds 1 MB of (compact) observations, and a rollout keeps each step's
+twice, so one game that runs to the time limit (2,400 frames, 300 steps of 8) holds the chunk's at
+0.6 GB; with ``ppo_decision_interval=0`` (a step a decision) the steps are more and so is the memory"""
 
 
 class PPOTrainer:
@@ -157,7 +157,8 @@ class PPOTrainer:
         row = self.rows.pop(game)
         a = self.cfg.algo
         if (game + 1) % a.ppo_games_per_batch == 0:
-            data = torch.cat(self.batch, 0)
+            # (a batch of one chunk, the default, is not copied)
+            data = self.batch[0] if len(self.batch) == 1 else torch.cat(self.batch, 0)
             gen = torch.Generator().manual_seed(torch_seed(self.cfg.seed, game // a.ppo_games_per_batch, UPDATE_STREAM))
             ppo.update(self.modules, self.optimizer, data, a, gen)
             self.batch = []
