@@ -4,17 +4,20 @@ written out by hand from the unit numbers and the rule, not computed by the code
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from starcraft_rl.sim.damage import (
     DAMAGE_CONCUSSIVE,
     DAMAGE_EXPLOSIVE,
     DAMAGE_NORMAL,
+    DAMAGE_TYPES,
     FP,
     SIZE_FACTORS,
     SIZE_LARGE,
     SIZE_MEDIUM,
     SIZE_SMALL,
+    SIZES,
     deal_damage,
     size_factor,
 )
@@ -93,3 +96,85 @@ def test_the_marines_numbers_are_the_tables():
     m = COMBAT["marine"]
     assert (m["hp"], m["armor"], m["damage"], m["cooldown"], m["range"]) == (
         MARINE["hp_max"], MARINE["armor"], MARINE["damage"], MARINE["cooldown"], MARINE["weapon_range"])
+    assert (m["shields"], SIZES[m["size"]], DAMAGE_TYPES[m["damage_type"]], m["hits"]) == (
+        MARINE["shields_max"], MARINE["size"], MARINE["damage_type"], MARINE["hits"])
+
+
+# --- the same attacks landed by the simulator (rules.land_bullets) ---------------------------------------
+def _table(*names):
+    """Unit table rows with the marine's movement and timing and each named type's combat numbers (until
+    the types have rows of their own in units.UNIT_TYPES)."""
+    from starcraft_rl.sim import units as U
+
+    rows = []
+    for name in names:
+        c, r = COMBAT[name], U.unit_table()[0].copy()
+        r[[U.HP_MAX, U.SHIELDS_MAX, U.ARMOR, U.DAMAGE, U.HITS]] = c["hp"], c["shields"], c["armor"], c["damage"], c["hits"]
+        r[U.SIZE], r[U.DAMAGE_TYPE] = SIZES[c["size"]], DAMAGE_TYPES[c["damage_type"]]
+        rows.append(r)
+    return np.array(rows)
+
+
+def _attacks_to_kill(attacker: str, target: str, after: int = 0):
+    """Attacks of ``attacker`` landed on a full-health ``target`` by land_bullets until it dies; and its
+    (hit points, shields) after ``after`` of them."""
+    from starcraft_rl.sim import battle as B
+    from starcraft_rl.sim.rules import land_bullets
+
+    table = _table(attacker, target)
+    u = B.place_units([(100.0, 100.0)], [(140.0, 100.0)], table)
+    u[1, B.TYPE], u[1, B.HP], u[1, B.SHIELDS] = 1.0, table[1, 0], COMBAT[target]["shields"]
+    attacks, seen = 0, None
+    while u[1, B.ALIVE] == 1.0 and attacks < 200:
+        u[0, B.BULLET_TARGET], u[0, B.BULLET_TIMER] = 1.0, 1.0
+        ev = B.empty_events(2)
+        land_bullets(u, ev, table)
+        attacks += 1
+        assert ev[0, B.DEALT] == ev[1, B.RECEIVED] > 0.0
+        if attacks == after:
+            seen = (u[1, B.HP], u[1, B.SHIELDS])
+    return attacks, seen
+
+
+@pytest.mark.parametrize("attacker", list(SHOTS))
+def test_the_simulator_lands_the_shots_to_kill_of_every_pair(attacker):
+    assert tuple(_attacks_to_kill(attacker, t)[0] for t in TARGETS) == SHOTS[attacker]
+
+
+def test_shields_go_first_in_the_simulator():
+    # a marine on a zealot: 6 a shot to the 60 shields (10 shots), then 5 to the hit points (armor 1)
+    assert _attacks_to_kill("marine", "zealot", after=1)[1] == (100.0, 54.0)
+    assert _attacks_to_kill("marine", "zealot", after=10)[1] == (100.0, 0.0)
+    assert _attacks_to_kill("marine", "zealot", after=11)[1] == (95.0, 0.0)
+    # a zealot's two blades on a marine: 16 an attack
+    assert _attacks_to_kill("zealot", "marine", after=1)[1] == (24.0, 0.0)
+
+
+def test_shields_and_zerg_hit_points_regenerate_a_frame_at_a_time():
+    from starcraft_rl.sim import battle as B
+    from starcraft_rl.sim.rules import (
+        CH_HP_BLUE,
+        CH_HP_RED,
+        SHIELD_REGEN,
+        quiet_ticks,
+        regenerate,
+        regenerates,
+    )
+    from starcraft_rl.sim.units import HP_REGEN
+
+    table = _table("zealot", "zergling")
+    table[1, HP_REGEN] = 4.0  # the zerg's (its row in units.UNIT_TYPES comes with its movement)
+    assert SHIELD_REGEN == 7 and regenerates(table) and not regenerates(_table("marine"))
+    u = B.place_units([(100.0, 100.0)], [(300.0, 100.0), (300.0, 140.0)], table)
+    u[1:, B.TYPE] = 1.0
+    u[0, B.SHIELDS], u[0, B.HP] = 50.0, 90.0  # a zealot's hit points do not grow back
+    u[1, B.HP], u[1, B.SHIELDS] = 20.0, 0.0
+    u[2, B.HP], u[2, B.SHIELDS], u[2, B.ALIVE] = 0.0, 0.0, 0.0  # the dead regain nothing
+    assert regenerate(u, table) == CH_HP_BLUE | CH_HP_RED
+    assert (u[0, B.SHIELDS], u[0, B.HP], u[1, B.HP], u[2, B.HP]) == (50.0 + 7 / 256, 90.0, 20.0 + 4 / 256, 0.0)
+    assert quiet_ticks(u, table, np.zeros((3, 3)), 10) == 0  # every tick changes hit points now
+    u[0, B.SHIELDS], u[1, B.HP] = 60.0 - 1 / 256, 35.0
+    regenerate(u, table)
+    assert (u[0, B.SHIELDS], u[1, B.HP]) == (60.0, 35.0)  # capped at the maximum
+    assert regenerate(u, table) == 0
+    assert quiet_ticks(u, table, np.zeros((3, 3)), 10) == 10  # the same battle, nothing regenerating: quiet

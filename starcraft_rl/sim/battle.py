@@ -46,6 +46,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from starcraft_rl.sim.units import HP_MAX, SHIELDS_MAX
+
 # --- unit state columns -------------------------------------------------------------------------
 X = 0
 Y = 1  # y grows downwards, as on screen and in the engine
@@ -77,7 +79,8 @@ SEEN_TARGET = 24
 SEEN_X = 25
 SEEN_Y = 26
 LIST_RANK = 27  # the unit's place in the engine's unit list, which the order timers are re-staggered by
-N_FIELDS = 28
+SHIELDS = 28  # shield points (protoss; 0 for every other unit), whole or in 1/256 as the engine keeps them
+N_FIELDS = 29
 
 BLUE = 0
 RED = 1
@@ -140,6 +143,7 @@ def place_units(
         h = blue_heading if i < len(blue) else red_heading
         u[i, HX], u[i, HY] = np.cos(h), np.sin(h)
         u[i, TYPE] = unit_type
-        u[i, HP] = table[unit_type, 0]
+        u[i, HP] = table[unit_type, HP_MAX]
+        u[i, SHIELDS] = table[unit_type, SHIELDS_MAX]
         u[i, ALIVE] = 1.0
     return u

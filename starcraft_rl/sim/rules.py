@@ -1,7 +1,9 @@
 """One frame of Brood War marine combat, as a fixed sequence of small named rules.
 
-    tick = [new_orders -> restagger] -> cool_down -> land_bullets -> fire_weapons | engine_orders
-           -> move_units -> refresh the geometry cache
+    tick = [new_orders -> restagger] -> cool_down -> [regenerate] -> land_bullets
+           -> fire_weapons | engine_orders -> move_units -> refresh the geometry cache
+
+(``regenerate`` only where a unit type of the game has shields or regains hit points: not marines.)
 
 Two timings, a game setting (sim/settings.py ``TIMING``, run identity format 3):
 
@@ -69,6 +71,7 @@ from starcraft_rl.sim.battle import (
     SEEN_TARGET,
     SEEN_X,
     SEEN_Y,
+    SHIELDS,
     SHOT_TARGET,
     SHOTS,
     TEAM,
@@ -77,6 +80,7 @@ from starcraft_rl.sim.battle import (
     X,
     Y,
 )
+from starcraft_rl.sim.damage import FP, deal_damage
 from starcraft_rl.sim.geometry import (
     MASK_ROWS,
     boxes_overlap_at,
@@ -100,12 +104,18 @@ from starcraft_rl.sim.units import (
     COS_MOVE_ANGLE,
     COS_TURN,
     DAMAGE,
+    DAMAGE_TYPE,
     ENGINE_FIRST_SHOT,
     ENGINE_REPEAT_SHOT,
     FIRST_ATTACK_DELAY,
+    HITS,
+    HP_MAX,
+    HP_REGEN,
     MOVE_LOCK,
     REPEAT_ATTACK_DELAY,
+    SHIELDS_MAX,
     SIN_TURN,
+    SIZE,
     SPEED,
 )
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
@@ -153,6 +163,57 @@ def cool_down(u) -> None:
         u[i, LOCK] = lock - 1.0 if lock > 0.0 else lock
         m = u[i, MOVE_TIMER]
         u[i, MOVE_TIMER] = m - 1.0 if m > 0.0 else m
+
+
+SHIELD_REGEN = 7
+"""1/256 shield points a frame that every unit with shields regains (``update_unit_values``, l. 1214-1220)"""
+
+
+@inline_kernel
+def regenerates(table) -> bool:
+    """Whether any unit type of ``table`` regenerates (shields, or zerg hit points); marines do not,
+    so a marine battle skips ``regenerate``."""
+    for t in range(table.shape[0]):
+        if table[t, SHIELDS_MAX] > 0.0 or table[t, HP_REGEN] > 0.0:
+            return True
+    return False
+
+
+@inline_kernel
+def regenerate(u, table) -> int:
+    """Shields and zerg hit points grow back, one frame's worth (``update_unit_values``, l. 1214-1220
+    and 1233-1235, the same frame step as ``cool_down``): a living unit below its shield maximum
+    regains SHIELD_REGEN / 256, a hurt living unit of a type with HP_REGEN that many 256ths of a
+    point, each capped at its maximum, with no delay after damage. Returns CH_HP_* of the teams that
+    regained any (what a script reading hit points must see)."""
+    changed = 0
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 0.0:
+            continue
+        t = int(u[i, TYPE])
+        grew = False
+        most = table[t, SHIELDS_MAX]
+        if u[i, SHIELDS] < most:
+            u[i, SHIELDS] = min(most, u[i, SHIELDS] + SHIELD_REGEN / FP)
+            grew = True
+        if table[t, HP_REGEN] > 0.0 and u[i, HP] < table[t, HP_MAX]:
+            u[i, HP] = min(table[t, HP_MAX], u[i, HP] + table[t, HP_REGEN] / FP)
+            grew = True
+        if grew:
+            changed |= CH_HP_BLUE if u[i, TEAM] == BLUE else CH_HP_RED
+    return changed
+
+
+@inline_kernel
+def _regenerating(u, table) -> bool:
+    """Some living unit will regain shields or hit points in the next tick (``regenerate``): no tick
+    is quiet then."""
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0:
+            t = int(u[i, TYPE])
+            if u[i, SHIELDS] < table[t, SHIELDS_MAX] or (table[t, HP_REGEN] > 0.0 and u[i, HP] < table[t, HP_MAX]):
+                return True
+    return False
 
 
 @inline_kernel
@@ -221,9 +282,19 @@ def restagger(u, frame: int) -> None:
 
 
 @inline_kernel
+def _hit(table, t: int, s: int, shields: int):
+    """One hit of type t's weapon on a unit of type s with ``shields`` (1/256 points): what its shields
+    and its hit points lose, in 1/256 points (sim/damage.py, OpenBW weapon_deal_damage; no upgrades)."""
+    return deal_damage(int(table[t, DAMAGE]) * FP, 1, shields, int(table[s, ARMOR]) * FP, 0, int(table[s, SIZE]),
+                       int(table[t, DAMAGE_TYPE]))
+
+
+@inline_kernel
 def hit_damage(table, attacker: int, defender: int) -> float:
-    """max(damage - armor, 0) x size factor (1: normal damage), at least 0.5 (OpenBW weapon_deal_damage)."""
-    return max(table[attacker, DAMAGE] - table[defender, ARMOR], 0.5)
+    """The hit points an attack of type ``attacker`` takes from a unit of type ``defender`` that has no
+    shields: its hits through the engine's damage rule (``_hit``), in points (6 for a marine's on a
+    marine; what the scripts and replays count an attack as)."""
+    return table[attacker, HITS] * _hit(table, attacker, defender, 0)[1] / FP
 
 
 @inline_kernel
@@ -233,7 +304,9 @@ def land_bullets(u, ev, table) -> int:
     A bullet lands even if its shooter died after firing (bullets are independent in the engine).
     Damage from every bullet of the frame is applied before anyone is removed, so the last two
     marines can kill each other: that game is a draw. The engine orders these events; we do not.
-    A bullet at a target that died earlier is wasted. Hit points never fall below zero.
+    A bullet at a target that died earlier is wasted. Hit points never fall below zero. An attack's
+    hits (``HITS``) go through the engine's damage rule one by one (sim/damage.py: shields first,
+    then armor and the damage type against the size); the events count hit points and shields lost.
     """
     n = u.shape[0]
     changed = 0
@@ -247,8 +320,19 @@ def land_bullets(u, ev, table) -> int:
         u[i, BULLET_TARGET] = -1.0
         if u[j, ALIVE] == 0.0 or u[j, HP] <= 0.0:
             continue
-        dmg = min(hit_damage(table, int(u[i, TYPE]), int(u[j, TYPE])), u[j, HP])
-        u[j, HP] -= dmg
+        # the attack's hits one after another, each through the engine's damage rule, in its fixed
+        # point (hit points and shields are whole multiples of 1/256, so these are exact)
+        t, s = int(u[i, TYPE]), int(u[j, TYPE])
+        hp, shields = int(u[j, HP] * FP), int(u[j, SHIELDS] * FP)
+        for _ in range(int(table[t, HITS])):
+            lost_shields, lost_hp = _hit(table, t, s, shields)
+            shields -= lost_shields
+            hp -= min(lost_hp, hp)
+            if hp == 0:
+                break
+        dmg = u[j, HP] - hp / FP + (u[j, SHIELDS] - shields / FP)
+        u[j, HP] = hp / FP
+        u[j, SHIELDS] = shields / FP
         ev[i, DEALT] += dmg
         ev[j, RECEIVED] += dmg
         ev[j, HIT_BY] = i
@@ -650,8 +734,10 @@ def quiet_ticks(u, table, reach, limit: int) -> int:
     - ordered to move, or attacking a target out of reach: it is locked after a shot
       (``LOCK - t > 0``) and has no attack under way;
     - stopped, or dead: no attack under way.
-    Positions do not change in these ticks, so neither do ``reach`` and ``dist``.
+    Positions do not change in these ticks, so neither do ``reach`` and ``dist``; no unit regenerates.
     """
+    if regenerates(table) and _regenerating(u, table):
+        return 0
     k = limit
     for i in range(u.shape[0]):
         if u[i, BULLET_TARGET] >= 0.0:
@@ -778,7 +864,10 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
     turns, no order changes, no attack is under way and no re-stagger comes. 0 if the next tick does
     more. Per unit: no new order pending; a bullet in flight stays in flight; stopped or dead: no
     attack under way; moving: locked after a shot throughout; attacking: standing for its attack
-    (IN_RANGE), none under way, its heading settled, and ``_standing_plan`` foresees it."""
+    (IN_RANGE), none under way, its heading settled, and ``_standing_plan`` foresees it; no unit
+    regenerates."""
+    if regenerates(table) and _regenerating(u, table):
+        return 0
     k = limit
     to_restagger = (RESTAGGER_FIRST - frame) % RESTAGGER_PERIOD  # ticks before the re-stagger frame's
     k = min(k, to_restagger)
@@ -859,7 +948,8 @@ def tick(u, ev, table, reach, dist, width: float, height: float, rng, timing: in
         new_orders(u)
         restagger(u, frame)
     cool_down(u)
-    changed = land_bullets(u, ev, table)
+    changed = regenerate(u, table) if regenerates(table) else 0
+    changed |= land_bullets(u, ev, table)
     if timing == TIMING_ENGINE:
         changed |= engine_orders(u, ev, table, reach, rng)
     else:

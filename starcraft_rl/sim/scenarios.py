@@ -39,6 +39,7 @@ from starcraft_rl.sim.battle import (
     ORDER_TARGET,
     RED,
     SEEN_TARGET,
+    SHIELDS,
     SHOT_TARGET,
     TEAM,
     TYPE,
@@ -58,7 +59,7 @@ from starcraft_rl.sim.settings import (
     ScenarioError,
     parse_sides,
 )
-from starcraft_rl.sim.units import HP_MAX, unit_table
+from starcraft_rl.sim.units import HP_MAX, SHIELDS_MAX, unit_table
 
 __all__ = ["MAX_SIDE", "Scenario", "ScenarioError", "arena_of", "game_of", "make_scenario", "parse_sides",
            "reset_battle", "scenario_array", "shuffle_unit_list"]
@@ -181,6 +182,7 @@ def reset_battle(u, sc, table, rng) -> None:
         u[i, SEEN_TARGET] = -1.0
         u[i, TYPE] = 0.0
         u[i, HP] = table[0, HP_MAX]
+        u[i, SHIELDS] = table[0, SHIELDS_MAX]
         u[i, ALIVE] = 1.0
         u[i, TEAM] = BLUE if i < n_blue else RED
         u[i, HX], u[i, HY] = (1.0, 0.0) if i < n_blue else (-1.0, 0.0)

@@ -35,13 +35,19 @@ SIGHT_RANGE = 18  # px
 # timing=engine (rules.py): frames from an attack's start (its cooldown drawn) to its shot
 ENGINE_FIRST_SHOT = 19  # a first attack (the attack animation starts from rest)
 ENGINE_REPEAT_SHOT = 20  # a repeated attack (the animation still in its repeat loop)
+# the engine's damage rule (sim/damage.py; COMBAT below has each type's numbers and sources)
+SHIELDS_MAX = 21  # points (protoss); 0: none
+SIZE = 22  # damage.SIZE_* (small, medium, large)
+DAMAGE_TYPE = 23  # damage.DAMAGE_* of the ground weapon (DAMAGE above is its damage a hit)
+HITS = 24  # hits an attack, each through the whole damage rule (the zealot's two blades)
+HP_REGEN = 25  # 1/256 hit points a frame a hurt unit regains (zerg: 4; OpenBW update_unit_values)
 # derived columns, filled by unit_table() so the compiled rules need no trigonometry
-COS_TURN = 21
-SIN_TURN = 22
-COS_MOVE_ANGLE = 23
-COS_ATTACK_ANGLE = 24
-N_UNIT_FIELDS = 25
-N_DATA_FIELDS = 21
+COS_TURN = 26
+SIN_TURN = 27
+COS_MOVE_ANGLE = 28
+COS_ATTACK_ANGLE = 29
+N_UNIT_FIELDS = 30
+N_DATA_FIELDS = 26
 
 FULL_TURN = 2.0 * math.pi
 
@@ -76,6 +82,12 @@ MARINE = {
     # (timing=frame keeps first/repeat_attack_delay above, counted from the weapon being ready.)
     "engine_first_shot": 2.0,
     "engine_repeat_shot": 0.0,
+    # the damage rule's numbers, COMBAT["marine"]'s (tests/test_damage.py holds them equal)
+    "shields_max": 0.0,
+    "size": float(SIZES["small"]),
+    "damage_type": float(DAMAGE_TYPES["normal"]),
+    "hits": 1.0,
+    "hp_regen": 0.0,  # no regeneration (the zerg's 4/256 a frame: ut_regens_hp)
 }
 
 UNIT_TYPES: dict[str, dict[str, float]] = {"marine": MARINE}

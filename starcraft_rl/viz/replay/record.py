@@ -37,24 +37,27 @@ from starcraft_rl.learn.transitions import new_store
 from starcraft_rl.registry import SCRIPTS
 from starcraft_rl.sim import battle as B
 from starcraft_rl.sim.game import new_record, record_scripted_game
-from starcraft_rl.sim.rules import hit_damage
+from starcraft_rl.sim.rules import land_bullets, regenerate, regenerates
 from starcraft_rl.sim.scenarios import Scenario, arena_of, game_of
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.settings import FRAMES_PER_SECOND, GameSettings
 from starcraft_rl.sim.units import BULLET_DELAY
 
-FORMAT = 2
-"""2: the battle's fields of ``timing=engine`` (order and chase timers, chase destination, the order
-last seen, the unit list's rank) and the header's ``timing`` and ``scenario.formation``. A format 1
-recording (19 fields, made under run format 2's rules: ``timing=frame``, ``formation=line``) is read
-with those fields zero and those rules named."""
-FORMATS = (1, 2)
+FORMAT = 3
+"""3: the battle's ``shields`` field (issue 26). 2: the battle's fields of ``timing=engine`` (order and
+chase timers, chase destination, the order last seen, the unit list's rank) and the header's
+``timing`` and ``scenario.formation``. A format 2 recording (28 fields, marines only) is read with no
+shields; a format 1 recording (19 fields, made under run format 2's rules: ``timing=frame``,
+``formation=line``) with all those fields zero and those rules named."""
+FORMATS = (1, 2, 3)
 FIELD_NAMES = (
     "x", "y", "hx", "hy", "hp", "alive", "team", "type", "cooldown", "windup", "lock", "order",
     "order_target", "order_x", "order_y", "shot_target", "bullet_target", "bullet_timer", "in_range",
     "order_timer", "move_timer", "dest_x", "dest_y", "seen_order", "seen_target", "seen_x", "seen_y", "list_rank",
+    "shields",
 )
 FORMAT_1_FIELDS = 19
+FORMAT_2_FIELDS = 28
 EVENT_NAMES = ("dealt", "received", "kills", "shots", "died", "hit_by", "hit_on")
 assert len(FIELD_NAMES) == B.N_FIELDS and len(EVENT_NAMES) == B.N_EVENTS
 
@@ -175,31 +178,22 @@ def record_agent(weights, agent: AgentConfig, settings: GameSettings, red: str, 
 def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:
     """The event matrices (frames + 1, units, N_EVENTS) of a game, rebuilt from its battle matrices.
 
-    A shot fired in frame f leaves a bullet with the full flight time at f's end; a bullet with one
-    frame left at the end of f - 1 lands in f, in row order, on a target still alive with hit
-    points left (as ``rules.land_bullets``, whose damage rule ``hit_damage`` this calls).
+    A shot fired in frame f leaves a bullet with the full flight time at f's end; the bullets of frame
+    f land as the tick lands them: the simulator's own ``rules.land_bullets`` on a copy of frame
+    f - 1, after that frame's regeneration (``rules.regenerate``), so hits, damage and kills are the
+    tick's. (A test holds the whole to the simulator's recorded events.)
     """
     n_frames, n, _ = battle.shape
     ev = np.zeros((n_frames, n, B.N_EVENTS))
     ev[:, :, B.HIT_BY] = -1.0
     ev[:, :, B.HIT_ON] = -1.0
+    regen = regenerates(table)
     for f in range(1, n_frames):
         prev, now, e = battle[f - 1], battle[f], ev[f]
-        hp = prev[:, B.HP].copy()
-        for i in range(n):
-            j = int(prev[i, B.BULLET_TARGET])
-            if j < 0 or prev[i, B.BULLET_TIMER] != 1.0:
-                continue
-            if prev[j, B.ALIVE] == 0.0 or hp[j] <= 0.0:
-                continue
-            dmg = min(hit_damage(table, int(prev[i, B.TYPE]), int(prev[j, B.TYPE])), hp[j])
-            hp[j] -= dmg
-            e[i, B.DEALT] += dmg
-            e[j, B.RECEIVED] += dmg
-            e[j, B.HIT_BY] = i
-            e[i, B.HIT_ON] = j
-            if hp[j] <= 0.0:
-                e[i, B.KILLS] += 1.0
+        u = prev.copy()
+        if regen:
+            regenerate(u, table)
+        land_bullets(u, e, table)
         types = now[:, B.TYPE].astype(np.int64)
         e[:, B.SHOTS] = (now[:, B.BULLET_TARGET] >= 0) & (now[:, B.BULLET_TIMER] == table[types, BULLET_DELAY])
         e[:, B.DIED] = (prev[:, B.ALIVE] == 1.0) & (now[:, B.ALIVE] == 0.0)
@@ -241,6 +235,10 @@ def load(path: str | Path) -> Recording:
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_1_FIELDS,))], axis=2)
         header = {**header, "timing": "frame", "fields": list(FIELD_NAMES),
                   "scenario": {**header.get("scenario", {}), "formation": "line"}}
+    elif header["format"] == 2 and battle.ndim == 3 and battle.shape[2] == FORMAT_2_FIELDS:
+        # marines only: no shields (FORMAT)
+        battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_2_FIELDS,))], axis=2)
+        header = {**header, "fields": list(FIELD_NAMES)}
     try:
         s = header["scenario"]
         n = int(s["n_blue"]) + int(s["n_red"])
