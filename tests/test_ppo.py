@@ -144,14 +144,14 @@ def test_bad_ppo_settings_are_refused_naming_the_key(key, value):
 
 
 # --- the loss: learn/ppo.py's masked means against TorchRL's own reduction ------------------------------
-def _modules(seed: int):
+def _modules(seed: int, critic: str = "local"):
     from starcraft_rl.agent.layout import input_size
 
     torch.manual_seed(seed)
-    return ppo.make_modules(3, 7, input_size(9, 6), ppo_algo, 3)
+    return ppo.make_modules(3, 7, input_size(9, 6), dataclasses.replace(ppo_algo, ppo_critic=critic), 3)
 
 
-def _batch(seed: int, games: int = 3):
+def _batch(seed: int, games: int = 3, critic: str = "local"):
     from torchrl.envs.libs.pettingzoo import PettingZooWrapper
     from torchrl.envs.utils import ExplorationType, set_exploration_type
 
@@ -159,7 +159,7 @@ def _batch(seed: int, games: int = 3):
 
     env = PettingZooWrapper(MarineParallelEnv("3v3", "builtin", seed, decision_interval=8), use_mask=True,
                             done_on_any=False, categorical_actions=True)
-    modules = _modules(seed)
+    modules = _modules(seed, critic)
     with torch.no_grad(), set_exploration_type(ExplorationType.RANDOM):
         episodes = [env.rollout(1000, modules.actor, auto_reset=False, tensordict=env.reset(options={"game": g}),
                                 break_when_any_done=True) for g in range(games)]
@@ -227,26 +227,29 @@ def test_the_attack_network_is_the_mlp_on_every_row():
     scores = modules.actor.module[0].module  # CandidateScores
     obs = torch.rand(4, 3, 7, scores.attack_in.in_features)
     obs[..., 1:, :] = obs[..., :1, :]  # candidates differ from the evade row only in their blocks
-    for b in scores.blocks:
-        obs[..., 0, b] = 0.0
+    for b in scores.blocks:  # (where the evade row's entries are not zero either: its shared scalar there)
         obs[..., 1:, b] = torch.rand(4, 3, 6, b.stop - b.start)
     mask = torch.ones(4, 3, 7, dtype=torch.bool)
-    logits, _ = scores(obs, mask)
     # by hand: the whole first layer on each candidate's row, then the rest of the network
     hidden = torch.tanh(obs[..., 1:4, :] @ scores.attack_in.weight.T + scores.attack_in.bias)
     want = scores.attack(hidden.transpose(-3, -2)).squeeze(-1).transpose(-1, -2)
-    assert torch.allclose(logits[..., 1:4], want, atol=1e-5) and not logits[..., 4:].any()
-    assert torch.allclose(logits[..., 0], scores.evade(obs[..., 0, :]).squeeze(-1))
-    # the batched environment's compact observation: the same scores
+    evade = scores.evade(obs[..., 0, :]).squeeze(-1)
+    # from the rows, and from the batched environment's compact observation
     from starcraft_rl.envs.batched import compact
 
     packed = compact(obs, 3, scores.blocks)
-    assert packed.shape == (4, 3, 747 + 3 * 86) and torch.equal(scores(packed, mask)[0], logits)
+    assert packed.shape == (4, 3, 747 + 3 * 86)
+    for given in (obs, packed):
+        logits, _ = scores(given, mask)
+        assert torch.allclose(logits[..., 1:4], want, atol=1e-5) and not logits[..., 4:].any()
+        assert torch.allclose(logits[..., 0], evade)
     critic = modules.critic.module
     assert torch.equal(critic(packed), critic(obs))
 
 
 def test_masked_samples_play_no_part_in_the_update():
+    # (the local critic's: a dead unit's entries are left out of the samples. A central critic reads a
+    # dead unit's observation, zero in the environment, as part of the others' state, so not there.)
     grads = []
     for noise in (0.0, 1e3):
         m, d = _batch(2)

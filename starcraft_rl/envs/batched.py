@@ -13,7 +13,7 @@ the same values (tests/test_ppo.py plays a game both ways), but for the observat
 row adds to the evade row, in the entries where they may differ. Every other entry of a candidate's row is the evade
 row's (sensing.candidate_features), and the rows past the scenario's enemies are zero and masked in
 every step, so the actor (learn/ppo.py) computes the same scores from either; the rollouts' largest
-tensor is a quarter of the rows' at 6v6 (1,263 entries a unit against 5,229) and a third at 3v3. The
+tensor is a quarter of the rows' at 6v6 (1,263 entries a unit against 5,229) and a fifth at 3v3. The
 environment itself is unbatched: its
 ``done`` is "every game's units have left it"; a game that is over stays so, its units masked, until the next
 ``reset``. A reset starts the episodes ``next_games`` names, one a slot (slots beyond them stay over

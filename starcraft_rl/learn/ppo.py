@@ -252,7 +252,9 @@ def _samples(modules: Modules, data):
     to (the last row padded with copies of the first, masked): a third of a 6v6 batch's entries are
     of dead units, which the loss leaves out anyway. A central critic reads a step's units together,
     so then the rows are the steps in which a game had a unit alive (a batch of games in one rollout
-    runs until its longest game ends), dead units' entries masked."""
+    runs until its longest game ends), dead units' entries masked. (So with ``ppo_minibatches`` > 1 a
+    local critic's minibatch is a random set of units' samples, across steps and games, as in MAPPO's
+    shuffled samples; a central critic's is a random set of steps.)"""
     from tensordict import TensorDict
 
     group, present = data.get(GROUP), data.get(PRESENT)

@@ -117,7 +117,8 @@ class PPOTrainer:
             first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
             raise checkpoint.CheckpointError(
                 f"networks in '{where}' do not fit this run's (algo.hidden, algo.ppo_depth, algo.ppo_critic, "
-                f"agent.max_units and agent.grid_cells must match; a central critic fits one scenario): {first}"
+                f"agent.max_units and agent.grid_cells must match; a central critic fits one scenario; networks saved "
+                f"before the attack network's first layer was split out, commit 3304605, do not fit either): {first}"
             ) from None
 
     def _play(self, start: int) -> None:
