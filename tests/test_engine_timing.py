@@ -284,3 +284,37 @@ def test_recorded_games_leave_no_started_attack_unfired_and_spread_first_contact
     assert starts > 0 and unfired == 0
     assert len(delays) >= 8 and max(delays) <= 8  # 0-8 frames: the next order frame
     assert len(set(delays)) >= 4  # first contacts fall at several phases of the order timer
+
+
+def test_the_zerglings_order_runs_in_every_frame_its_weapon_is_ready():
+    # update_unit_values (l. 1221-1222): a zergling whose weapon is ready has order timer 0, so its order
+    # runs in that frame; a marine's timer counts down. (A second row with the marine's numbers and the
+    # zergling's rule, until the zergling has its own row.)
+    from starcraft_rl.sim.battle import SEEN_ORDER, SEEN_TARGET, TYPE
+    from starcraft_rl.sim.rules import engine_quiet_ticks
+    from starcraft_rl.sim.units import ORDER_ON_READY
+
+    table = np.vstack([TABLE, TABLE])
+    table[1, ORDER_ON_READY] = 1.0
+    u = place_units([(100.0, 500.0), (100.0, 560.0)], [(900.0, 500.0)], table)
+    u[1, TYPE] = 1.0
+    # everyone stopped: quiet ticks, but not with the rule, which the shortcut does not foresee
+    still = np.zeros((3, 3))
+    assert engine_quiet_ticks(u, np.vstack([TABLE, TABLE]), still, 10, START) == 10
+    assert engine_quiet_ticks(u, table, still, 10, START) == 0
+    for i in (0, 1):  # chasing red, the order already seen (no new order), its timer at 5
+        u[i, ORDER], u[i, ORDER_TARGET], u[i, SEEN_ORDER], u[i, SEEN_TARGET] = ORDER_ATTACK, 2, ORDER_ATTACK, 2
+        u[i, ORDER_TIMER] = 5.0
+    ev, reach, dist = empty_events(3), np.zeros((3, 3)), np.zeros((3, 3))
+    update_geometry(u, table, reach, dist)
+    rng = new_state(0, 0, SIM_STREAM)
+    tick(u, ev, table, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START)
+    assert (u[0, ORDER_TIMER], u[1, ORDER_TIMER]) == (4.0, ORDER_PROCESS_CYCLE)  # the zergling's order ran
+    # cooling down, the rule does nothing: both timers count down
+    u[1, COOLDOWN], u[1, ORDER_TIMER] = 3.0, 5.0
+    tick(u, ev, table, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + 1)
+    assert (u[0, ORDER_TIMER], u[1, ORDER_TIMER], u[1, COOLDOWN]) == (3.0, 4.0, 2.0)
+    # timing=frame has no order timer: the rule is engine timing's only
+    u[1, COOLDOWN], u[1, ORDER_TIMER] = 0.0, 5.0
+    tick(u, ev, table, reach, dist, ARENA, ARENA, rng, TIMING_FRAME, START + 2)
+    assert u[1, ORDER_TIMER] == 5.0

@@ -1,9 +1,10 @@
 """One frame of Brood War marine combat, as a fixed sequence of small named rules.
 
-    tick = [new_orders -> restagger] -> cool_down -> [regenerate] -> land_bullets
+    tick = [new_orders -> restagger] -> cool_down -> [ready_orders] -> [regenerate] -> land_bullets
            -> fire_weapons | engine_orders -> move_units -> refresh the geometry cache
 
-(``regenerate`` only where a unit type of the game has shields or regains hit points: not marines.)
+(``regenerate`` only where a unit type of the game has shields or regains hit points, and
+``ready_orders`` only with ``timing=engine`` where a type has the zergling's rule: not marines.)
 
 Two timings, a game setting (sim/settings.py ``TIMING``, run identity format 3):
 
@@ -112,6 +113,7 @@ from starcraft_rl.sim.units import (
     HP_MAX,
     HP_REGEN,
     MOVE_LOCK,
+    ORDER_ON_READY,
     REPEAT_ATTACK_DELAY,
     SHIELDS_MAX,
     SIN_TURN,
@@ -202,6 +204,26 @@ def regenerate(u, table) -> int:
         if grew:
             changed |= CH_HP_BLUE if u[i, TEAM] == BLUE else CH_HP_RED
     return changed
+
+
+@inline_kernel
+def orders_on_ready(table) -> bool:
+    """Whether a unit type of ``table`` has the zergling's rule (ORDER_ON_READY); marines do not."""
+    for t in range(table.shape[0]):
+        if table[t, ORDER_ON_READY] > 0.0:
+            return True
+    return False
+
+
+@inline_kernel
+def ready_orders(u, table) -> None:
+    """``timing=engine``: a living unit of a type with ORDER_ON_READY (the zergling) whose weapon is
+    ready runs its order in this tick: its order timer is 0 (``update_unit_values``, l. 1221-1222,
+    right after the cooldown counts down, before the order runs). So a zergling attacks in the very
+    frame its weapon is ready, where the order timer would make another unit wait up to 8 frames."""
+    for i in range(u.shape[0]):
+        if u[i, ALIVE] == 1.0 and u[i, COOLDOWN] == 0.0 and table[int(u[i, TYPE]), ORDER_ON_READY] > 0.0:
+            u[i, ORDER_TIMER] = 0.0
 
 
 @inline_kernel
@@ -865,8 +887,8 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
     more. Per unit: no new order pending; a bullet in flight stays in flight; stopped or dead: no
     attack under way; moving: locked after a shot throughout; attacking: standing for its attack
     (IN_RANGE), none under way, its heading settled, and ``_standing_plan`` foresees it; no unit
-    regenerates."""
-    if regenerates(table) and _regenerating(u, table):
+    regenerates, and no type has the zergling's order rule (``ready_orders``, which this does not foresee)."""
+    if orders_on_ready(table) or (regenerates(table) and _regenerating(u, table)):
         return 0
     k = limit
     to_restagger = (RESTAGGER_FIRST - frame) % RESTAGGER_PERIOD  # ticks before the re-stagger frame's
@@ -948,6 +970,8 @@ def tick(u, ev, table, reach, dist, width: float, height: float, rng, timing: in
         new_orders(u)
         restagger(u, frame)
     cool_down(u)
+    if timing == TIMING_ENGINE and orders_on_ready(table):
+        ready_orders(u, table)
     changed = regenerate(u, table) if regenerates(table) else 0
     changed |= land_bullets(u, ev, table)
     if timing == TIMING_ENGINE:

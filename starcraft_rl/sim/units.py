@@ -41,13 +41,14 @@ SIZE = 22  # damage.SIZE_* (small, medium, large)
 DAMAGE_TYPE = 23  # damage.DAMAGE_* of the ground weapon (DAMAGE above is its damage a hit)
 HITS = 24  # hits an attack, each through the whole damage rule (the zealot's two blades)
 HP_REGEN = 25  # 1/256 hit points a frame a hurt unit regains (zerg: 4; OpenBW update_unit_values)
+ORDER_ON_READY = 26  # 1: the order runs in every frame the weapon is ready (the zergling's rule; timing=engine)
 # derived columns, filled by unit_table() so the compiled rules need no trigonometry
-COS_TURN = 26
-SIN_TURN = 27
-COS_MOVE_ANGLE = 28
-COS_ATTACK_ANGLE = 29
-N_UNIT_FIELDS = 30
-N_DATA_FIELDS = 26
+COS_TURN = 27
+SIN_TURN = 28
+COS_MOVE_ANGLE = 29
+COS_ATTACK_ANGLE = 30
+N_UNIT_FIELDS = 31
+N_DATA_FIELDS = 27
 
 FULL_TURN = 2.0 * math.pi
 
@@ -88,6 +89,7 @@ MARINE = {
     "damage_type": float(DAMAGE_TYPES["normal"]),
     "hits": 1.0,
     "hp_regen": 0.0,  # no regeneration (the zerg's 4/256 a frame: ut_regens_hp)
+    "order_on_ready": 0.0,  # the zergling's rule of update_unit_values (l. 1221-1222) only
 }
 
 UNIT_TYPES: dict[str, dict[str, float]] = {"marine": MARINE}
