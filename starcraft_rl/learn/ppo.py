@@ -110,7 +110,10 @@ class StateValue(nn.Module):
         super().__init__()
         self.value = _mlp(d, n_agents, hidden, depth, centralized=central)
         self.d = d
-        self.central = central
+
+    @property
+    def central(self) -> bool:
+        return self.value.centralized
 
     def forward(self, obs: torch.Tensor):
         # the compact observation starts with the evade row (envs/batched.py); rows: row 0

@@ -182,6 +182,14 @@ def regenerates(table) -> bool:
 
 
 @inline_kernel
+def _regains(u, table, i: int, t: int):
+    """(shields, hit points): whether living unit i, of type t, regains each in the next tick
+    (``regenerate``'s two conditions)."""
+    return (u[i, SHIELDS] < table[t, SHIELDS_MAX],
+            table[t, HP_REGEN] > 0.0 and u[i, HP] < table[t, HP_MAX])
+
+
+@inline_kernel
 def regenerate(u, table) -> int:
     """Shields and zerg hit points grow back, one frame's worth (``update_unit_values``, l. 1214-1220
     and 1233-1235, the same frame step as ``cool_down``): a living unit below its shield maximum
@@ -193,15 +201,12 @@ def regenerate(u, table) -> int:
         if u[i, ALIVE] == 0.0:
             continue
         t = int(u[i, TYPE])
-        grew = False
-        most = table[t, SHIELDS_MAX]
-        if u[i, SHIELDS] < most:
-            u[i, SHIELDS] = min(most, u[i, SHIELDS] + SHIELD_REGEN / FP)
-            grew = True
-        if table[t, HP_REGEN] > 0.0 and u[i, HP] < table[t, HP_MAX]:
+        shields, hp = _regains(u, table, i, t)
+        if shields:
+            u[i, SHIELDS] = min(table[t, SHIELDS_MAX], u[i, SHIELDS] + SHIELD_REGEN / FP)
+        if hp:
             u[i, HP] = min(table[t, HP_MAX], u[i, HP] + table[t, HP_REGEN] / FP)
-            grew = True
-        if grew:
+        if shields or hp:
             changed |= CH_HP_BLUE if u[i, TEAM] == BLUE else CH_HP_RED
     return changed
 
@@ -232,8 +237,8 @@ def _regenerating(u, table) -> bool:
     is quiet then."""
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 1.0:
-            t = int(u[i, TYPE])
-            if u[i, SHIELDS] < table[t, SHIELDS_MAX] or (table[t, HP_REGEN] > 0.0 and u[i, HP] < table[t, HP_MAX]):
+            shields, hp = _regains(u, table, i, int(u[i, TYPE]))
+            if shields or hp:
                 return True
     return False
 
