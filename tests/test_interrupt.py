@@ -30,11 +30,15 @@ ANSI = re.compile(r"\x1b(\[[0-9;?]*[ -/]*[@-~]|\][^\x07]*\x07|[@-Z\\-_])")
 class Command:
     """``scrl args`` started in its own session, stderr on a pseudo terminal, stdout on a pipe."""
 
-    def __init__(self, args: list[str], cwd: Path):
+    def __init__(self, args: list[str], cwd: Path, prelude: str = ""):
+        """``prelude``: Python run in the command's process before ``scrl`` (a test's slowdown)."""
         master, slave = pty.openpty()
         env = {**os.environ, "PYTHONPATH": str(ROOT), "COLUMNS": "200"}
+        start = ["-m", "starcraft_rl.cli"]
+        if prelude:
+            start = ["-c", f"{prelude}\nimport sys\nfrom starcraft_rl.cli import main\nsys.exit(main())"]
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "starcraft_rl.cli", *args], cwd=cwd, env=env, stdin=subprocess.DEVNULL,
+            [sys.executable, *start, *args], cwd=cwd, env=env, stdin=subprocess.DEVNULL,
             stdout=subprocess.PIPE, stderr=slave, start_new_session=True,
         )
         os.close(slave)
@@ -217,37 +221,72 @@ def test_replay_leaves_no_partial_file(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def _maps(pid: int) -> str:
-    try:
-        return Path(f"/proc/{pid}/maps").read_text()
-    except OSError:
-        return ""
+# The picture is written, then the command waits before renaming it (slowed in its process, so that
+# Ctrl-C lands while the half-finished file is there, however fast the machine draws).
+_SLOW_SAVING = """
+import time
+import matplotlib.figure
+_savefig = matplotlib.figure.Figure.savefig
+def savefig(self, *args, **kwargs):
+    _savefig(self, *args, **kwargs)
+    time.sleep(30)
+matplotlib.figure.Figure.savefig = savefig
+"""
 
 
-@pytest.mark.skipif(not Path("/proc/self/maps").exists(), reason="reads /proc/<pid>/maps")
 def test_inspect_leaves_no_partial_file(tmp_path):
-    """inspect plays a few frames and draws: Ctrl-C once it has loaded matplotlib (it is drawing)."""
+    """inspect plays a few frames and draws: Ctrl-C once its picture is written beside the final name."""
     out = tmp_path / "grids.png"
-    cmd = Command(["inspect", "scenario=3v3", "seed=0", "frame=40", "unit=0", f"out={out}"], tmp_path)
-    cmd.wait_for(lambda: "ft2font" in _maps(cmd.proc.pid))
+    cmd = Command(["inspect", "scenario=3v3", "seed=0", "frame=40", "unit=0", f"out={out}"], tmp_path, _SLOW_SAVING)
+    cmd.wait_for(lambda: any(tmp_path.glob(".grids.png.partial*")))
     code, err, _ = cmd.interrupt()
     assert_interrupted(code, err)
     assert list(tmp_path.iterdir()) == []
 
 
-def test_report_leaves_the_old_tables_or_the_new_ones(tmp_path):
+# The report's two stages, each slowed in the command's process so that Ctrl-C lands inside it (on
+# a fast machine the whole report takes under a second after its staging folder appears, and an
+# unslowed test raced it: CI saw the report end, exit 0, before the Ctrl-C came).
+_SLOW_DRAWING = """
+import time
+from starcraft_rl.report import table2
+_write_csv = table2.write_csv
+def write_csv(*args, **kwargs):
+    time.sleep(30)
+    return _write_csv(*args, **kwargs)
+table2.write_csv = write_csv
+"""
+_SLOW_REPLACING = """
+import os, time
+_replace = os.replace
+def replace(src, dst, *args, **kwargs):
+    _replace(src, dst, *args, **kwargs)
+    if os.path.basename(str(src)) in ("fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"):
+        time.sleep(1)
+os.replace = replace
+"""
+_TABLES = sorted(["fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"])
+
+
+@pytest.mark.parametrize("stage", ["drawing", "replacing"])
+def test_report_leaves_the_old_tables_or_the_new_ones(tmp_path, stage):
+    """Ctrl-C while the tables are drawn in the staging folder leaves none; Ctrl-C while they are
+    moved into place waits for the whole set (interrupt.deferred), then stops: exit 130 either way."""
     sys.path.insert(0, str(Path(__file__).parent))
     from fakeruns import write_fake_sweep
 
     runs, out = tmp_path / "runs", tmp_path / "out"
     write_fake_sweep(runs, games=3000, seeds=3)
-    cmd = Command(["report", f"runs={runs}", f"out={out}"], tmp_path)
-    cmd.wait_for(lambda: out.is_dir() and any(out.glob(".report-*")))
+    prelude = _SLOW_DRAWING if stage == "drawing" else _SLOW_REPLACING
+    cmd = Command(["report", f"runs={runs}", f"out={out}"], tmp_path, prelude)
+    if stage == "drawing":
+        cmd.wait_for(lambda: out.is_dir() and any(out.glob(".report-*")))
+    else:
+        cmd.wait_for(lambda: (out / "fig3.png").exists())
     code, err, _ = cmd.interrupt()
     assert_interrupted(code, err)
     assert _leftovers(out) == []
-    assert sorted(p.name for p in out.iterdir()) in ([], sorted(["fig3.png", "fig4.png", "fig5.png", "table2.csv",
-                                                                  "table2.md"]))
+    assert sorted(p.name for p in out.iterdir()) == ([] if stage == "drawing" else _TABLES)
 
 
 # --- studies: their runs are scrl train children, stopped with a checkpoint -------------------
