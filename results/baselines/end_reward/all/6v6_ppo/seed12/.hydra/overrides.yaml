@@ -1,0 +1,7 @@
+- experiment=6v6_ppo
+- opponent=builtin
+- games=10000
+- seed=12
+- agent.end_reward=all
+- runs=/work/scratch/diag/all
+- progress=false
