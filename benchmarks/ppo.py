@@ -48,14 +48,15 @@ def main(games: int = 320, scenario: str = "3v3") -> None:
     import yaml
 
     from starcraft_rl.conf import conf_dir
-    from starcraft_rl.config import LearnerConfig, TrainConfig
+    from starcraft_rl.config import AgentConfig, LearnerConfig, TrainConfig
     from starcraft_rl.learn import ppo
     from starcraft_rl.run import train as train_mod
     from starcraft_rl.run.ppo import PPOTrainer
 
-    algo = LearnerConfig(**yaml.safe_load((conf_dir() / "algo" / "ppo.yaml").read_text()))  # scrl train algo=ppo's
+    settings = yaml.safe_load((conf_dir() / "algo" / "ppo.yaml").read_text())  # scrl train algo=ppo's
+    algo, agent = LearnerConfig(**settings["algo"]), AgentConfig(**settings["agent"])
     with tempfile.TemporaryDirectory() as tmp:
-        cfg = TrainConfig(scenario=scenario, algo=algo, opponent="builtin", games=games, progress=False,
+        cfg = TrainConfig(scenario=scenario, algo=algo, agent=agent, opponent="builtin", games=games, progress=False,
                           checkpoint_every=1000, runs=tmp)
         run = Path(tmp) / "run"
         t = {"env": 0.0, "wrapper": 0.0, "actor": 0.0, "update": 0.0}

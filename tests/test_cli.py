@@ -294,6 +294,16 @@ def test_every_algo_file_selects_its_learner(algo):
     cfg.check()
 
 
+def test_algo_ppo_pays_the_end_reward_to_every_unit_and_a_command_line_overrides_it():
+    """conf/algo/ppo.yaml sets agent.end_reward=all (results/baselines/end_reward); the paper's
+    learners keep its rule, and agent.end_reward= on the command line still wins over the file."""
+    assert compose("train", ["algo=ppo"]).agent.end_reward == "all"
+    assert compose("train", ["experiment=6v6_incremental_ppo"]).agent.end_reward == "all"
+    assert compose("train", ["algo=ppo", "agent.end_reward=living"]).agent.end_reward == "living"
+    for algo in ("sarsa", "nfs"):
+        assert compose("train", [f"algo={algo}"]).agent.end_reward == "living"
+
+
 # --- the thin wrappers hand the typed config to the plain functions ----------------------------
 def test_train_gets_its_typed_config_and_hydras_run_folder(tmp_path, monkeypatch, capsys):
     import types
