@@ -57,3 +57,22 @@ def test_published_run_reproduces_byte_for_byte(experiment, opponent, tmp_path):
     got = (tmp_path / "games.csv").read_bytes()
     assert got.count(b"\n") == GAMES + 1
     assert got == first_lines(games_file(run), GAMES + 1)
+
+
+# PPO's published runs (results/baselines): retrained from their recorded overrides in the same way
+BASELINES = ROOT / "results" / "baselines"
+PPO_RUNS = ["end_reward/all/6v6_ppo/seed11", "end_reward/living/6v6_ppo/seed12"]
+PPO_CASES = [pytest.param(r, id=r, marks=() if i == 0 else pytest.mark.slow) for i, r in enumerate(PPO_RUNS)]
+
+
+@pytest.mark.parametrize("folder", PPO_CASES)
+def test_published_ppo_run_reproduces_byte_for_byte(folder, tmp_path):
+    run = BASELINES / folder
+    overrides = yaml.safe_load((run / ".hydra" / "overrides.yaml").read_text())
+    cfg = compose_train([o for o in overrides if not o.startswith(("games=", "runs="))] + own_rules(run)
+                        + [f"games={GAMES}", "progress=false"])
+    assert cfg.algo.name == "ppo"
+    train(cfg, tmp_path)
+    got = (tmp_path / "games.csv").read_bytes()
+    assert got.count(b"\n") == GAMES + 1
+    assert got == first_lines(games_file(run), GAMES + 1)
