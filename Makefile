@@ -115,10 +115,14 @@ baselines: $(STAMP)
 	        || exit $$?; \
 	done
 
-# make publish: after a sweep into results/ (make reproduce-table2 [OPPONENT=builtin]), store its runs as
-# published (scrl publish, run/publish.py): games.csv.gz, weights.npz of seed 0 only. Refused while a run is
-# unfinished.
+# make publish: after a sweep into results/ (make reproduce-table2 [OPPONENT=builtin], make baselines), store
+# its runs as published (scrl publish, run/publish.py): games.csv.gz, the networks (weights.npz, a PPO run's
+# policy.pt) of seed 0 only. Refused while a run is unfinished; a baselines folder not made yet is skipped.
 .PHONY: publish
 publish: $(STAMP)
 	$(SCRL) publish runs=results/runs weights_seeds=[0]
 	$(SCRL) publish runs=results/builtin/runs weights_seeds=[0]
+	for opp in $(BASELINE_OPPONENTS); do \
+	    if [ -d results/baselines/$$opp/runs ]; then \
+	        $(SCRL) publish runs=results/baselines/$$opp/runs weights_seeds=[0] || exit $$?; fi; \
+	done

@@ -9,10 +9,11 @@ algo:
   learning_rate: 0.0005 # MAPPO on SMAC: 5e-4, Adam (eps 1e-5)
   discount: 0.99        # MAPPO on SMAC: gamma 0.99, a step of ppo_decision_interval frames
 agent:
-  # The win, loss or timeout reward to every unit that decided, dead or alive (AgentConfig.end_reward),
-  # not the paper's living units only (Sec. III-D2). PPO looks 0.99 a step ahead, and under the paper's
-  # rule a unit that dies never hears that its side lost: at 6v6 against builtin such runs won less
-  # and less (results/baselines/end_reward: seeds 11 and 12, not the reported ones, 10,000 games:
-  # 4.4 % and 0.2 % of the last 2,000 games, against 33.6 % and 22.6 % with this rule). The paper's
-  # learners keep its rule.
+  # The win, loss or timeout reward to every unit that decided (AgentConfig.end_reward), not the
+  # paper's living units only (Sec. III-D2): under the paper's rule a game lost with every blue unit
+  # dead pays its loss reward to no one, and PPO (0.99 a step ahead) learnt to trade damage, not to win:
+  # at 6v6 against builtin such runs won less and less (results/baselines/end_reward: seeds 11 and 12,
+  # not the reported ones, 10,000 games: 4.4 % and 0.2 % of the last 2,000 games, against 33.6 % and
+  # 22.6 % with this rule). Through the environment it reaches the units in the game's last step
+  # (envs/parallel.py). The paper's learners keep its rule.
   end_reward: all
