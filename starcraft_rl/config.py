@@ -255,7 +255,8 @@ class AgentConfig:
     """who gets win_reward / loss_reward / timeout_reward at the game's end (END_REWARDS), on its last
     decision's reward: ``living`` only the units alive at the end (the paper, Sec. III-D2: a dead unit's
     reward is the living units' mean, "we did not achieve good results by punishing dead units"), or
-    ``all`` every unit that decided in the game, dead or alive (the runs published before format 2).
+    ``all`` every unit that decided in the game, dead or alive (the runs published before format 2, and
+    algo=ppo's: conf/algo/ppo.yaml says why).
     Training and the environments pay by this one rule (agent/controller.py)"""
 
     def check(self, prefix: str = "agent.") -> None:

@@ -103,7 +103,18 @@ def test_publish_keeps_the_networks_of_the_seeds_named_only(tmp_path):
     result = run_publish(runs, "weights_seeds=[0]")
     assert result.returncode == 0, result.stderr
     assert sorted(p.parent.name for p in runs.rglob("weights.npz")) == ["seed0"]
-    assert result.stdout.splitlines()[-1] == "removed weights.npz from 2 runs (kept: seeds 0)"
+    assert result.stdout.splitlines()[-1] == "removed weights.npz from 2 runs (networks kept: seeds 0)"
     bad = run_publish(runs, "weights_seeds=[zero]")
     assert bad.returncode == 2 and bad.stderr.startswith("error: ") and "zero" in bad.stderr
     assert len(bad.stderr.splitlines()) == 1 and (runs / "3v3_nfs" / "seed0" / "weights.npz").exists()
+
+
+def test_publish_names_the_networks_it_removes_and_says_when_none_are_kept(tmp_path):
+    runs = tmp_path / "runs"
+    for seed in range(2):
+        folder = write_fake_run(runs / "3v3_ppo" / f"seed{seed}", bernoulli_games(20, 0.5, seed), seed=seed)
+        (folder / "policy.pt").write_bytes(b"nets")
+    result = run_publish(runs, "weights_seeds=[]")
+    assert result.returncode == 0, result.stderr
+    assert list(runs.rglob("policy.pt")) == []
+    assert result.stdout.splitlines()[-1] == "removed policy.pt from 2 runs (networks kept: none)"

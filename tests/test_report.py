@@ -143,7 +143,7 @@ def test_load_runs_reads_seed_folders_and_ignores_the_rest(tmp_path):
     assert list(runs) == ["3v3_sarsa"]
     assert runs["3v3_sarsa"][0].won.tolist() == [1, 0, 1] and runs["3v3_sarsa"][0].complete
     assert runs["3v3_sarsa"][1].n_games == 4 and not runs["3v3_sarsa"][1].complete
-    assert len(warnings) == 1 and "3v3_nfs" in warnings[0]
+    assert warnings == [f"{tmp_path / '3v3_nfs' / 'seed0'}: no games yet (no games.csv), left out"]
 
 
 def test_load_run_leaves_out_a_half_written_last_line_says_so_and_sorts_games(tmp_path):

@@ -49,12 +49,13 @@ whose bullet killed), summed over the agent's action with the short-term memory 
 at the end of each step); a step in which no action of an agent ends pays it 0. A unit that dies is paid, in that step, the mean running
 reward of its living allies' actions under way (``dead_reward="own"``: its own). At the game's end,
 in the last step, win_reward if blue won, loss_reward otherwise (loss, draw, timeout) goes to the
-agents that ``agent_config.end_reward`` names, as in training: ``"all"`` (the default, the published
-runs' rule) every agent that has decided in the game, ``"living"`` those among them alive when the
-game's last frame began. An agent that never decided (phase one all game) gets none. Under ``"all"``
-an agent that died before the last step is owed it too, on its last transition, which training pays
-but a PettingZoo env cannot (the agent has left); with ``"living"`` every reward training pays is
-paid here as well. Frames in phase one pay nothing.
+agents that ``agent_config.end_reward`` names, as in training: ``"living"`` (AgentConfig's default,
+the paper's rule and the published Sarsa and NFS runs') those that have decided in the game and are
+alive at its end, ``"all"`` (algo=ppo's, conf/algo/ppo.yaml) every agent that has decided. An agent
+that never decided (phase one all game) gets none. Under ``"all"`` an agent that died before the
+last step is owed it too, on its last transition, which training pays but a PettingZoo env cannot
+(the agent has left): here it reaches the agents in the last step; with ``"living"`` every reward
+training pays is paid here as well. Frames in phase one pay nothing.
 
 Infos: every agent's info has the same keys at reset and in every step (so that wrappers that stack
 them, TorchRL's ``PettingZooWrapper`` among them, can): ``busy`` (above), ``invalid_action`` (a masked

@@ -168,6 +168,9 @@ def load_runs(runs: Path) -> tuple[dict[str, dict[int, RunRecord]], list[str]]:
             first = found[run.experiment][run.seed].folder
             warnings.append(f"{run.folder}: skipped, {run.experiment} seed {run.seed} is already {first}")
             continue
+        if not games_file(run.folder).exists():  # started by a sweep, no game played yet
+            warnings.append(f"{run.folder}: no games yet (no games.csv), left out")
+            continue
         try:
             record, warning = load_run(run.folder, run.experiment, run.seed)
         except (OSError, ValueError, KeyError) as exc:

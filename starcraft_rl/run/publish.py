@@ -141,5 +141,7 @@ def publish_runs(cfg: PublishConfig) -> int:
     if cfg.weights_seeds is not None:
         keep = set(cfg.weights_seeds)
         removed = drop_weights(runs, keep)
-        print(f"removed weights.npz from {len(removed)} runs (kept: seeds {','.join(map(str, sorted(keep)))})")
+        kept = f"seeds {','.join(map(str, sorted(keep)))}" if keep else "none"
+        names = sorted({path.name for path in removed}) or ["weights.npz"]
+        print(f"removed {' and '.join(names)} from {len(removed)} runs (networks kept: {kept})")
     return 0
