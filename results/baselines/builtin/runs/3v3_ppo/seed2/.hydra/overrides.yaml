@@ -1,0 +1,4 @@
+- experiment=3v3_ppo
+- seed=2
+- opponent=builtin
+- runs=/work/scratch/baselines2_builtin/runs
