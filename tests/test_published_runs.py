@@ -61,7 +61,9 @@ def test_published_run_reproduces_byte_for_byte(experiment, opponent, tmp_path):
 
 # PPO's published runs (results/baselines): retrained from their recorded overrides in the same way
 BASELINES = ROOT / "results" / "baselines"
-PPO_RUNS = ["end_reward/all/6v6_ppo/seed11", "end_reward/living/6v6_ppo/seed12"]
+PPO_RUNS = ["builtin/runs/3v3_ppo/seed0", "builtin/runs/6v6_ppo/seed0", "end_reward/all/6v6_ppo/seed11",
+            "end_reward/living/6v6_ppo/seed12"]
+# one case in the default run (the reported 3v3 PPO seed); the rest with the slow tests
 PPO_CASES = [pytest.param(r, id=r, marks=() if i == 0 else pytest.mark.slow) for i, r in enumerate(PPO_RUNS)]
 
 
