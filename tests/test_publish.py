@@ -95,11 +95,16 @@ def test_publish_of_a_folder_without_runs_is_one_line(tmp_path):
     assert result.returncode == 2 and "holds no run folders" in result.stderr
 
 
+def _runs_with_networks(runs, experiment: str, seeds: int, networks: str):
+    """Finished fake runs of ``experiment``, seeds 0..seeds-1, each with a ``networks`` file."""
+    for seed in range(seeds):
+        folder = write_fake_run(runs / experiment / f"seed{seed}", bernoulli_games(20, 0.5, seed), seed=seed)
+        (folder / networks).write_bytes(b"nets")
+
+
 def test_publish_keeps_the_networks_of_the_seeds_named_only(tmp_path):
     runs = tmp_path / "runs"
-    for seed in range(3):
-        folder = write_fake_run(runs / "3v3_nfs" / f"seed{seed}", bernoulli_games(20, 0.5, seed), seed=seed)
-        (folder / "weights.npz").write_bytes(b"nets")
+    _runs_with_networks(runs, "3v3_nfs", 3, "weights.npz")
     result = run_publish(runs, "weights_seeds=[0]")
     assert result.returncode == 0, result.stderr
     assert sorted(p.parent.name for p in runs.rglob("weights.npz")) == ["seed0"]
@@ -111,9 +116,7 @@ def test_publish_keeps_the_networks_of_the_seeds_named_only(tmp_path):
 
 def test_publish_names_the_networks_it_removes_and_says_when_none_are_kept(tmp_path):
     runs = tmp_path / "runs"
-    for seed in range(2):
-        folder = write_fake_run(runs / "3v3_ppo" / f"seed{seed}", bernoulli_games(20, 0.5, seed), seed=seed)
-        (folder / "policy.pt").write_bytes(b"nets")
+    _runs_with_networks(runs, "3v3_ppo", 2, "policy.pt")
     result = run_publish(runs, "weights_seeds=[]")
     assert result.returncode == 0, result.stderr
     assert list(runs.rglob("policy.pt")) == []
