@@ -11,8 +11,8 @@ algo:
 agent:
   # The win, loss or timeout reward to every unit that decided (AgentConfig.end_reward), not the
   # paper's living units only (Sec. III-D2): under the paper's rule a game lost with every blue unit
-  # dead pays its loss reward to no one, and PPO (0.99 a step ahead) learnt to trade damage, not to win:
-  # at 6v6 against builtin such runs won less and less (results/baselines/end_reward: seeds 11 and 12,
+  # dead pays its loss reward to no one, and PPO (0.99 a step ahead) then won less and less as it
+  # trained at 6v6 against builtin (results/baselines/end_reward: seeds 11 and 12,
   # not the reported ones, 10,000 games: 4.4 % and 0.2 % of the last 2,000 games, against 33.6 % and
   # 22.6 % with this rule). Through the environment it reaches the units in the game's last step
   # (envs/parallel.py). The paper's learners keep its rule.
