@@ -256,16 +256,16 @@ def write_csv(*args, **kwargs):
     return _write_csv(*args, **kwargs)
 table2.write_csv = write_csv
 """
-_SLOW_REPLACING = """
+_TABLES = sorted(["fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"])
+_SLOW_REPLACING = f"""
 import os, time
 _replace = os.replace
 def replace(src, dst, *args, **kwargs):
     _replace(src, dst, *args, **kwargs)
-    if os.path.basename(str(src)) in ("fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"):
+    if os.path.basename(str(src)) in {tuple(_TABLES)!r}:
         time.sleep(1)
 os.replace = replace
 """
-_TABLES = sorted(["fig3.png", "fig4.png", "fig5.png", "table2.csv", "table2.md"])
 
 
 @pytest.mark.parametrize("stage", ["drawing", "replacing"])
