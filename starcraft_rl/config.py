@@ -41,7 +41,9 @@ from starcraft_rl.sim.settings import (
     TIMINGS,
     GameSettings,
     ScenarioError,
-    parse_sides,
+    check_rules,
+    parse_armies,
+    scenario_name,
 )
 
 PRECISIONS = ("float64", "float32")
@@ -74,9 +76,9 @@ MAX_PASSES = 1000
 """NFS passes or epochs of one fit"""
 MAX_FPS = 1000.0
 MAX_RECORDING_BYTES = 2 * 2**30
-"""a replay keeps every frame in memory: (time_limit + 1) x units x 35 numbers of 8 bytes"""
-RECORDED_NUMBERS = 36
-"""numbers a recording keeps per unit and frame: the battle matrix's 28 columns and the events' 7
+"""a replay keeps every frame in memory: (time_limit + 1) x units x RECORDED_NUMBERS numbers of 8 bytes"""
+RECORDED_NUMBERS = 38
+"""numbers a recording keeps per unit and frame: the battle matrix's 31 columns and the events' 7
 (sim/battle.py N_FIELDS + N_EVENTS; tests/test_replay.py holds the two equal)"""
 SEED_LIMIT = 2**63
 """the random streams take the seed as an unsigned 64-bit integer (sim/rng.py)"""
@@ -156,17 +158,19 @@ def red_player(key: str, value: Any) -> None:
 
 
 def scenario_sides(key: str, value: Any) -> tuple[int, int]:
-    """(n_blue, n_red) of a scenario name, which must be spelt ``NvM`` exactly (``3v3``, not
-    ``03v3``, ``3V3`` or `` 3v3``): the name is part of the run folder's name, so two spellings of
-    one scenario would be two run folders."""
+    """(n_blue, n_red) of a scenario name, which must be spelt exactly as sim/settings.py
+    ``scenario_name`` writes it (``3v3``, not ``03v3``, ``3V3`` or `` 3v3``; ``3marine_vs_4zergling``):
+    the name is part of the run folder's name, so two spellings of one scenario would be two run
+    folders."""
     text = str(value)
     try:
-        n_blue, n_red = parse_sides(text.lower())
+        blue, red = parse_armies(text.strip().lower())
     except ScenarioError as e:
         raise UsageError(str(e).replace("scenario", key, 1) if key != "scenario" else str(e)) from None
-    if text != f"{n_blue}v{n_red}":
-        raise UsageError(f"{key}={value!r}: write it {n_blue}v{n_red} (one spelling per scenario: NvM)")
-    return n_blue, n_red
+    name = scenario_name(blue, red)
+    if text != name:
+        raise UsageError(f"{key}={value!r}: write it {name} (one spelling per scenario)")
+    return len(blue), len(red)
 
 
 def units_of(key: str, value: Any, n_units: int, scenario: str) -> None:
@@ -386,12 +390,19 @@ class LearnerConfig:
 # games has the same two keys, checked by one function; ``game_settings()`` builds the bundle the loops read.
 
 
-def game_limits(time_limit: Any, latency: Any, timing: Any = TIMING, formation: Any = FORMATION) -> None:
-    """The time limit, the command latency, the timing and the start formation of a game."""
+def game_limits(time_limit: Any, latency: Any, timing: Any = TIMING, formation: Any = FORMATION,
+                scenario: Any = None) -> None:
+    """The time limit, the command latency, the timing and the start formation of a game, and (with
+    ``scenario``, already checked) that its armies play under them (sim/settings.py check_rules)."""
     count("time_limit", time_limit, 1, MAX_TIME_LIMIT, "frames")
     count("latency", latency, 0, MAX_LATENCY, "frames")
     one_of("timing", timing, TIMINGS)
     one_of("formation", formation, FORMATIONS)
+    if scenario is not None:
+        try:
+            check_rules(str(scenario), timing, formation)
+        except ScenarioError as e:
+            raise UsageError(str(e)) from None
 
 
 TIMING_DOC = """how orders act (sim/rules.py): ``engine`` (the default), the engine's order timer, committed
@@ -470,7 +481,7 @@ class TrainConfig:
                 if value != default:
                     raise UsageError(f"{key}={value!r} needs init=<a finished run folder>: it says how a run "
                                      "that starts from another's networks begins")
-        game_limits(self.time_limit, self.latency, self.timing, self.formation)
+        game_limits(self.time_limit, self.latency, self.timing, self.formation, self.scenario)
         count("checkpoint_every", self.checkpoint_every, 1, MAX_TRAIN_GAMES, "games")
         output_root("runs", self.runs, "a folder for the runs (runs/ by default)")
 
@@ -509,7 +520,7 @@ class DuelConfig:
         count("games", self.games, 1, MAX_GAMES, "a count of games")
         seed("seed", self.seed)
         count("workers", self.workers, 1, MAX_WORKERS)
-        game_limits(self.time_limit, self.latency, self.timing, self.formation)
+        game_limits(self.time_limit, self.latency, self.timing, self.formation, self.scenario)
         one_of("format", self.format, FORMATS)
 
     def game_settings(self) -> GameSettings:
@@ -567,12 +578,16 @@ def own_game_limits(time_limit: Any, latency: Any, timing: Any = None, formation
 def changed_settings(own: GameSettings, scenario: Optional[str], time_limit: Optional[int],
                      latency: Optional[int], timing: Optional[str] = None,
                      formation: Optional[str] = None) -> GameSettings:
-    """``own`` with each of the given (not None) settings in its place."""
-    return GameSettings(own.scenario if scenario is None else scenario, own.mirror,
-                        own.time_limit if time_limit is None else time_limit,
-                        own.latency if latency is None else latency,
-                        own.timing if timing is None else timing,
-                        own.formation if formation is None else formation)
+    """``own`` with each of the given (not None) settings in its place (a UsageError if the armies do not
+    play under the timing and formation that gives: sim/settings.py check_rules)."""
+    try:
+        return GameSettings(own.scenario if scenario is None else scenario, own.mirror,
+                            own.time_limit if time_limit is None else time_limit,
+                            own.latency if latency is None else latency,
+                            own.timing if timing is None else timing,
+                            own.formation if formation is None else formation)
+    except ScenarioError as e:
+        raise UsageError(str(e)) from None
 
 
 @dataclass
@@ -608,7 +623,7 @@ class InspectConfig:
         units_of("unit", self.unit, n_blue + n_red, self.scenario)
         script("blue", self.blue)
         script("red", self.red)
-        game_limits(TIME_LIMIT, self.latency, self.timing, self.formation)
+        game_limits(TIME_LIMIT, self.latency, self.timing, self.formation, self.scenario)
         self.agent.check()
         non_empty("out", self.out, "an image file name")
 

@@ -116,6 +116,13 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["duel", "scenario=03v3"], "scenario='03v3': write it 3v3"),
         (["duel", "scenario=3V3"], "scenario='3V3': write it 3v3"),
         (["train", "scenario=6v06"], "write it 6v6"),
+        # armies of other types (issue 26): one spelling, playable types only, today's rules only
+        (["duel", "scenario=1zealot+3marine_vs_1zergling"], "in the order marine, zergling, hydralisk, zealot"),
+        (["duel", "scenario=3marine_vs_3marine"], "write it 3v3"),
+        (["duel", "scenario=3marine_vs_3Zergling"], "write it 3marine_vs_3zergling"),
+        (["duel", "scenario=3firebat_vs_3zergling"], "the firebat does not play yet"),
+        (["duel", "scenario=3marine_vs_4zergling", "timing=frame"], "needs timing=engine"),
+        (["train", "scenario=3marine_vs_4zergling", "formation=line"], "needs formation=placed"),
         (["duel", "games=10000000000"], "games=10000000000: must be an integer in [1, 1,000,000,000]"),
         (["train", "games=100000000"], "games=100000000"),
         (["duel", "time_limit=1000000"], "time_limit=1000000"),

@@ -111,17 +111,21 @@ def test_a_saved_recording_loads_unchanged(tmp_path):
     assert back.header["scenario"]["width"] == make_scenario("6v6").width and back.header["seed"] == 1
 
 
-def test_a_format_2_recording_loads_with_no_shields(tmp_path):
-    # format 2 (before the shields field, issue 26): the battle's first 28 fields, marines only
+@pytest.mark.parametrize("fmt, later", [(2, ("shields", "walk_phase", "hits_left")), (3, ("walk_phase", "hits_left"))])
+def test_a_format_2_or_3_recording_loads_with_the_later_fields_zero(tmp_path, fmt, later):
+    # format 2 (before the shields field) and 3 (before the walk phase and the hits to come, issue 26):
+    # the battle's first 28 or 29 fields, marines only
+    n_fields = (record.FORMAT_2_FIELDS, record.FORMAT_3_FIELDS)[fmt - 2]
     rec = record.record_scripted(GameSettings("3v3", time_limit=60, latency=0), "focus_fire", "builtin", seed=2, game=0)
     path = tmp_path / "old.npz"
-    header = {**rec.header, "frames": rec.frames, "format": 2, "fields": list(record.FIELD_NAMES[: record.FORMAT_2_FIELDS])}
-    np.savez_compressed(path, header=np.array(json.dumps(header)), battle=rec.battle[:, :, : record.FORMAT_2_FIELDS],
+    header = {**rec.header, "frames": rec.frames, "format": fmt, "fields": list(record.FIELD_NAMES[:n_fields])}
+    del header["scenario"]["types"]
+    np.savez_compressed(path, header=np.array(json.dumps(header)), battle=rec.battle[:, :, :n_fields],
                         events=rec.events, result=rec.result)
     back = record.load(path)
-    assert record.FIELD_NAMES[record.FORMAT_2_FIELDS:] == ("shields",) and not rec.battle[:, :, B.SHIELDS].any()
+    assert record.FIELD_NAMES[n_fields:] == later and not rec.battle[:, :, n_fields:].any()
     np.testing.assert_array_equal(back.battle, rec.battle)
-    assert back.header["fields"] == list(record.FIELD_NAMES)
+    assert back.header["fields"] == list(record.FIELD_NAMES) and back.scenario.types == ()
 
 
 # --- rendering ----------------------------------------------------------------------------------

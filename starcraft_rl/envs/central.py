@@ -25,8 +25,9 @@ class MarineCentralEnv(gymnasium.Env):
     def __init__(self, **kwargs: Any):
         self.par = MarineParallelEnv(**kwargs)
         self.render_mode = self.par.render_mode
-        n_b, n_a = len(self.par.possible_agents), self.par.action_space("marine_0").n
-        inner = self.par.observation_space("marine_0")
+        first = self.par.possible_agents[0]
+        n_b, n_a = len(self.par.possible_agents), self.par.action_space(first).n
+        inner = self.par.observation_space(first)
         box = inner["observation"]
         self.observation_space = gymnasium.spaces.Dict({
             "observation": gymnasium.spaces.Box(0.0, float(box.high.max()), (n_b,) + box.shape, np.float32),

@@ -1,7 +1,8 @@
 """The battle as a PettingZoo ``ParallelEnv``: one agent per blue marine, a scripted red side.
 
-Agents: ``marine_0`` ... ``marine_{n_blue-1}`` (blue unit rows 0..n_blue-1). An agent leaves
-``env.agents`` in the step in which its unit dies (terminated) or the game ends.
+Agents: ``marine_0`` ... ``marine_{n_blue-1}`` (blue unit rows 0..n_blue-1; in an army of other
+types each is named by its unit's type and row, ``zealot_2``, so TorchRL's wrapper groups them by
+type). An agent leaves ``env.agents`` in the step in which its unit dies (terminated) or the game ends.
 
 Observation of an agent: ``{"observation": float32 (1 + M, D), "action_mask": int8 (1 + M,)}``
 with M = ``agent_config.max_units`` and D = ``layout.input_size(grid_cells, M)`` (747 by default):
@@ -110,7 +111,16 @@ from starcraft_rl.sim.battle import ALIVE, HP, N_FIELDS, N_RESULTS, R_OUTCOME, R
 from starcraft_rl.sim.game import new_battle, start_game
 from starcraft_rl.sim.scenarios import Scenario, make_scenario, scenario_array
 from starcraft_rl.sim.scripts import script_index
-from starcraft_rl.sim.settings import FORMATION, LATENCY, MAX_TIME_LIMIT, TIME_LIMIT, TIMING, TIMINGS, Game
+from starcraft_rl.sim.settings import (
+    FORMATION,
+    LATENCY,
+    MAX_TIME_LIMIT,
+    TIME_LIMIT,
+    TIMING,
+    TIMINGS,
+    Game,
+    check_rules,
+)
 from starcraft_rl.sim.units import unit_table
 
 PHASE_ONE = ("rule", "agent")
@@ -154,6 +164,7 @@ class MarineParallelEnv(ParallelEnv):
             scenario_sides("scenario", scenario)
         game_limits(time_limit, latency, timing, formation)
         self.scenario = scenario if isinstance(scenario, Scenario) else make_scenario(scenario, formation=formation)
+        check_rules(self.scenario.name, timing, self.scenario.formation)  # other types: today's rules only
         n_b, n_r = self.scenario.n_blue, self.scenario.n_red
         script("opponent", opponent)
         if decision_interval is not None:
@@ -179,7 +190,8 @@ class MarineParallelEnv(ParallelEnv):
 
         self._ap = agent_params(self.agent_config)
         # the game's settings (sim/settings.py); a Scenario of one's own (another arena) is taken as it is
-        game = Game(scenario_array(self.scenario), unit_table(), self.time_limit, self.latency, TIMINGS.index(timing))
+        game = Game(scenario_array(self.scenario), unit_table(self.scenario.table_types), self.time_limit,
+                    self.latency, TIMINGS.index(timing))
         self._setup = make_setup(game, self._ap, script_index(opponent), rule=phase_one == "rule")
         self._n_b, self._n_r = n_b, n_r
         self._n_actions = 1 + m
@@ -209,7 +221,7 @@ class MarineParallelEnv(ParallelEnv):
                                          np.zeros((n_b, self._n_actions, self._d), dtype=np.float32),
                                          np.zeros((n_b, self._n_actions), dtype=np.int8), self._decider.scratch)
 
-        self.possible_agents = [f"marine_{i}" for i in range(n_b)]
+        self.possible_agents = [f"{t}_{i}" for i, t in enumerate(self.scenario.type_names[:n_b])]
         self.agents: list[str] = []
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
         # every entry is a sum of fractions of at most one side's units (layout.py)

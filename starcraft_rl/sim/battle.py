@@ -80,7 +80,9 @@ SEEN_X = 25
 SEEN_Y = 26
 LIST_RANK = 27  # the unit's place in the engine's unit list, which the order timers are re-staggered by
 SHIELDS = 28  # shield points (protoss; 0 for every other unit), whole or in 1/256 as the engine keeps them
-N_FIELDS = 29
+WALK_PHASE = 29  # the frame of the walk cycle the unit's next step takes (units.WALK_*); 0 when it stood
+HITS_LEFT = 30  # hits of the attack under way still to come, HIT_GAP apart (the zealot's second blade)
+N_FIELDS = 31
 
 BLUE = 0
 RED = 1
@@ -133,17 +135,20 @@ def place_units(
     blue_heading: float = 0.0,
     red_heading: float = np.pi,  # radians, 0 = east
     unit_type: int = 0,
+    types: list[int] | None = None,
 ) -> np.ndarray:
-    """A battle with units at exact positions, full health, weapons ready: for tests and tools."""
+    """A battle with units at exact positions, full health, weapons ready: for tests and tools.
+    Every unit is of type ``unit_type``, or ``types[i]`` row by row (blue's then red's)."""
     n = len(blue) + len(red)
     u = empty_battle(n)
     for i, (x, y) in enumerate(list(blue) + list(red)):
+        t = unit_type if types is None else int(types[i])
         u[i, X], u[i, Y] = x, y
         u[i, TEAM] = BLUE if i < len(blue) else RED
         h = blue_heading if i < len(blue) else red_heading
         u[i, HX], u[i, HY] = np.cos(h), np.sin(h)
-        u[i, TYPE] = unit_type
-        u[i, HP] = table[unit_type, HP_MAX]
-        u[i, SHIELDS] = table[unit_type, SHIELDS_MAX]
+        u[i, TYPE] = t
+        u[i, HP] = table[t, HP_MAX]
+        u[i, SHIELDS] = table[t, SHIELDS_MAX]
         u[i, ALIVE] = 1.0
     return u

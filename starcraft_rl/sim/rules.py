@@ -51,6 +51,7 @@ from starcraft_rl.sim.battle import (
     DIED,
     HIT_BY,
     HIT_ON,
+    HITS_LEFT,
     HP,
     HX,
     HY,
@@ -77,6 +78,7 @@ from starcraft_rl.sim.battle import (
     SHOTS,
     TEAM,
     TYPE,
+    WALK_PHASE,
     WINDUP,
     X,
     Y,
@@ -109,6 +111,7 @@ from starcraft_rl.sim.units import (
     ENGINE_FIRST_SHOT,
     ENGINE_REPEAT_SHOT,
     FIRST_ATTACK_DELAY,
+    HIT_GAP,
     HITS,
     HP_MAX,
     HP_REGEN,
@@ -118,7 +121,8 @@ from starcraft_rl.sim.units import (
     SHIELDS_MAX,
     SIN_TURN,
     SIZE,
-    SPEED,
+    WALK_0,
+    WALK_LEN,
 )
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 
@@ -334,6 +338,11 @@ def land_bullets(u, ev, table) -> int:
     A bullet at a target that died earlier is wasted. Hit points never fall below zero. An attack's
     hits (``HITS``) go through the engine's damage rule one by one (sim/damage.py: shields first,
     then armor and the damage type against the size); the events count hit points and shields lost.
+
+    A type with ``HIT_GAP`` (the zealot) deals its hits ``HIT_GAP`` frames apart, one a landing: its
+    iscript has an ``attackmelee`` opcode for each blade (frames 3 and 5 of a first attack), and
+    each deals its damage then (``melee_deal_damage``, OpenBW l. 13746). A later hit needs its
+    attacker alive when it is due (the dead run no script), and is lost with its target.
     """
     n = u.shape[0]
     changed = 0
@@ -345,13 +354,27 @@ def land_bullets(u, ev, table) -> int:
             continue
         j = int(u[i, BULLET_TARGET])
         u[i, BULLET_TARGET] = -1.0
+        t, s = int(u[i, TYPE]), int(u[j, TYPE])
+        hits = int(table[t, HITS])
+        gap = table[t, HIT_GAP]
+        if gap > 0.0:  # one hit now, the next one gap frames on
+            later = u[i, HITS_LEFT] < table[t, HITS]
+            u[i, HITS_LEFT] -= 1.0
+            if later and u[i, ALIVE] == 0.0:
+                u[i, HITS_LEFT] = 0.0
+                continue
+            if u[i, HITS_LEFT] > 0.0:
+                u[i, BULLET_TARGET] = j
+                u[i, BULLET_TIMER] = gap
+            hits = 1
         if u[j, ALIVE] == 0.0 or u[j, HP] <= 0.0:
+            u[i, HITS_LEFT] = 0.0
+            u[i, BULLET_TARGET] = -1.0
             continue
         # the attack's hits one after another, each through the engine's damage rule, in its fixed
         # point (hit points and shields are whole multiples of 1/256, so these are exact)
-        t, s = int(u[i, TYPE]), int(u[j, TYPE])
         hp, shields = int(u[j, HP] * FP), int(u[j, SHIELDS] * FP)
-        for _ in range(int(table[t, HITS])):
+        for _ in range(hits):
             lost_shields, lost_hp = _hit(table, t, s, shields)
             shields -= lost_shields
             hp -= min(lost_hp, hp)
@@ -419,6 +442,8 @@ def _launch(u, ev, table, i: int, j: int, t: int) -> None:
     u[i, LOCK] = table[t, MOVE_LOCK]
     u[i, BULLET_TARGET] = j
     u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
+    if table[t, HIT_GAP] > 0.0:
+        u[i, HITS_LEFT] = table[t, HITS]  # land_bullets deals them one by one
     u[i, SHOT_TARGET] = j
     ev[i, SHOTS] += 1.0
 
@@ -620,8 +645,13 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
     an attack under way stands.
 
     A unit turns at most ``turn_rate`` a frame and stands while its heading is ``move_angle`` or more
-    off its path (OpenBW); otherwise it moves ``speed`` px along its heading (no acceleration), or
-    exactly onto a move point within reach. Units stay inside the arena (their whole box).
+    off its path (OpenBW); otherwise it moves along its heading (no acceleration), or exactly onto a
+    move point within reach. Its step is the walk cycle's (units.WALK_*: the ``move`` of its Walking
+    script a frame, 4 px in every frame for a marine): the cycle runs on in every frame the unit
+    walks, turning in place included (OpenBW keeps the Walking animation, l. 15141), and starts again
+    after it stood (an attack, a stop, a target in range). Ours: the engine's first frame of a walk
+    moves nothing (its script's first step comes after that frame's movement); ours takes the
+    cycle's first step in it, as our marines always have. Units stay inside the arena (their whole box).
 
     Collision rule (ours; the engine's pathing and unit pushing are far more elaborate): units move
     one at a time in row order; a step that would make two boxes overlap is tried along x alone,
@@ -636,9 +666,11 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
     n_moved = 0
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, LOCK] > 0.0 or u[i, WINDUP] > 0.0:
+            u[i, WALK_PHASE] = 0.0
             continue
         order = u[i, ORDER]
         if order == ORDER_STOP or (order == ORDER_ATTACK and u[i, IN_RANGE] == 1.0):
+            u[i, WALK_PHASE] = 0.0
             continue
         if order == ORDER_ATTACK:
             if timing == TIMING_ENGINE:
@@ -651,17 +683,20 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
         dx, dy = gx - u[i, X], gy - u[i, Y]
         dist = math.sqrt(dx * dx + dy * dy)
         if dist < 1e-9:
+            u[i, WALK_PHASE] = 0.0
             if order == ORDER_MOVE:
                 u[i, ORDER] = ORDER_STOP
                 changed |= CH_ORDER
             continue
         t = int(u[i, TYPE])
+        phase = int(u[i, WALK_PHASE])
+        speed = table[t, WALK_0 + phase]
+        u[i, WALK_PHASE] = (phase + 1) % int(table[t, WALK_LEN])
         hx, hy, facing = turn_toward(u[i, HX], u[i, HY], dx / dist, dy / dist, table[t, COS_TURN], table[t, SIN_TURN])
         u[i, HX] = hx
         u[i, HY] = hy
         if facing <= table[t, COS_MOVE_ANGLE]:
             continue
-        speed = table[t, SPEED]
         if order == ORDER_MOVE and dist <= speed:
             nx, ny = gx, gy
         else:

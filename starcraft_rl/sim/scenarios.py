@@ -1,6 +1,7 @@
 """Scenarios: how many units a side, the arena, and the start formation.
 
-``3v3``, ``6v6`` or any ``NvM`` up to ``MAX_SIDE`` a side. Teams start on opposite sides of the
+``3v3``, ``6v6`` or any ``NvM`` up to ``MAX_SIDE`` a side (marines), or two armies of any playable
+types (``3marine+1zealot_vs_6zergling``: sim/settings.py parse_armies). Teams start on opposite sides of the
 arena, facing each other, blue on the left, in one of three formations (``formation=``,
 sim/settings.py FORMATIONS):
 
@@ -54,12 +55,16 @@ from starcraft_rl.sim.settings import (
     FORMATIONS,
     MAX_SIDE,
     TIMINGS,
+    UNIT_NAMES,
     Game,
     GameSettings,
     ScenarioError,
+    check_rules,
+    parse_armies,
     parse_sides,
+    scenario_name,
 )
-from starcraft_rl.sim.units import HP_MAX, SHIELDS_MAX, unit_table
+from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, SHIELDS_MAX, unit_table
 
 __all__ = ["MAX_SIDE", "Scenario", "ScenarioError", "arena_of", "game_of", "make_scenario", "parse_sides",
            "reset_battle", "scenario_array", "shuffle_unit_list"]
@@ -89,14 +94,29 @@ class Scenario:
     """if true, red's start is blue's mirrored (same jitter), for unbiased mirror matches"""
     formation: str = FORMATION
     """sim/settings.py FORMATIONS (module docstring)"""
+    types: tuple[str, ...] = ()
+    """each unit row's type name, blue's then red's (``type_names``); () for marines only"""
 
     @property
     def n_units(self) -> int:
         return self.n_blue + self.n_red
 
     @property
+    def type_names(self) -> tuple[str, ...]:
+        """Each unit row's type, blue's rows first."""
+        return self.types or ("marine",) * self.n_units
+
+    @property
     def name(self) -> str:
-        return f"{self.n_blue}v{self.n_red}"
+        names = self.type_names
+        return scenario_name(names[: self.n_blue], names[self.n_blue:])
+
+    @property
+    def table_types(self) -> tuple[str, ...]:
+        """The unit table's rows (type id i is row i): the types present, in UNIT_NAMES' order, so a
+        marine is type 0 wherever it plays and a marines-only game's table is the one it always was."""
+        present = set(self.type_names)
+        return tuple(t for t in UNIT_NAMES if t in present)
 
 
 def _column_units(formation: str) -> int:
@@ -105,10 +125,14 @@ def _column_units(formation: str) -> int:
 
 def make_scenario(name: str, width: float = 0.0, height: float = 0.0, start_gap: float = 320.0,
                   jitter: float = 5.0, mirror: bool = False, formation: str = FORMATION) -> Scenario:
-    """The scenario ``NvM``; width/height 0 means: sized to fit the formations with room to move."""
-    n_blue, n_red = parse_sides(name)
+    """The scenario ``name`` (``NvM`` or two armies); width/height 0 means: sized to fit the formations
+    with room to move."""
+    blue, red = parse_armies(name)
+    n_blue, n_red = len(blue), len(red)
     if formation not in FORMATIONS:
         raise ScenarioError(f"formation={formation!r}: use one of {', '.join(FORMATIONS)}")
+    check_rules(name, None, formation)
+    types = () if set(blue) | set(red) == {"marine"} else blue + red
     max_jitter = min(ROW_SPACING - BOX_H, COLUMN_SPACING - BOX_W) / 2.0
     if not 0.0 <= jitter <= max_jitter:
         raise ScenarioError(f"jitter={jitter}: must lie in [0, {max_jitter}] px so that start boxes never overlap")
@@ -116,7 +140,10 @@ def make_scenario(name: str, width: float = 0.0, height: float = 0.0, start_gap:
         raise ScenarioError(f"start_gap={start_gap}: must be at least {2 * BOX_W} px")
     n_max = max(n_blue, n_red)
     if formation == "placed":  # a clump about sqrt(n) neighbours across (sim/placement.py)
-        extent = (math.ceil(math.sqrt(n_max)) + 1) * PLACED_PITCH
+        table = unit_table(tuple(t for t in UNIT_NAMES if t in set(blue + red)))
+        widest = max((table[:, BOX_LEFT] + table[:, BOX_RIGHT] + 1.0).max(), (table[:, BOX_UP] + table[:, BOX_DOWN] + 1.0).max())
+        pitch = max(PLACED_PITCH, float(widest) + 4.0)  # marines (17 x 20 px): PLACED_PITCH, as it always was
+        extent = (math.ceil(math.sqrt(n_max)) + 1) * pitch
         if width <= 0:
             width = float(start_gap + extent + 2 * 200.0)
         if height <= 0:
@@ -130,18 +157,20 @@ def make_scenario(name: str, width: float = 0.0, height: float = 0.0, start_gap:
         if height <= 0:
             height = float(max(480.0, rows * ROW_SPACING + 320.0))
     return Scenario(n_blue, n_red, float(width), float(height), float(start_gap), float(jitter), bool(mirror),
-                    formation)
+                    formation, types)
 
 
 # columns of the scenario array
-SC_N_BLUE, SC_N_RED, SC_WIDTH, SC_HEIGHT, SC_START_GAP, SC_JITTER, SC_MIRROR, SC_FORMATION = range(8)
+SC_N_BLUE, SC_N_RED, SC_WIDTH, SC_HEIGHT, SC_START_GAP, SC_JITTER, SC_MIRROR, SC_FORMATION, SC_TYPES = range(9)
 
 
 def scenario_array(s: Scenario) -> np.ndarray:
     """The numbers the compiled loops need, in the columns SC_*: n_blue, n_red, width, height,
-    start_gap, jitter, mirror (1.0 or 0.0), formation (FORMATIONS index)."""
+    start_gap, jitter, mirror (1.0 or 0.0), formation (FORMATIONS index), then from SC_TYPES each
+    unit row's type id (its row of the unit table, ``Scenario.table_types``)."""
+    ids = [float(s.table_types.index(t)) for t in s.type_names]
     return np.array([s.n_blue, s.n_red, s.width, s.height, s.start_gap, s.jitter, float(s.mirror),
-                     float(FORMATIONS.index(s.formation))])
+                     float(FORMATIONS.index(s.formation))] + ids)
 
 
 def arena_of(settings: GameSettings) -> Scenario:
@@ -152,7 +181,8 @@ def arena_of(settings: GameSettings) -> Scenario:
 def game_of(settings: GameSettings) -> Game:
     """A game's settings as the compiled loops read them: scenario array, unit table, time limit,
     latency, timing."""
-    return Game(scenario_array(arena_of(settings)), unit_table(), int(settings.time_limit), int(settings.latency),
+    scn = arena_of(settings)
+    return Game(scenario_array(scn), unit_table(scn.table_types), int(settings.time_limit), int(settings.latency),
                 TIMINGS.index(settings.timing))
 
 
@@ -180,9 +210,10 @@ def reset_battle(u, sc, table, rng) -> None:
         u[i, BULLET_TARGET] = -1.0
         u[i, ORDER_TARGET] = -1.0
         u[i, SEEN_TARGET] = -1.0
-        u[i, TYPE] = 0.0
-        u[i, HP] = table[0, HP_MAX]
-        u[i, SHIELDS] = table[0, SHIELDS_MAX]
+        t = int(sc[SC_TYPES + i])
+        u[i, TYPE] = t
+        u[i, HP] = table[t, HP_MAX]
+        u[i, SHIELDS] = table[t, SHIELDS_MAX]
         u[i, ALIVE] = 1.0
         u[i, TEAM] = BLUE if i < n_blue else RED
         u[i, HX], u[i, HY] = (1.0, 0.0) if i < n_blue else (-1.0, 0.0)

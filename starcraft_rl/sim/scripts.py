@@ -51,7 +51,15 @@ from starcraft_rl.sim.rules import (
     hit_damage,
     restaggered_timer,
 )
-from starcraft_rl.sim.units import ACQUISITION_RANGE, BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, SIGHT_RANGE
+from starcraft_rl.sim.units import (
+    ACQUISITION_RANGE,
+    BOX_DOWN,
+    BOX_LEFT,
+    BOX_RIGHT,
+    BOX_UP,
+    ORDER_ON_READY,
+    SIGHT_RANGE,
+)
 
 # script memory columns (start_game zeroes them all and sets MEM_TARGET to -1); each side's script has
 # a memory of its own, so two scripts never share one
@@ -443,10 +451,14 @@ def _lost(u, i: int, t: int, team: int, table, dist) -> bool:
 
 
 @inline_kernel
-def _order_frame(u, i: int, frame: int) -> bool:
+def _order_frame(u, i: int, frame: int, table) -> bool:
     """``timing=engine``: whether unit i's order runs in this frame's tick (rules.engine_orders):
-    its order timer is 0, or this is a re-stagger frame that gives it 0 (rules.restagger). (A new
-    order also runs at once; the callers take that into account.)"""
+    its order timer is 0, or this is a re-stagger frame that gives it 0 (rules.restagger), or its
+    type runs its order whenever its weapon is ready and the tick's countdown leaves the weapon
+    ready (the zergling: rules.ready_orders, after rules.cool_down). (A new order also runs at
+    once; the callers take that into account.)"""
+    if table[int(u[i, TYPE]), ORDER_ON_READY] > 0.0 and u[i, COOLDOWN] <= 1.0:
+        return True
     if frame % RESTAGGER_PERIOD == RESTAGGER_FIRST:
         return restaggered_timer(u, i) == 0.0
     return u[i, ORDER_TIMER] == 0.0
@@ -505,7 +517,7 @@ def _engine_ai(u, ev, team, table, reach, dist, mem, frame, chase: bool, guard: 
             auto = -1
             mem[i, MEM_AUTO] = 0.0
         if engine:  # the tick's order timer (rules.engine_orders) decides, and counts it down
-            run = _order_frame(u, i, frame)
+            run = _order_frame(u, i, frame, table)
         else:  # execute_main_order, on a timer of our own (timing=frame)
             run = mem[i, MEM_OPT] == 0.0
             mem[i, MEM_OPT] = ORDER_PROCESS_CYCLE if run else mem[i, MEM_OPT] - 1.0

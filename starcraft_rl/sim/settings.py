@@ -47,23 +47,85 @@ places units a map trigger creates (sim/placement.py); ``line``, the formats 1 a
 of up to 8 facing the enemy (so 6v6 is one line of 6 a side); ``columns``, the same with columns of
 2 (a deeper start, for the ablations); the index is the scenario array's SC_FORMATION"""
 FORMATION = "placed"
+UNIT_NAMES = ("marine", "firebat", "vulture", "zergling", "hydralisk", "zealot", "dragoon")
+"""Brood War's ground combat units (sim/units.py COMBAT), in the order a scenario name lists them"""
+PLAYABLE = ("marine", "zergling", "hydralisk", "zealot")
+"""the types the tick plays (sim/units.py UNIT_TYPES, which asserts the two agree); the others need
+rules it does not have yet: the firebat's splash, the vulture's acceleration, the dragoon's flying shot"""
+_NOT_YET = {"firebat": "its flames' splash", "vulture": "its acceleration (flingy movement)",
+            "dragoon": "its shot's flight"}
 _NVM = re.compile(r"^(\d+)v(\d+)$")
+_GROUP = re.compile(r"^(\d+)([a-z]+)$")
 
 
 class ScenarioError(ValueError):
     pass
 
 
+def _army(name: str, side: str) -> tuple[str, ...]:
+    """One side of an army scenario name, ``3marine+1zealot``: its units' type names, row by row."""
+    types: list[str] = []
+    last = -1
+    for group in side.split("+"):
+        m = _GROUP.match(group)
+        if not m:
+            raise ScenarioError(f"scenario '{name}': '{group}' is not a count and a unit name (e.g. 3zergling)")
+        count, unit = int(m.group(1)), m.group(2)
+        if unit not in UNIT_NAMES:
+            raise ScenarioError(f"scenario '{name}': unknown unit '{unit}'; units: {', '.join(PLAYABLE)}")
+        if unit not in PLAYABLE:
+            raise ScenarioError(f"scenario '{name}': the {unit} does not play yet (the tick lacks {_NOT_YET[unit]}); "
+                                f"units: {', '.join(PLAYABLE)}")
+        if count < 1 or group != f"{count}{unit}":
+            raise ScenarioError(f"scenario '{name}': '{group}' needs a count of 1 or more, written without "
+                                f"leading zeros")
+        if UNIT_NAMES.index(unit) <= last:
+            raise ScenarioError(f"scenario '{name}': list each unit once, in the order {', '.join(PLAYABLE)}")
+        last = UNIT_NAMES.index(unit)
+        types += [unit] * count
+    if len(types) > MAX_SIDE:
+        raise ScenarioError(f"scenario '{name}': each side needs 1 to {MAX_SIDE} units, got {len(types)}")
+    return tuple(types)
+
+
+def parse_armies(name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The unit types of each side, row by row, of a scenario name: ``NvM`` (marines, ``3v3``) or
+    an army of each side, the counts and unit names joined by ``+`` and the sides by ``_vs_``
+    (``3marine+1zealot_vs_6zergling``), each unit once and in ``UNIT_NAMES``' order. One spelling a
+    scenario (it names the run folder): a marines-only army is written ``NvM``. Raises
+    ScenarioError naming the value and what is allowed."""
+    text = str(name)
+    m = _NVM.match(text)
+    if m:
+        n_blue, n_red = int(m.group(1)), int(m.group(2))
+        for n in (n_blue, n_red):
+            if not 1 <= n <= MAX_SIDE:
+                raise ScenarioError(f"scenario '{name}': each side needs 1 to {MAX_SIDE} units, got {n}")
+        return ("marine",) * n_blue, ("marine",) * n_red
+    sides = text.split("_vs_")
+    if len(sides) != 2 or not re.match(r"^\d", text):
+        raise ScenarioError(f"unknown scenario '{name}': use NvM (marines, e.g. 3v3, 6v6, 5v6; 1 to {MAX_SIDE} a "
+                            f"side) or two armies such as 3marine_vs_4zergling (units: {', '.join(PLAYABLE)})")
+    blue, red = _army(text, sides[0]), _army(text, sides[1])
+    if set(blue) == set(red) == {"marine"}:
+        raise ScenarioError(f"scenario '{name}': write it {len(blue)}v{len(red)} (marines against marines are NvM)")
+    return blue, red
+
+
+def scenario_name(blue: tuple[str, ...], red: tuple[str, ...]) -> str:
+    """The one spelling of the scenario with these armies (``parse_armies``' inverse)."""
+    if set(blue) == set(red) == {"marine"}:
+        return f"{len(blue)}v{len(red)}"
+
+    def side(types):
+        return "+".join(f"{types.count(t)}{t}" for t in UNIT_NAMES if t in types)
+    return f"{side(blue)}_vs_{side(red)}"
+
+
 def parse_sides(name: str) -> tuple[int, int]:
-    """``"3v3"`` -> (3, 3); raises ScenarioError naming the value and what is allowed."""
-    m = _NVM.match(str(name).strip())
-    if not m:
-        raise ScenarioError(f"unknown scenario '{name}': use NvM, e.g. 3v3, 6v6, 12v12, 5v6 (1 to {MAX_SIDE} a side)")
-    n_blue, n_red = int(m.group(1)), int(m.group(2))
-    for n in (n_blue, n_red):
-        if not 1 <= n <= MAX_SIDE:
-            raise ScenarioError(f"scenario '{name}': each side needs 1 to {MAX_SIDE} units, got {n}")
-    return n_blue, n_red
+    """``"3v3"`` -> (3, 3), ``"3marine_vs_4zergling"`` -> (3, 4): units a side (``parse_armies``)."""
+    blue, red = parse_armies(name)
+    return len(blue), len(red)
 
 
 class Game(NamedTuple):
@@ -76,13 +138,27 @@ class Game(NamedTuple):
     timing: int = TIMINGS.index(TIMING)  # rules.TIMING_FRAME or rules.TIMING_ENGINE: TIMINGS.index(settings.timing)
 
 
+def check_rules(scenario: str, timing: str | None, formation: str) -> None:
+    """A scenario with other units than marines plays under today's rules only: ``timing=engine``
+    and ``formation=placed`` (``frame`` and ``line``/``columns`` are kept for the marine runs of
+    earlier formats; their numbers are counted for the marine). ``timing`` None: the formation only."""
+    blue, red = parse_armies(scenario)
+    if set(blue) | set(red) != {"marine"}:
+        if timing is not None and timing != "engine":
+            raise ScenarioError(f"timing={timing!r}: scenario {scenario} needs timing=engine (timing=frame is the "
+                                f"marine rule of run formats 1 and 2)")
+        if formation != "placed":
+            raise ScenarioError(f"formation={formation!r}: scenario {scenario} needs formation=placed (line and "
+                                f"columns are starts for marines)")
+
+
 @dataclass(frozen=True)
 class GameSettings:
     """What fixes a game apart from its seed and its players: one bundle, built once, read by every
     loop (module docstring)."""
 
     scenario: str
-    """``NvM`` (sim/scenarios.py)"""
+    """``NvM`` or two armies (``parse_armies``; sim/scenarios.py)"""
     mirror: bool = False
     """red starts as blue's mirror image (same jitter)"""
     time_limit: int = TIME_LIMIT
@@ -97,6 +173,7 @@ class GameSettings:
             raise ScenarioError(f"timing={self.timing!r}: use one of {', '.join(TIMINGS)}")
         if self.formation not in FORMATIONS:
             raise ScenarioError(f"formation={self.formation!r}: use one of {', '.join(FORMATIONS)}")
+        check_rules(self.scenario, self.timing, self.formation)
 
     @property
     def sides(self) -> tuple[int, int]:

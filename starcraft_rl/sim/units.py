@@ -1,7 +1,15 @@
 """Unit types as data: one row per type, one column per stat (Brood War values, no upgrades).
 
-A second unit type is a new row in ``UNIT_TYPES``; the rules read every number from the table.
-Sources are in ../shared/reference/brood-war-marine.md (BWAPI UnitType.cpp / WeaponType.cpp, OpenBW).
+A unit type is a row of ``UNIT_TYPES``; the rules read every number from the table. The marine's
+sources are in ../shared/reference/brood-war-marine.md (BWAPI UnitType.cpp / WeaponType.cpp, OpenBW);
+the other types' numbers are in ``COMBAT`` below (BWAPI, with file and line) and their timing and
+movement are read from the game's iscript and flingy.dat (docs/unit-types.md: where each number comes
+from and how a frame is counted).
+
+Which types play: the rows of ``UNIT_TYPES`` (``settings.PLAYABLE``, the scenario names' spelling).
+The firebat (its flames splash where they land), the vulture (it moves by flingy physics, with
+acceleration) and the dragoon (its shot flies) need rules the tick does not have yet; their combat
+numbers are in ``COMBAT`` and the damage table tests them.
 """
 
 from __future__ import annotations
@@ -11,6 +19,7 @@ import math
 import numpy as np
 
 from starcraft_rl.sim.damage import DAMAGE_TYPES, FP, SIZES, deal_damage
+from starcraft_rl.sim.settings import PLAYABLE, UNIT_NAMES
 
 # Column indices of the unit table (compile-time constants inside numba code).
 HP_MAX = 0
@@ -22,7 +31,7 @@ BOX_LEFT = 5  # bounding box extents from the centre, px
 BOX_UP = 6
 BOX_RIGHT = 7
 BOX_DOWN = 8
-SPEED = 9  # px per frame, no acceleration
+SPEED = 9  # px per frame: a walk cycle's mean (WALK_* below is what the tick moves; no acceleration)
 TURN_RATE = 10  # radians per frame
 MOVE_ANGLE = 11  # radians: the unit stands while its heading is this far or more off its path
 ATTACK_ANGLE = 12  # radians: the unit fires only when facing its target within this angle
@@ -42,13 +51,18 @@ DAMAGE_TYPE = 23  # damage.DAMAGE_* of the ground weapon (DAMAGE above is its da
 HITS = 24  # hits an attack, each through the whole damage rule (the zealot's two blades)
 HP_REGEN = 25  # 1/256 hit points a frame a hurt unit regains (zerg: 4; OpenBW update_unit_values)
 ORDER_ON_READY = 26  # 1: the order runs in every frame the weapon is ready (the zergling's rule; timing=engine)
+HIT_GAP = 27  # frames between an attack's hits (the zealot's second blade); 0: all hits at once
+# walking: px moved in each frame of the walk cycle (the iscript's Walking "move" opcodes, one a frame)
+WALK_LEN = 28  # frames in the cycle
+WALK_0 = 29  # WALK_0 .. WALK_0 + MAX_WALK - 1: the steps
+MAX_WALK = 8
+N_DATA_FIELDS = WALK_0 + MAX_WALK
 # derived columns, filled by unit_table() so the compiled rules need no trigonometry
-COS_TURN = 27
-SIN_TURN = 28
-COS_MOVE_ANGLE = 29
-COS_ATTACK_ANGLE = 30
-N_UNIT_FIELDS = 31
-N_DATA_FIELDS = 27
+COS_TURN = N_DATA_FIELDS
+SIN_TURN = N_DATA_FIELDS + 1
+COS_MOVE_ANGLE = N_DATA_FIELDS + 2
+COS_ATTACK_ANGLE = N_DATA_FIELDS + 3
+N_UNIT_FIELDS = N_DATA_FIELDS + 4
 
 FULL_TURN = 2.0 * math.pi
 
@@ -90,11 +104,71 @@ MARINE = {
     "hits": 1.0,
     "hp_regen": 0.0,  # no regeneration (the zerg's 4/256 a frame: ut_regens_hp)
     "order_on_ready": 0.0,  # the zergling's rule of update_unit_values (l. 1221-1222) only
+    "hit_gap": 0.0,  # one hit an attack
+    # the marine's Walking script moves 4 px in each of its 8 frames (iscript @0x71b6)
+    "walk": (4.0,),
 }
 
-UNIT_TYPES: dict[str, dict[str, float]] = {"marine": MARINE}
-_FIELD_ORDER = list(MARINE.keys())
-assert len(_FIELD_ORDER) == N_DATA_FIELDS
+_TURN = 1.0 / 256.0 * FULL_TURN  # the engine's unit of direction: 1/256 of a turn
+
+
+def _iscript_mover(**numbers) -> dict:
+    """A row for a unit the engine moves by its Walking script (flingy movement type 2, like the
+    marine): it stands while its heading is 45 degrees or more off its path, and turns at its
+    flingy.dat turn rate. ``timing=frame``'s fields are NaN: that timing is run formats 1 and 2's,
+    marines only (settings.py refuses other types with it)."""
+    row = {**MARINE, "move_angle": math.radians(45.0), "first_attack_delay": math.nan,
+           "repeat_attack_delay": math.nan, "bullet_delay": 1.0}
+    row.update(numbers)
+    assert row.keys() == MARINE.keys()
+    return row
+
+
+# Numbers: COMBAT below (BWAPI UnitType.cpp / WeaponType.cpp lines); boxes, sight and acquisition
+# ranges: docs/unit-types.md section 1; turn rates, attack angles and the walk cycles from flingy.dat,
+# weapons.dat and the iscript (ICE's copy of the game's data, checked against a second copy), and the
+# frames of each attack from the iscript counted with OpenBW's interpreter: docs/unit-types.md
+# sections 2-4. Frame 0 is the frame an attack starts (its cooldown drawn, attack_unit_fire_weapon).
+ZERGLING = _iscript_mover(
+    hp_max=35.0, armor=0.0, damage=5.0, cooldown=8.0, weapon_range=15.0,
+    box_left=8.0, box_up=4.0, box_right=7.0, box_down=11.0,
+    speed=39.0 / 7.0, turn_rate=27.0 * _TURN, attack_angle=16.0 * _TURN,
+    move_lock=3.0,  # the hit at frame 1, nobrkcodeend + gotorepeatattk at frame 4
+    acquisition_range=96.0, sight_range=160.0,
+    engine_first_shot=1.0, engine_repeat_shot=1.0,  # GndAttkInit is GndAttkRpt: attackmelee at frame 1
+    shields_max=0.0, size=float(SIZES["small"]), damage_type=float(DAMAGE_TYPES["normal"]), hits=1.0,
+    hp_regen=4.0, order_on_ready=1.0, hit_gap=0.0,
+    # ZerglingWalking: move 2, 8, 9, 5, 6, 7, 2, loop; the iscript runs again after the movement in a
+    # walk's first frame, so a cycle moves 8, 9, 5, 6, 7, 2, 2 (docs/unit-types.md section 4)
+    walk=(8.0, 9.0, 5.0, 6.0, 7.0, 2.0, 2.0),
+)
+HYDRALISK = _iscript_mover(
+    hp_max=80.0, armor=0.0, damage=10.0, cooldown=15.0, weapon_range=128.0,
+    box_left=10.0, box_up=10.0, box_right=10.0, box_down=12.0,
+    speed=26.0 / 7.0, turn_rate=27.0 * _TURN, attack_angle=16.0 * _TURN,
+    move_lock=2.0,  # the shot, then two frames to gotorepeatattk
+    acquisition_range=128.0, sight_range=192.0,
+    engine_first_shot=4.0, engine_repeat_shot=0.0,  # GndAttkInit's four frames, then GndAttkRpt's attack
+    shields_max=0.0, size=float(SIZES["medium"]), damage_type=float(DAMAGE_TYPES["explosive"]), hits=1.0,
+    hp_regen=4.0, order_on_ready=0.0, hit_gap=0.0,
+    walk=(2.0, 2.0, 6.0, 6.0, 6.0, 2.0, 2.0),  # HydraliskWalking: move 2, 2, 2, 6, 6, 6, 2, loop
+)
+ZEALOT = _iscript_mover(
+    hp_max=100.0, armor=1.0, damage=8.0, cooldown=22.0, weapon_range=15.0,
+    box_left=11.0, box_up=5.0, box_right=11.0, box_down=13.0,
+    speed=4.0, turn_rate=40.0 * _TURN, attack_angle=16.0 * _TURN,
+    move_lock=4.0,  # from the first blade (frame 3 of a first attack) to gotorepeatattk (frame 7)
+    acquisition_range=96.0, sight_range=224.0,
+    engine_first_shot=3.0, engine_repeat_shot=2.0,  # the first attackmelee; the second comes hit_gap later
+    shields_max=60.0, size=float(SIZES["small"]), damage_type=float(DAMAGE_TYPES["normal"]), hits=2.0,
+    hp_regen=0.0, order_on_ready=0.0, hit_gap=2.0,
+    walk=(4.0,),  # ZealotWalking: move 4 in each of its 8 frames
+)
+
+UNIT_TYPES: dict[str, dict] = {"marine": MARINE, "zergling": ZERGLING, "hydralisk": HYDRALISK, "zealot": ZEALOT}
+"""the types that play, in the order of settings.UNIT_NAMES"""
+_FIELD_ORDER = [k for k in MARINE if k != "walk"]
+assert len(_FIELD_ORDER) == WALK_LEN
 
 
 def unit_table(names: list[str] | tuple[str, ...] = ("marine",)) -> np.ndarray:
@@ -106,7 +180,12 @@ def unit_table(names: list[str] | tuple[str, ...] = ("marine",)) -> np.ndarray:
             # the engine's geometry is in whole pixels, and geometry.update_geometry relies on it
             if row[field] != int(row[field]) or row[field] < 0:
                 raise ValueError(f"unit type {name!r}: {field}={row[field]} must be a whole number of pixels >= 0")
-        table[i, :N_DATA_FIELDS] = [row[field] for field in _FIELD_ORDER]
+        walk = row["walk"]
+        if not 1 <= len(walk) <= MAX_WALK:
+            raise ValueError(f"unit type {name!r}: a walk cycle of 1 to {MAX_WALK} frames, got {len(walk)}")
+        table[i, :WALK_LEN] = [row[field] for field in _FIELD_ORDER]
+        table[i, WALK_LEN] = len(walk)
+        table[i, WALK_0:WALK_0 + len(walk)] = walk
     table[:, COS_TURN] = np.cos(table[:, TURN_RATE])
     table[:, SIN_TURN] = np.sin(table[:, TURN_RATE])
     table[:, COS_MOVE_ANGLE] = np.cos(table[:, MOVE_ANGLE])
@@ -164,3 +243,5 @@ def shots_to_kill(attacker: str, defender: str) -> int:
             if hp <= 0:
                 break
     return attacks
+
+assert tuple(UNIT_TYPES) == PLAYABLE and tuple(COMBAT) == UNIT_NAMES, "sim/settings.py names the types in this order"

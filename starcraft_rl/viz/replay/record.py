@@ -43,21 +43,24 @@ from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.settings import FRAMES_PER_SECOND, GameSettings
 from starcraft_rl.sim.units import BULLET_DELAY
 
-FORMAT = 3
-"""3: the battle's ``shields`` field (issue 26). 2: the battle's fields of ``timing=engine`` (order and
+FORMAT = 4
+"""4: the battle's ``walk_phase`` and ``hits_left`` fields and the header's ``scenario.types``
+(other unit types than the marine, issue 26); a format 3 recording (29 fields, marines only) is read
+with them zero. 3: the battle's ``shields`` field (issue 26). 2: the battle's fields of ``timing=engine`` (order and
 chase timers, chase destination, the order last seen, the unit list's rank) and the header's
 ``timing`` and ``scenario.formation``. A format 2 recording (28 fields, marines only) is read with no
 shields; a format 1 recording (19 fields, made under run format 2's rules: ``timing=frame``,
 ``formation=line``) with all those fields zero and those rules named."""
-FORMATS = (1, 2, 3)
+FORMATS = (1, 2, 3, 4)
 FIELD_NAMES = (
     "x", "y", "hx", "hy", "hp", "alive", "team", "type", "cooldown", "windup", "lock", "order",
     "order_target", "order_x", "order_y", "shot_target", "bullet_target", "bullet_timer", "in_range",
     "order_timer", "move_timer", "dest_x", "dest_y", "seen_order", "seen_target", "seen_x", "seen_y", "list_rank",
-    "shields",
+    "shields", "walk_phase", "hits_left",
 )
 FORMAT_1_FIELDS = 19
 FORMAT_2_FIELDS = 28
+FORMAT_3_FIELDS = 29
 EVENT_NAMES = ("dealt", "received", "kills", "shots", "died", "hit_by", "hit_on")
 assert len(FIELD_NAMES) == B.N_FIELDS and len(EVENT_NAMES) == B.N_EVENTS
 
@@ -85,7 +88,8 @@ class Recording:
     def scenario(self) -> Scenario:
         s = self.header["scenario"]
         return Scenario(s["n_blue"], s["n_red"], s["width"], s["height"], s["start_gap"], s["jitter"], s["mirror"],
-                        s["formation"])  # a format 1 header has it filled in by load
+                        s["formation"], tuple(s.get("types", ())))  # format 1 has formation filled in by load;
+        #                                                                    formats 1-3 are marines
 
     @property
     def timing(self) -> str:
@@ -103,7 +107,7 @@ def _header(scn: Scenario, seed: int, game: int, blue: dict, red: dict, time_lim
         "version": __version__,
         "scenario": {"name": scn.name, "n_blue": scn.n_blue, "n_red": scn.n_red, "width": scn.width,
                      "height": scn.height, "start_gap": scn.start_gap, "jitter": scn.jitter, "mirror": scn.mirror,
-                     "formation": scn.formation},
+                     "formation": scn.formation, "types": list(scn.types)},
         "timing": timing,
         "seed": int(seed),
         "game": int(game),
@@ -235,9 +239,10 @@ def load(path: str | Path) -> Recording:
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_1_FIELDS,))], axis=2)
         header = {**header, "timing": "frame", "fields": list(FIELD_NAMES),
                   "scenario": {**header.get("scenario", {}), "formation": "line"}}
-    elif header["format"] == 2 and battle.ndim == 3 and battle.shape[2] == FORMAT_2_FIELDS:
-        # marines only: no shields (FORMAT)
-        battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_2_FIELDS,))], axis=2)
+    elif header["format"] in (2, 3) and battle.ndim == 3 and battle.shape[2] == (FORMAT_2_FIELDS, FORMAT_3_FIELDS)[
+            header["format"] - 2]:
+        # marines only: no shields, walk phase or hits to come (FORMAT)
+        battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - battle.shape[2],))], axis=2)
         header = {**header, "fields": list(FIELD_NAMES)}
     try:
         s = header["scenario"]

@@ -93,7 +93,7 @@ def vision_grids(rec: Recording, unit: int, f: int, table=None) -> tuple[np.ndar
     u = rec.battle[f]
     if u[unit, B.ALIVE] != 1.0:
         return None
-    table = unit_table() if table is None else table
+    table = unit_table(rec.scenario.table_types) if table is None else table
     agent = rec.agent
     scn = rec.scenario
     team = u[unit, B.TEAM]
@@ -108,6 +108,25 @@ def vision_grids(rec: Recording, unit: int, f: int, table=None) -> tuple[np.ndar
                     float(math.hypot(scn.width, scn.height)))
     g = agent.grid_cells
     return x[: N_GRIDS * g * g].reshape(N_GRIDS, g, g), cand
+
+
+TYPE_MARKS = {"marine": "m", "zergling": "zl", "hydralisk": "hy", "zealot": "zt"}
+"""the mark after a unit's row number in a scenario of other types than the marine"""
+
+
+def unit_labels(rec: Recording) -> list[str]:
+    """Each unit's label: its row, and with other types than the marine its type's mark (``3zl``)."""
+    scn = rec.scenario
+    if not scn.types:
+        return [str(i) for i in range(scn.n_units)]
+    return [f"{i}{TYPE_MARKS[t]}" for i, t in enumerate(scn.type_names)]
+
+
+def _type_legend(rec: Recording) -> str:
+    types = rec.scenario.table_types
+    if not rec.scenario.types:
+        return ""
+    return "   box: the unit's size; " + ", ".join(f"{TYPE_MARKS[t]}: {t}" for t in types)
 
 
 def check_unit(rec: Recording, grids_of: int | None) -> None:
@@ -125,7 +144,7 @@ class FramePainter:
 
         check_unit(rec, grids_of)
         self.rec, self.grids_of = rec, grids_of
-        self.table = unit_table()
+        self.table = unit_table(rec.scenario.table_types)
         scn = rec.scenario
         self.s = max_side / max(scn.width, scn.height)  # small arenas drawn larger, large ones fit
         self.arena_w, self.arena_h = math.ceil(scn.width * self.s), math.ceil(scn.height * self.s)
@@ -154,7 +173,8 @@ class FramePainter:
                  f"   red: {player_label(players['red'])}   seed {rec.header['seed']}, game {rec.header['game']}")
         d.text((6, 3), title, fill=INK, font=self.font)
         d.text((6, BANNER + self.arena_h + 3), "line: attack order   purple arrow: move (evade)   yellow: "
-               "shot   orange ring: hit   circle: weapon reach   tiles: 32 px", fill=GREY, font=self.small)
+               "shot   orange ring: hit   circle: weapon reach   tiles: 32 px" + _type_legend(rec), fill=GREY,
+               font=self.small)
         if grids_of is not None:
             ox = self.arena_w + 10
             team = "blue" if rec.battle[0, grids_of, B.TEAM] == B.BLUE else "red"
@@ -164,7 +184,7 @@ class FramePainter:
                 d.text((gx, gy - 13), GRID_TITLES[k], fill=INK, font=self.small)
         self.background = bg
         self.glyphs: dict[str, tuple] = {}
-        self.labels = [self._label(str(i)) for i in range(rec.battle.shape[1])]  # drawing text is slow
+        self.labels = [self._label(text) for text in unit_labels(rec)]  # drawing text is slow
 
     def _text(self, im, x: float, y: int, text: str, colour: int) -> None:
         """``text`` in the status line, from glyphs drawn once (FreeType per frame costs more than
@@ -386,7 +406,7 @@ def html_data(rec: Recording, skip: int, grids_of: int | None = None) -> dict:
     """What the HTML player draws, per drawn frame: units [x, y, hx, hy, hp, alive, team, order,
     target, ox, oy], shots [[i, j]], hits [j], deaths [i], and (grids_of) the grids as 0..99."""
     check_unit(rec, grids_of)
-    table = unit_table()
+    table = unit_table(rec.scenario.table_types)
     idx = frame_indices(rec.battle.shape[0], skip)
     frames, since = [], -1
     for f in idx:
@@ -411,11 +431,12 @@ def html_data(rec: Recording, skip: int, grids_of: int | None = None) -> dict:
                 frame["cand"] = int(got[1])
         frames.append(frame)
         since = f
-    t = table[0]
+    t = table[rec.battle[0][:, B.TYPE].astype(int)]  # each unit's row
     return {
         "header": rec.header, "result": rec.result.tolist(), "outcome": _outcome(rec), "grids_of": grids_of,
-        "grid_titles": list(GRID_TITLES), "box": [t[BOX_LEFT], t[BOX_UP], t[BOX_RIGHT], t[BOX_DOWN]],
-        "reach": t[WEAPON_RANGE] + t[BOX_LEFT] + t[BOX_RIGHT] + 1.0, "hp_max": t[HP_MAX], "frames": frames,
+        "grid_titles": list(GRID_TITLES), "boxes": t[:, [BOX_LEFT, BOX_UP, BOX_RIGHT, BOX_DOWN]].tolist(),
+        "reaches": (t[:, WEAPON_RANGE] + t[:, BOX_LEFT] + t[:, BOX_RIGHT] + 1.0).tolist(),
+        "hp_maxes": t[:, HP_MAX].tolist(), "labels": unit_labels(rec), "frames": frames,
         "blue": player_label(rec.header["players"]["blue"]), "red": player_label(rec.header["players"]["red"]),
     }
 
@@ -481,22 +502,22 @@ function magma(v) { const t = Math.max(0, Math.min(1, v));
 function draw(k) {
   const fr = D.frames[k], U = fr.u, s = scale;
   cx.fillStyle = '#f4f1e8'; cx.fillRect(0, 0, cv.width, cv.height);
-  for (const q of U) if (q[5] === 1) { cx.strokeStyle = FAINT[q[6]]; cx.lineWidth = 1; cx.beginPath();
-    cx.arc(q[0] * s, q[1] * s, D.reach * s, 0, 2 * Math.PI); cx.stroke(); }
+  U.forEach((q, i) => { if (q[5] !== 1) return; cx.strokeStyle = FAINT[q[6]]; cx.lineWidth = 1; cx.beginPath();
+    cx.arc(q[0] * s, q[1] * s, D.reaches[i] * s, 0, 2 * Math.PI); cx.stroke(); });
   for (const q of U) { if (q[5] !== 1) continue;
     if (q[7] === 1) { const t = U[q[8]]; cx.strokeStyle = LINE[q[6]]; cx.lineWidth = 1; cx.beginPath();
       cx.moveTo(q[0] * s, q[1] * s); cx.lineTo(t[0] * s, t[1] * s); cx.stroke(); }
     else if (q[7] === 2) arrow(q[0] * s, q[1] * s, q[9] * s, q[10] * s); }
-  U.forEach((q, i) => { const x = q[0] * s, y = q[1] * s, b = D.box;
+  U.forEach((q, i) => { const x = q[0] * s, y = q[1] * s, b = D.boxes[i];
     cx.fillStyle = q[5] === 1 ? TEAM[q[6]] : DEAD[q[6]];
     cx.fillRect(x - b[0] * s, y - b[1] * s, (b[0] + b[2]) * s, (b[1] + b[3]) * s);
     if (q[5] !== 1) return;
     cx.strokeStyle = '#141414'; cx.lineWidth = 2; cx.beginPath(); cx.moveTo(x, y);
     cx.lineTo(x + 12 * s * q[2], y + 12 * s * q[3]); cx.stroke();
-    const f = q[4] / D.hp_max, top = y - b[1] * s - 6;
+    const f = q[4] / D.hp_maxes[i], top = y - b[1] * s - 6;
     cx.fillStyle = '#464646'; cx.fillRect(x - 10, top, 20, 4);
     cx.fillStyle = f > 0.5 ? '#2ca02c' : (f > 0.25 ? '#e6aa00' : '#c81414'); cx.fillRect(x - 10, top, 20 * f, 4);
-    cx.fillStyle = '#141414'; cx.font = '10px sans-serif'; cx.fillText(String(i), x + b[2] * s + 2, y + b[3] * s);
+    cx.fillStyle = '#141414'; cx.font = '10px sans-serif'; cx.fillText(D.labels[i], x + b[2] * s + 2, y + b[3] * s);
     if (i === D.grids_of) { cx.lineWidth = 2; cx.beginPath(); cx.arc(x, y, 17, 0, 2 * Math.PI); cx.stroke(); } });
   for (const [i, j] of fr.shots) { const a = U[i], t = U[j]; cx.strokeStyle = '#ffcd00'; cx.lineWidth = 2;
     cx.beginPath(); cx.moveTo(a[0] * s, a[1] * s); cx.lineTo(t[0] * s, t[1] * s); cx.stroke();

@@ -1,0 +1,242 @@
+"""Unit types beyond the marine (issue 26): their rows of the unit table, their walk cycles and attack
+frames in the tick, frame by frame, and scenarios of mixed armies.
+
+Expected numbers are written by hand from the sources in docs/unit-types.md (BWAPI's tables, the
+game's iscript counted with OpenBW's interpreter), not computed by the code under test."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from starcraft_rl.sim import battle as B
+from starcraft_rl.sim.damage import DAMAGE_TYPES, SIZES
+from starcraft_rl.sim.geometry import update_geometry
+from starcraft_rl.sim.rng import SIM_STREAM, new_state
+from starcraft_rl.sim.rules import TIMING_ENGINE, tick
+from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_array
+from starcraft_rl.sim.settings import GameSettings, ScenarioError, parse_armies, scenario_name
+from starcraft_rl.sim.units import COMBAT, UNIT_TYPES, unit_table
+
+PLAYING = ("marine", "zergling", "hydralisk", "zealot")
+TABLE = unit_table(PLAYING)
+ID = {name: k for k, name in enumerate(PLAYING)}
+ARENA = 3000.0
+START = 20  # a frame far from the re-stagger frames (9, 159, ...)
+
+
+def test_the_rows_carry_the_combat_numbers():
+    from starcraft_rl.sim import units as U
+
+    assert tuple(UNIT_TYPES) == PLAYING
+    for name in PLAYING:
+        c, r = COMBAT[name], TABLE[ID[name]]
+        assert (r[U.HP_MAX], r[U.SHIELDS_MAX], r[U.ARMOR], r[U.DAMAGE], r[U.COOLDOWN], r[U.WEAPON_RANGE],
+                r[U.HITS]) == (c["hp"], c["shields"], c["armor"], c["damage"], c["cooldown"], c["range"], c["hits"])
+        assert (r[U.SIZE], r[U.DAMAGE_TYPE]) == (SIZES[c["size"]], DAMAGE_TYPES[c["damage_type"]])
+    # BWAPI UnitType.cpp unitDimensions (left, up, right, down) and the attack timing of the iscript
+    boxes = {"marine": (8, 9, 8, 10), "zergling": (8, 4, 7, 11), "hydralisk": (10, 10, 10, 12),
+             "zealot": (11, 5, 11, 13)}
+    shot = {"marine": (2, 0, 6), "zergling": (1, 1, 3), "hydralisk": (4, 0, 2), "zealot": (3, 2, 4)}
+    for name in PLAYING:
+        r = TABLE[ID[name]]
+        assert tuple(r[[U.BOX_LEFT, U.BOX_UP, U.BOX_RIGHT, U.BOX_DOWN]]) == boxes[name]
+        assert tuple(r[[U.ENGINE_FIRST_SHOT, U.ENGINE_REPEAT_SHOT, U.MOVE_LOCK]]) == shot[name]
+    assert TABLE[ID["zealot"], U.HIT_GAP] == 2 and TABLE[ID["zergling"], U.ORDER_ON_READY] == 1
+    assert TABLE[ID["zergling"], U.HP_REGEN] == TABLE[ID["hydralisk"], U.HP_REGEN] == 4
+
+
+# --- walking ---------------------------------------------------------------------------------------
+CYCLES = {  # px a frame from the first frame of a walk (docs/unit-types.md section 4)
+    "marine": [4],
+    "zergling": [8, 9, 5, 6, 7, 2, 2],
+    "hydralisk": [2, 2, 6, 6, 6, 2, 2],
+    "zealot": [4],
+}
+
+
+class Field:
+    """One unit of ``name`` (row 0, blue) and a far-away red marine, ticked with timing=engine."""
+
+    def __init__(self, name: str, heading: float = 0.0):
+        self.u = B.place_units([(500.0, 1500.0)], [(2900.0, 100.0)], TABLE, blue_heading=heading,
+                               types=[ID[name], ID["marine"]])
+        self.ev = B.empty_events(2)
+        self.reach, self.dist = np.zeros((2, 2)), np.zeros((2, 2))
+        update_geometry(self.u, TABLE, self.reach, self.dist)
+        self.rng = new_state(0, 0, SIM_STREAM)
+        self.frame = START
+
+    def order(self, kind: float, x: float = 0.0, y: float = 0.0) -> None:
+        self.u[0, B.ORDER], self.u[0, B.ORDER_X], self.u[0, B.ORDER_Y] = kind, x, y
+
+    def steps(self, n: int) -> list[float]:
+        out = []
+        for _ in range(n):
+            x, y = self.u[0, B.X], self.u[0, B.Y]
+            tick(self.u, self.ev, TABLE, self.reach, self.dist, ARENA, ARENA, self.rng, TIMING_ENGINE, self.frame)
+            self.frame += 1
+            out.append(round(float(np.hypot(self.u[0, B.X] - x, self.u[0, B.Y] - y)), 9))  # px walked
+        return out
+
+
+@pytest.mark.parametrize("name", PLAYING)
+def test_a_walk_steps_through_the_iscript_cycle_and_starts_it_again_after_standing(name):
+    cycle = CYCLES[name]
+    f = Field(name)
+    f.order(B.ORDER_MOVE, 2500.0, 1500.0)
+    assert f.steps(3 * len(cycle)) == cycle * 3
+    f.steps(2)  # two frames into a cycle, then a stop
+    f.order(B.ORDER_STOP)
+    assert f.steps(2) == [0.0, 0.0]
+    f.order(B.ORDER_MOVE, 2500.0, 1500.0)
+    assert f.steps(len(cycle)) == cycle  # from its first frame again
+
+
+@pytest.mark.parametrize("name", ["zergling", "hydralisk"])
+def test_the_cycle_runs_on_while_the_unit_turns_in_place(name):
+    cycle = CYCLES[name]
+    f = Field(name, heading=np.pi)  # facing west, sent east: it turns in place, 27/256 of a turn a frame
+    f.order(B.ORDER_MOVE, 2500.0, 1500.0)
+    got = f.steps(12)
+    still = next(k for k, s in enumerate(got) if s != 0.0)
+    # a turn of 128/256 until within 32/256 (45 degrees): 96/27 -> the 4th frame steps
+    assert still == 3
+    assert got[still:] == [cycle[(still + k) % len(cycle)] for k in range(12 - still)]
+
+
+# --- attacks ---------------------------------------------------------------------------------------
+def duel(attacker: str, target: str, extra: list[tuple[str, tuple[float, float]]] = ()):
+    """``attacker`` (row 0) facing ``target`` (row 1, standing, no order) in melee reach, both at rest;
+    optional further red units. Returns (u, ev, reach, dist, rng)."""
+    from starcraft_rl.sim.units import BOX_LEFT, BOX_RIGHT
+
+    gap = 5.0  # px between the boxes: within the 15 px of a melee weapon
+    reds = [(500.0 + TABLE[ID[attacker], BOX_RIGHT] + 1.0 + gap + TABLE[ID[target], BOX_LEFT], 500.0)]
+    reds += [p for _, p in extra]
+    u = B.place_units([(500.0, 500.0)], reds, TABLE, blue_heading=0.0, red_heading=np.pi,
+                      types=[ID[attacker], ID[target]] + [ID[n] for n, _ in extra])
+    n = len(u)
+    reach, dist = np.zeros((n, n)), np.zeros((n, n))
+    update_geometry(u, TABLE, reach, dist)
+    assert reach[0, 1] == 1.0
+    u[0, B.ORDER], u[0, B.ORDER_TARGET] = B.ORDER_ATTACK, 1
+    return u, B.empty_events(n), reach, dist, new_state(0, 0, SIM_STREAM)
+
+
+def play(name: str, target: str, frames: int, before=None):
+    """Frame by frame: (ticks in which row 0 fired, row 1's (hp, shields) after each tick, the tick its
+    attack started)."""
+    u, ev, reach, dist, rng = duel(name, target)
+    shots, left, start = [], [], None
+    for k in range(frames):
+        if before is not None:
+            before(k, u)
+        cd = u[0, B.COOLDOWN]
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        if start is None and u[0, B.COOLDOWN] > cd:
+            start = k
+        if ev[0, B.SHOTS] > 0:
+            shots.append(k)
+        left.append((u[1, B.HP], u[1, B.SHIELDS]))
+    return shots, left, start
+
+
+@pytest.mark.parametrize("name, first", [("zergling", 1), ("hydralisk", 4), ("zealot", 3), ("marine", 2)])
+def test_the_first_attack_fires_at_its_iscript_frame_and_lands_the_next_tick(name, first):
+    shots, left, start = play(name, "marine", 6)
+    assert start == 0  # a new order runs at once
+    assert shots[0] == first
+    damage = {"zergling": 5, "hydralisk": 5, "zealot": 8, "marine": 6}[name]  # explosive: half on small
+    assert left[first][0] == 40.0 and left[first + 1][0] == 40.0 - damage
+
+
+def test_the_zealots_blades_land_two_frames_apart_each_through_the_damage_rule():
+    # a first attack: attackmelee at frames 3 and 5 (landing in ticks 4 and 6); on a zealot each blade
+    # takes 8 off the shields (no armor on shields), on a marine 8 off the hit points
+    _, left, _ = play("zealot", "zealot", 8)
+    assert [s for _, s in left[3:8]] == pytest.approx([60.0, 52.0, 52.0, 44.0, 44.0], abs=0.2)  # + regen
+    _, left, _ = play("zealot", "marine", 8)
+    assert [h for h, _ in left[3:8]] == [40.0, 32.0, 32.0, 24.0, 24.0]
+    # the repeated attack (cooldown 22 + jitter later): blades at frames 2 and 4 of it
+    u, ev, reach, dist, rng = duel("zealot", "marine")
+    hp, starts = [], []
+    for k in range(60):
+        cd = u[0, B.COOLDOWN]
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        if u[0, B.COOLDOWN] > cd:
+            starts.append(k)
+        hp.append(u[1, B.HP])
+    s = starts[1]
+    assert hp[s + 2] == 24.0 and hp[s + 3] == 16.0 and hp[s + 4] == 16.0 and hp[s + 5] == 8.0
+
+
+def test_a_zealot_that_dies_between_its_blades_lands_only_the_first():
+    u, ev, reach, dist, rng = duel("zealot", "marine", extra=[("marine", (900.0, 900.0))])
+    hp = []
+    for k in range(10):
+        if k == 5:  # after the first blade landed (tick 4): a red shot lands on the zealot in tick 5
+            u[2, B.BULLET_TARGET], u[2, B.BULLET_TIMER] = 0.0, 1.0
+            u[0, B.HP], u[0, B.SHIELDS] = 1.0, 0.0
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        hp.append(u[1, B.HP])
+    assert u[0, B.ALIVE] == 0.0
+    assert hp[4] == 32.0 and hp[9] == 32.0  # the second blade (due in tick 6) never came
+
+
+# --- scenarios of mixed armies ---------------------------------------------------------------------
+@pytest.mark.parametrize("name, blue, red", [
+    ("3v3", ("marine",) * 3, ("marine",) * 3),
+    ("3marine_vs_4zergling", ("marine",) * 3, ("zergling",) * 4),
+    ("2marine+1zealot_vs_1zergling+2hydralisk", ("marine", "marine", "zealot"),
+     ("zergling", "hydralisk", "hydralisk")),
+])
+def test_a_scenario_name_spells_each_army(name, blue, red):
+    assert parse_armies(name) == (blue, red)
+    assert scenario_name(blue, red) == name
+
+
+@pytest.mark.parametrize("name, message", [
+    ("3marine_vs_3marine", "write it 3v3"),
+    ("1zealot+3marine_vs_1zergling", "in the order marine, zergling, hydralisk, zealot"),
+    ("1marine+2marine_vs_1zergling", "list each unit once"),
+    ("3marines_vs_1zealot", "unknown unit 'marines'"),
+    ("3firebat_vs_3marine", "the firebat does not play yet"),
+    ("3dragoon_vs_3marine", "the dragoon does not play yet"),
+    ("0marine_vs_1zealot", "a count of 1 or more"),
+    ("65zergling_vs_1marine", "1 to 64 units"),
+    ("3marine-vs-1zealot", "unknown scenario"),
+])
+def test_a_bad_army_is_refused_by_name(name, message):
+    with pytest.raises(ScenarioError, match=message):
+        parse_armies(name)
+
+
+def test_other_types_play_under_todays_rules_only():
+    with pytest.raises(ScenarioError, match="needs timing=engine"):
+        GameSettings("3marine_vs_4zergling", timing="frame")
+    with pytest.raises(ScenarioError, match="needs formation=placed"):
+        GameSettings("3marine_vs_4zergling", formation="line")
+    GameSettings("3v3", timing="frame", formation="line")  # marines keep the earlier formats' rules
+
+
+def test_a_mixed_start_gives_each_row_its_type_and_a_marine_is_type_0():
+    scn = make_scenario("2marine+1zealot_vs_2zergling")
+    assert scn.table_types == ("marine", "zergling", "zealot")
+    assert make_scenario("3v3").table_types == ("marine",) and make_scenario("3v3").types == ()
+    table = unit_table(scn.table_types)
+    u = np.zeros((scn.n_units, B.N_FIELDS))
+    reset_battle(u, scenario_array(scn), table, new_state(3, 0, SIM_STREAM))
+    assert u[:, B.TYPE].tolist() == [0, 0, 2, 1, 1]
+    assert u[:, B.HP].tolist() == [40, 40, 100, 35, 35] and u[:, B.SHIELDS].tolist() == [0, 0, 60, 0, 0]
+    # placed without overlapping, each with its own box
+    from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP
+
+    t = u[:, B.TYPE].astype(int)
+    for i in range(5):
+        for j in range(i + 1, 5):
+            apart_x = (u[i, B.X] + table[t[i], BOX_RIGHT] < u[j, B.X] - table[t[j], BOX_LEFT]
+                       or u[j, B.X] + table[t[j], BOX_RIGHT] < u[i, B.X] - table[t[i], BOX_LEFT])
+            apart_y = (u[i, B.Y] + table[t[i], BOX_DOWN] < u[j, B.Y] - table[t[j], BOX_UP]
+                       or u[j, B.Y] + table[t[j], BOX_DOWN] < u[i, B.Y] - table[t[i], BOX_UP])
+            assert apart_x or apart_y
