@@ -240,3 +240,22 @@ def test_a_mixed_start_gives_each_row_its_type_and_a_marine_is_type_0():
             apart_y = (u[i, B.Y] + table[t[i], BOX_DOWN] < u[j, B.Y] - table[t[j], BOX_UP]
                        or u[j, B.Y] + table[t[j], BOX_DOWN] < u[i, B.Y] - table[t[i], BOX_UP])
             assert apart_x or apart_y
+
+
+# --- the scripts count shields ----------------------------------------------------------------------
+@pytest.mark.parametrize("script", ["focus_fire", "attack_weakest", "weakest_closest", "no_overkill"])
+def test_the_scripts_that_pick_the_weakest_count_shields_as_hit_points(script):
+    from starcraft_rl.sim.scripts import MEM_FIELDS, MEM_TARGET, run_script, script_index
+
+    # a zealot down to 30 hit points but with all 60 shields (90 to take) and a full marine (40)
+    u = B.place_units([(500.0, 500.0)], [(600.0, 480.0), (600.0, 520.0)], TABLE,
+                      types=[ID["marine"], ID["zealot"], ID["marine"]])
+    u[1, B.HP] = 30.0
+    reach, dist = np.zeros((3, 3)), np.zeros((3, 3))
+    update_geometry(u, TABLE, reach, dist)
+    assert reach[0, 1] == reach[0, 2] == 1.0
+    mem = np.zeros((3, MEM_FIELDS))
+    mem[:, MEM_TARGET] = -1.0
+    run_script(script_index(script), u, B.empty_events(3), B.BLUE, TABLE, reach, dist, mem,
+               new_state(0, 0, SIM_STREAM), START, TIMING_ENGINE)
+    assert (u[0, B.ORDER], u[0, B.ORDER_TARGET]) == (B.ORDER_ATTACK, 2)

@@ -32,6 +32,7 @@ from starcraft_rl.sim.battle import (
     ORDER_Y,
     RECEIVED,
     RED,
+    SHIELDS,
     TEAM,
     TYPE,
     X,
@@ -168,16 +169,25 @@ def living_centroid(u, team: int):
 
 
 @inline_kernel
+def life(u, j: int) -> float:
+    """What is left to take off unit j before it dies: hit points and shields (shields go first,
+    sim/damage.py). The scripts that pick the weakest enemy count this; for units without shields
+    (the marine, the zerg) it is their hit points."""
+    return u[j, HP] + u[j, SHIELDS]
+
+
+@inline_kernel
 def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
-    """Every unit shoots the same enemy: the one with the fewest hit points among those that any of
-    our units can reach (in weapon range now), ties broken by centre distance to our centroid, then
-    by row. With no enemy in reach, every unit walks toward (attacks) the enemy closest to itself."""
+    """Every unit shoots the same enemy: the one with the fewest hit points (and shields: ``life``)
+    among those that any of our units can reach (in weapon range now), ties broken by centre
+    distance to our centroid, then by row. With no enemy in reach, every unit walks toward
+    (attacks) the enemy closest to itself."""
     cx, cy, n = living_centroid(u, team)
     if n == 0:
         return
     best, best_hp, best_d = -1, 1e18, 1e18
     for j in range(u.shape[0]):
-        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or u[j, HP] > best_hp:
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or life(u, j) > best_hp:
             continue  # (more hit points than the best so far: never chosen, so not measured)
         reachable = False
         for i in range(u.shape[0]):
@@ -187,8 +197,8 @@ def focus_fire(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
         if not reachable:
             continue
         d = float(centre_distance(cx, cy, u[j, X], u[j, Y]))
-        if u[j, HP] < best_hp or (u[j, HP] == best_hp and d < best_d):
-            best, best_hp, best_d = j, u[j, HP], d
+        if life(u, j) < best_hp or (life(u, j) == best_hp and d < best_d):
+            best, best_hp, best_d = j, life(u, j), d
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
@@ -240,8 +250,9 @@ def repeats_orders(script: int, u, team: int, reach, dist, cmd) -> bool:
 
 @inline_kernel
 def attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
-    """Each unit attacks the enemy in weapon range with the fewest hit points (ties: closest, then
-    row); with none in range, it walks toward (attacks) the closest enemy. No coordination."""
+    """Each unit attacks the enemy in weapon range with the fewest hit points and shields (``life``;
+    ties: closest, then row); with none in range, it walks toward (attacks) the closest enemy. No
+    coordination."""
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0 or u[i, TEAM] != team:
             continue
@@ -250,8 +261,8 @@ def attack_weakest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or reach[i, j] == 0.0:
                 continue
             d = dist[i, j]
-            if u[j, HP] < best_hp or (u[j, HP] == best_hp and d < best_d):
-                best, best_hp, best_d = j, u[j, HP], d
+            if life(u, j) < best_hp or (life(u, j) == best_hp and d < best_d):
+                best, best_hp, best_d = j, life(u, j), d
         if best < 0:
             best = closest_enemy(u, i, False, reach, dist)
         if best >= 0:
@@ -689,7 +700,8 @@ def no_overkill(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     The keepers are counted first, then the units without a target choose in row order, each
     seeing what the earlier ones chose (SparCraft's ``hpRemaining``). Choice: least ``HP -
     assigned`` among enemies in reach with ``HP > assigned``, ties by centre distance, then row
-    (SparCraft ranks by ``dpf / hpRemaining``, the same order for one unit type; TorchCraft's
+    (``life``: shields counted as hit points; SparCraft ranks by ``dpf / hpRemaining``, the same
+    order for one unit type; TorchCraft's
     ``defnok`` ranks by hit points before the assigned damage).
     With no such enemy: a unit with an enemy in reach (every one already covered) stands
     (ORDER_STOP: SparCraft's reload move, waiting out the shots assigned); one with no enemy in
@@ -721,7 +733,7 @@ def no_overkill(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
             if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or reach[i, j] == 0.0:
                 continue
             in_reach = True
-            left = u[j, HP] - mem[j, MEM_ASSIGNED]
+            left = life(u, j) - mem[j, MEM_ASSIGNED]
             if left <= 0.0:
                 continue
             if left < best_left or (left == best_left and dist[i, j] < best_d):
@@ -742,7 +754,8 @@ def no_overkill(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
 def weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
     """Weakest-closest (TorchCraft ``wc``, ``get_weakest_and_closest`` in
     examples/lua/targeting_heuristics.lua; Usunier et al. 2016): every unit attacks the same enemy,
-    the one with the fewest hit points, ties broken by centre distance to our centroid, then by row.
+    the one with the fewest hit points (and shields, ``life``), ties broken by centre distance to our
+    centroid, then by row.
     No restriction to reach: units out of range walk toward it. (Focus fire without its reach
     condition. TorchCraft measures the tie's distance with its own ``utils.distance`` and does not
     reset it when a weaker enemy turns up, and its players give orders every 9 frames; we use the
@@ -752,11 +765,11 @@ def weakest_closest(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
         return
     best, best_hp, best_d = -1, 1e18, 1e18
     for j in range(u.shape[0]):
-        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or u[j, HP] > best_hp:
+        if u[j, ALIVE] == 0.0 or u[j, TEAM] == team or life(u, j) > best_hp:
             continue
         d = float(centre_distance(cx, cy, u[j, X], u[j, Y]))
-        if u[j, HP] < best_hp or d < best_d:
-            best, best_hp, best_d = j, u[j, HP], d
+        if life(u, j) < best_hp or d < best_d:
+            best, best_hp, best_d = j, life(u, j), d
     if best < 0:
         return
     for i in range(u.shape[0]):
