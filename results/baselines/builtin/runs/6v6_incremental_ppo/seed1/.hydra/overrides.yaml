@@ -1,0 +1,4 @@
+- experiment=6v6_incremental_ppo
+- seed=1
+- opponent=builtin
+- runs=/work/scratch/baselines2_builtin/runs
