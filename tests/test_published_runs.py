@@ -78,3 +78,18 @@ def test_published_ppo_run_reproduces_byte_for_byte(folder, tmp_path):
     got = (tmp_path / "games.csv").read_bytes()
     assert got.count(b"\n") == GAMES + 1
     assert got == first_lines(games_file(run), GAMES + 1)
+
+
+def test_published_incremental_ppo_run_reproduces_byte_for_byte(tmp_path):
+    # its start, the same seed's published 3v3 run (whose final networks are kept), copied under a
+    # runs root of the test's own: experiments/6v6_incremental_ppo.yaml's init is ${runs}/3v3_ppo/seed0
+    import shutil
+
+    run = BASELINES / "builtin" / "runs" / "6v6_incremental_ppo" / "seed0"
+    shutil.copytree(BASELINES / "builtin" / "runs" / "3v3_ppo" / "seed0", tmp_path / "runs" / "3v3_ppo" / "seed0")
+    overrides = yaml.safe_load((run / ".hydra" / "overrides.yaml").read_text())
+    cfg = compose_train([o for o in overrides if not o.startswith(("games=", "runs="))] + own_rules(run)
+                        + [f"runs={tmp_path / 'runs'}", f"games={GAMES}", "progress=false"])
+    assert cfg.algo.name == "ppo" and cfg.init == str(tmp_path / "runs" / "3v3_ppo" / "seed0")
+    train(cfg, tmp_path / "out")
+    assert (tmp_path / "out" / "games.csv").read_bytes() == first_lines(games_file(run), GAMES + 1)
