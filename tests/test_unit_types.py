@@ -259,3 +259,29 @@ def test_the_scripts_that_pick_the_weakest_count_shields_as_hit_points(script):
     run_script(script_index(script), u, B.empty_events(3), B.BLUE, TABLE, reach, dist, mem,
                new_state(0, 0, SIM_STREAM), START, TIMING_ENGINE)
     assert (u[0, B.ORDER], u[0, B.ORDER_TARGET]) == (B.ORDER_ATTACK, 2)
+
+
+# --- the agent's inputs for any army -----------------------------------------------------------------
+def test_the_agents_inputs_count_shields_and_each_enemys_real_damage():
+    from starcraft_rl.agent.layout import G_DANGER, N_GRIDS, S_HP, S_TARGET_HP
+    from starcraft_rl.agent.params import agent_params
+    from starcraft_rl.agent.sensing import sense_dense
+    from starcraft_rl.config import AgentConfig
+
+    ap = agent_params(AgentConfig())
+    g2 = AgentConfig().grid_cells ** 2
+    base = N_GRIDS * g2
+    # a marine (row 0) with a zealot, a zergling and a hydralisk each on top of it in turn
+    for enemy, damage in (("zealot", 16.0), ("zergling", 5.0), ("hydralisk", 5.0), ("marine", 6.0)):
+        u = B.place_units([(500.0, 500.0)], [(525.0, 500.0)], TABLE, types=[ID["marine"], ID[enemy]])
+        x = sense_dense(u, 0, 1, -1, TABLE, ap, 1, 1, 1000.0)
+        # the cell the marine stands in is within every enemy's reach (weapon range + 17 px) here: 2 blades of 8, a claw of 5,
+        # an explosive 10 on a small unit (half), a marine's 6; over the marine's 40 hit points
+        assert x[G_DANGER * g2 + (g2 // 2)] == damage / 40.0, enemy
+    u = B.place_units([(500.0, 500.0)], [(525.0, 500.0)], TABLE, types=[ID["zealot"], ID["zealot"]])
+    u[0, B.HP], u[1, B.SHIELDS] = 50.0, 20.0
+    x = sense_dense(u, 0, 1, -1, TABLE, ap, 1, 1, 1000.0)
+    assert x[base + S_HP] == (50.0 + 60.0) / 160.0 and x[base + S_TARGET_HP] == (100.0 + 20.0) / 160.0
+    # two blades of 8 less the zealot's armor 1 (rules.hit_damage: the hit-point damage), over its
+    # hit points and shields
+    assert x[G_DANGER * g2 + (g2 // 2)] == 14.0 / 110.0

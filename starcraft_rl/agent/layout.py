@@ -11,7 +11,7 @@ For grid size G (9) and M unit slots a side (``max_units``, 6 by default):
     5 G*G                       G*G     enemies' targets: at each ally's cell (self too), enemies attacking it / enemies at start
     6 G*G                       G*G     candidate target's position: 1 in its cell (attack candidates only)
     7 G*G                       G*G     dangerousness (Fig. 2): min(1, sum of damage per shot of the enemies
-                                        whose reach covers the cell centre / own hit points)
+                                        whose reach covers the cell centre / own hit points)*
     8 G*G                       G*G     supported positions: allies whose reach covers the cell / allies at start
     9 G*G + 0                   1       own hit points / hp_max
     9 G*G + 1                   1       weapon status: cooldown left / (nominal cooldown + 2)
@@ -22,6 +22,13 @@ For grid size G (9) and M unit slots a side (``max_units``, 6 by default):
     9 G*G + 6                   1       the candidate's hit points / hp_max (attack only)
     9 G*G + 7                   M - 1   hit points / hp_max of the other allies, nearest first, then zeros
     9 G*G + 7 + M - 1           M       hit points / hp_max of the enemies, nearest first, then zeros
+
+Other unit types than the marine (issue 26; one size for every army, so that networks trained on
+one army play another): every "hit points / hp_max" is (hit points + shields) / (hp_max +
+shields_max) (sensing.life_fraction), and * a shot's damage is the enemy type's attack on this
+unit's type through the damage rule (its hits, armor, size: rules.hit_damage), over this unit's hit
+points and shields. For marines both are the paper's numbers, bit for bit. The unit's own type and
+weapon are not inputs yet.
 
 Size: 9 G^2 + 2 M + 6 = 747 for G = 9, M = 6. The paper reports 671 inputs without their layout; nine
 9x9 grids alone are 729 cells, so its grids cannot all have been 9x9 or not all cells were inputs.

@@ -43,14 +43,25 @@ from starcraft_rl.sim.battle import (
     ORDER,
     ORDER_ATTACK,
     ORDER_TARGET,
+    SHIELDS,
     TEAM,
     TYPE,
     X,
     Y,
 )
 from starcraft_rl.sim.jit import inline_kernel, kernel
+from starcraft_rl.sim.rules import hit_damage
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
-from starcraft_rl.sim.units import DAMAGE, HP_MAX, WEAPON_RANGE
+from starcraft_rl.sim.units import HP_MAX, SHIELDS_MAX, WEAPON_RANGE
+
+
+@inline_kernel
+def life_fraction(u, k: int, table) -> float:
+    """Unit k's hit points and shields as a fraction of its maxima: what every hit-point input of
+    the agent reads (its own, its allies', its enemies', a candidate's), one size for every army.
+    For a unit without shields (a marine) it is the paper's hit-point fraction, bit for bit."""
+    t = int(u[k, TYPE])
+    return (u[k, HP] + u[k, SHIELDS]) / (table[t, HP_MAX] + table[t, SHIELDS_MAX])
 
 
 @inline_kernel
@@ -92,7 +103,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
         x[k] = 0.0
     team = u[i, TEAM]
     ti = int(u[i, TYPE])
-    hp_i = max(u[i, HP], 1e-9)
+    hp_i = max(u[i, HP] + u[i, SHIELDS], 1e-9)  # what unit i has left to lose (shields first)
     n = u.shape[0]
     # reach grids: dangerousness (Fig. 2) and support, at each cell centre. The centres first, then
     # unit by unit over all cells, a loop without branches that vectorises; each cell still sums
@@ -120,7 +131,9 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
         rr = r * r
         xk, yk = u[k, X], u[k, Y]
         if u[k, TEAM] != team:
-            grid, add = danger, table[tk, DAMAGE]
+            # an attack of k's type on unit i's: its hits through the damage rule (armor, size; 6
+            # for a marine's on a marine, the paper's damage)
+            grid, add = danger, hit_damage(table, tk, ti)
         else:
             grid, add = support, 1.0
         for c in range(g2):
@@ -142,8 +155,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
         if u[k, ALIVE] == 0.0:
             continue
         c = grid_cell(u, i, u[k, X], u[k, Y], ap)
-        tk = int(u[k, TYPE])
-        hpf = u[k, HP] / table[tk, HP_MAX]
+        hpf = life_fraction(u, k, table)
         if u[k, TEAM] != team:
             if c >= 0:
                 x[G_ENEMY_POS * g2 + c] += 1.0 / n_enemy0
@@ -156,7 +168,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
                     x[G_ALLY_HP * g2 + c] += hpf
                 x[G_ENEMY_TARGETS * g2 + c] += attackers_of(u, k) / n_enemy0
     base = N_GRIDS * g2
-    x[base + S_HP] = u[i, HP] / table[ti, HP_MAX]
+    x[base + S_HP] = life_fraction(u, i, table)
     x[base + S_WEAPON] = u[i, COOLDOWN] / (table[ti, NOMINAL_COOLDOWN] + 2.0)
     x[base + S_ENEMIES_ON_ME] = attackers_of(u, i) / n_enemy0
     # hit-point slots, nearest first (insertion sort by Euclidean distance)
@@ -181,7 +193,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
         off = base + N_SCALARS + (0 if side == 0 else m - 1)
         for s in range(min(cnt, slots)):
             k = order_buf[s]
-            x[off + s] = u[k, HP] / table[int(u[k, TYPE]), HP_MAX]
+            x[off + s] = life_fraction(u, k, table)
 
 
 @kernel
@@ -203,7 +215,7 @@ def candidate_features(u, i: int, j: int, prev_target: int, table, ap, n_ally0: 
     n += 1
     if u[j, HP] > 0.0:
         cidx[n] = base + S_TARGET_HP
-        cval[n] = u[j, HP] / table[int(u[j, TYPE]), HP_MAX]
+        cval[n] = life_fraction(u, j, table)
         n += 1
     if j == prev_target:
         cidx[n] = base + S_SAME
