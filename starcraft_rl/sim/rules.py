@@ -691,7 +691,7 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
         t = int(u[i, TYPE])
         phase = int(u[i, WALK_PHASE])
         speed = table[t, WALK_0 + phase]
-        u[i, WALK_PHASE] = (phase + 1) % int(table[t, WALK_LEN])
+        u[i, WALK_PHASE] = phase + 1.0 if phase + 1.0 < table[t, WALK_LEN] else 0.0  # (no integer modulo)
         hx, hy, facing = turn_toward(u[i, HX], u[i, HY], dx / dist, dy / dist, table[t, COS_TURN], table[t, SIN_TURN])
         u[i, HX] = hx
         u[i, HY] = hy
