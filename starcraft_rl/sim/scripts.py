@@ -413,9 +413,11 @@ def legacy_builtin(u, ev, team, table, reach, dist, mem, rng, frame) -> None:
 def _acquire(u, i: int, team: int, table, dist) -> int:
     """OpenBW ``find_acquire_target`` (bwgame.h l. 1893): the living enemy closest to unit i by
     centre ``xy_length`` among those within its acquisition range (box distance, ``units_distance``
-    <= acquisition range; a marine's minimum range is 0); every marine is in the first priority
-    class (``unit_target_attack_priority``, l. 1841: a target that can shoot back is class 0). Ties
-    by row (the engine: the unit finder's order). -1 if none."""
+    <= acquisition range, each type's own: sim/units.py; no playable type has a minimum range);
+    every enemy is in the first priority class (``unit_target_attack_priority``, l. 1841: a target
+    that can attack the unit is class 0, and every playable type, marine, zergling, hydralisk and
+    zealot, can attack every other on the ground). Ties by row (the engine: the unit finder's
+    order). -1 if none."""
     ti = int(u[i, TYPE])
     acq = table[ti, ACQUISITION_RANGE]
     best, best_d = -1, 1e18
