@@ -99,3 +99,30 @@ def test_make_baselines_on_a_tiny_budget_reports_ppo_beside_the_papers_learners(
     assert "PPO vs online Sarsa, 3v3" in md and "PPO vs NFS, 6v6 incremental" in md and "3v3 PPO" in md
     assert f"are those in `{paper}`" in md
     assert (tmp_path / "b" / "fig3.png").stat().st_size > 0
+
+
+def test_every_command_plays_a_mixed_army(tmp_path):
+    """Issue 26's done-when, on a tiny budget: duel, train, evaluate, replay, inspect and report on a
+    scenario of other types than the marine."""
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    scenario = "2marine+1zealot_vs_3zergling"
+
+    def scrl(*args):
+        done = subprocess.run([sys.executable, "-m", "starcraft_rl.cli", *args], cwd=tmp_path,
+                              capture_output=True, text=True, check=False, env=env)
+        assert done.returncode == 0, (args, done.stderr[-2000:])
+        return done
+
+    assert f"{scenario}: focus_fire (blue) vs builtin (red)" in scrl(
+        "duel", f"scenario={scenario}", "blue=focus_fire", "red=builtin", "games=20").stdout
+    scrl("train", f"scenario={scenario}", "algo=sarsa", "games=30", "opponent=builtin", "progress=false")
+    run = tmp_path / "runs" / f"{scenario}_sarsa" / "seed0"
+    assert (run / "summary.json").is_file()
+    scrl("evaluate", f"run={run}", "games=10", "progress=false")
+    scrl("replay", f"run={run}", "out=game.gif")
+    scrl("replay", f"scenario={scenario}", "blue=focus_fire", "red=builtin", "out=game.html")
+    assert '"labels":["0m","1m","2zt","3zl","4zl","5zl"]' in (tmp_path / "game.html").read_text()
+    scrl("inspect", f"scenario={scenario}", "unit=2", "out=grids.png")
+    scrl("report", "runs=runs")
+    assert f"| {scenario}_sarsa | 1 | 30 |" in (tmp_path / "runs" / "table2.md").read_text()
+    assert (tmp_path / "game.gif").stat().st_size > 0 and (tmp_path / "grids.png").stat().st_size > 0
