@@ -289,7 +289,7 @@ def test_recorded_games_leave_no_started_attack_unfired_and_spread_first_contact
 def test_the_zerglings_order_runs_in_every_frame_its_weapon_is_ready():
     # update_unit_values (l. 1221-1222): a zergling whose weapon is ready has order timer 0, so its order
     # runs in that frame; a marine's timer counts down. (A second row with the marine's numbers and the
-    # zergling's rule, until the zergling has its own row.)
+    # zergling's rule, so that the rule alone differs; tests/test_unit_types.py plays the zergling's row.)
     from starcraft_rl.sim.battle import SEEN_ORDER, SEEN_TARGET, TYPE
     from starcraft_rl.sim.rules import engine_quiet_ticks
     from starcraft_rl.sim.units import ORDER_ON_READY

@@ -124,28 +124,26 @@ def duel(attacker: str, target: str, extra: list[tuple[str, tuple[float, float]]
     return u, B.empty_events(n), reach, dist, new_state(0, 0, SIM_STREAM)
 
 
-def play(name: str, target: str, frames: int, before=None):
-    """Frame by frame: (ticks in which row 0 fired, row 1's (hp, shields) after each tick, the tick its
-    attack started)."""
+def play(name: str, target: str, frames: int):
+    """Frame by frame: (ticks in which row 0 fired, row 1's (hp, shields) after each tick, the ticks in
+    which its attacks started: the cooldown drawn)."""
     u, ev, reach, dist, rng = duel(name, target)
-    shots, left, start = [], [], None
+    shots, left, starts = [], [], []
     for k in range(frames):
-        if before is not None:
-            before(k, u)
         cd = u[0, B.COOLDOWN]
         tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
-        if start is None and u[0, B.COOLDOWN] > cd:
-            start = k
+        if u[0, B.COOLDOWN] > cd:
+            starts.append(k)
         if ev[0, B.SHOTS] > 0:
             shots.append(k)
         left.append((u[1, B.HP], u[1, B.SHIELDS]))
-    return shots, left, start
+    return shots, left, starts
 
 
 @pytest.mark.parametrize("name, first", [("zergling", 1), ("hydralisk", 4), ("zealot", 3), ("marine", 2)])
 def test_the_first_attack_fires_at_its_iscript_frame_and_lands_the_next_tick(name, first):
-    shots, left, start = play(name, "marine", 6)
-    assert start == 0  # a new order runs at once
+    shots, left, starts = play(name, "marine", 6)
+    assert starts[0] == 0  # a new order runs at once
     assert shots[0] == first
     damage = {"zergling": 5, "hydralisk": 5, "zealot": 8, "marine": 6}[name]  # explosive: half on small
     assert left[first][0] == 40.0 and left[first + 1][0] == 40.0 - damage
@@ -159,14 +157,8 @@ def test_the_zealots_blades_land_two_frames_apart_each_through_the_damage_rule()
     _, left, _ = play("zealot", "marine", 8)
     assert [h for h, _ in left[3:8]] == [40.0, 32.0, 32.0, 24.0, 24.0]
     # the repeated attack (cooldown 22 + jitter later): blades at frames 2 and 4 of it
-    u, ev, reach, dist, rng = duel("zealot", "marine")
-    hp, starts = [], []
-    for k in range(60):
-        cd = u[0, B.COOLDOWN]
-        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
-        if u[0, B.COOLDOWN] > cd:
-            starts.append(k)
-        hp.append(u[1, B.HP])
+    _, left, starts = play("zealot", "marine", 60)
+    hp = [h for h, _ in left]
     s = starts[1]
     assert hp[s + 2] == 24.0 and hp[s + 3] == 16.0 and hp[s + 4] == 16.0 and hp[s + 5] == 8.0
 

@@ -43,14 +43,13 @@ from starcraft_rl.sim.battle import (
     ORDER,
     ORDER_ATTACK,
     ORDER_TARGET,
-    SHIELDS,
     TEAM,
     TYPE,
     X,
     Y,
 )
 from starcraft_rl.sim.jit import inline_kernel, kernel
-from starcraft_rl.sim.rules import hit_damage
+from starcraft_rl.sim.rules import hit_damage, life
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 from starcraft_rl.sim.units import HP_MAX, SHIELDS_MAX, WEAPON_RANGE
 
@@ -61,7 +60,7 @@ def life_fraction(u, k: int, table) -> float:
     the agent reads (its own, its allies', its enemies', a candidate's), one size for every army.
     For a unit without shields (a marine) it is the paper's hit-point fraction, bit for bit."""
     t = int(u[k, TYPE])
-    return (u[k, HP] + u[k, SHIELDS]) / (table[t, HP_MAX] + table[t, SHIELDS_MAX])
+    return life(u, k) / (table[t, HP_MAX] + table[t, SHIELDS_MAX])
 
 
 @inline_kernel
@@ -103,7 +102,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
         x[k] = 0.0
     team = u[i, TEAM]
     ti = int(u[i, TYPE])
-    hp_i = max(u[i, HP] + u[i, SHIELDS], 1e-9)  # what unit i has left to lose (shields first)
+    hp_i = max(life(u, i), 1e-9)  # what unit i has left to lose (shields first)
     n = u.shape[0]
     # reach grids: dangerousness (Fig. 2) and support, at each cell centre. The centres first, then
     # unit by unit over all cells, a loop without branches that vectorises; each cell still sums

@@ -119,7 +119,6 @@ from starcraft_rl.sim.settings import (
     TIMING,
     TIMINGS,
     Game,
-    check_rules,
 )
 from starcraft_rl.sim.units import unit_table
 
@@ -160,11 +159,12 @@ class MarineParallelEnv(ParallelEnv):
                  time_limit: int = TIME_LIMIT, render_mode: str | None = None, phase_one: str = "rule",
                  latency: int = LATENCY, timing: str = TIMING, formation: str = FORMATION):
         # the checks of config.py (UsageError, a ValueError, with one line)
-        if not isinstance(scenario, Scenario):
+        own = isinstance(scenario, Scenario)  # a Scenario of one's own: its name and formation
+        if not own:
             scenario_sides("scenario", scenario)
-        game_limits(time_limit, latency, timing, formation)
-        self.scenario = scenario if isinstance(scenario, Scenario) else make_scenario(scenario, formation=formation)
-        check_rules(self.scenario.name, timing, self.scenario.formation)  # other types: today's rules only
+        game_limits(time_limit, latency, timing, scenario.formation if own else formation,
+                    scenario.name if own else scenario)  # with the armies' rules (settings.check_rules)
+        self.scenario = scenario if own else make_scenario(scenario, formation=formation)
         n_b, n_r = self.scenario.n_blue, self.scenario.n_red
         script("opponent", opponent)
         if decision_interval is not None:

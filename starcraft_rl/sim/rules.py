@@ -225,13 +225,21 @@ def orders_on_ready(table) -> bool:
 
 
 @inline_kernel
+def readies_order(u, table, i: int, cooldown: float) -> bool:
+    """Whether living unit i, its weapon's cooldown at ``cooldown`` once this tick counted it down,
+    runs its order in this tick by its type's ORDER_ON_READY rule (the zergling's): ``ready_orders``
+    applies it, scripts.builtin foresees it."""
+    return cooldown == 0.0 and table[int(u[i, TYPE]), ORDER_ON_READY] > 0.0
+
+
+@inline_kernel
 def ready_orders(u, table) -> None:
     """``timing=engine``: a living unit of a type with ORDER_ON_READY (the zergling) whose weapon is
     ready runs its order in this tick: its order timer is 0 (``update_unit_values``, l. 1221-1222,
     right after the cooldown counts down, before the order runs). So a zergling attacks in the very
     frame its weapon is ready, where the order timer would make another unit wait up to 8 frames."""
     for i in range(u.shape[0]):
-        if u[i, ALIVE] == 1.0 and u[i, COOLDOWN] == 0.0 and table[int(u[i, TYPE]), ORDER_ON_READY] > 0.0:
+        if u[i, ALIVE] == 1.0 and readies_order(u, table, i, u[i, COOLDOWN]):
             u[i, ORDER_TIMER] = 0.0
 
 
@@ -318,6 +326,15 @@ def _hit(table, t: int, s: int, shields: int):
     and its hit points lose, in 1/256 points (sim/damage.py, OpenBW weapon_deal_damage; no upgrades)."""
     return deal_damage(int(table[t, DAMAGE]) * FP, 1, shields, int(table[s, ARMOR]) * FP, 0, int(table[s, SIZE]),
                        int(table[t, DAMAGE_TYPE]))
+
+
+@inline_kernel
+def life(u, j: int) -> float:
+    """What is left to take off unit j before it dies: hit points and shields (shields go first,
+    sim/damage.py). The scripts that pick the weakest enemy count this, and the agent's hit-point
+    inputs are it over its maximum; for units without shields (the marine, the zerg) it is their hit
+    points."""
+    return u[j, HP] + u[j, SHIELDS]
 
 
 @inline_kernel

@@ -113,10 +113,15 @@ class Scenario:
 
     @property
     def table_types(self) -> tuple[str, ...]:
-        """The unit table's rows (type id i is row i): the types present, in UNIT_NAMES' order, so a
-        marine is type 0 wherever it plays and a marines-only game's table is the one it always was."""
-        present = set(self.type_names)
-        return tuple(t for t in UNIT_NAMES if t in present)
+        """The unit table's rows (type id i is row i): ``table_types``."""
+        return table_types(self.type_names)
+
+
+def table_types(names: tuple[str, ...]) -> tuple[str, ...]:
+    """The unit table's rows for units of these types: the types present, in UNIT_NAMES' order, so a
+    marine is type 0 wherever it plays and a marines-only game's table is the one it always was."""
+    present = set(names)
+    return tuple(t for t in UNIT_NAMES if t in present)
 
 
 def _column_units(formation: str) -> int:
@@ -140,7 +145,7 @@ def make_scenario(name: str, width: float = 0.0, height: float = 0.0, start_gap:
         raise ScenarioError(f"start_gap={start_gap}: must be at least {2 * BOX_W} px")
     n_max = max(n_blue, n_red)
     if formation == "placed":  # a clump about sqrt(n) neighbours across (sim/placement.py)
-        table = unit_table(tuple(t for t in UNIT_NAMES if t in set(blue + red)))
+        table = unit_table(table_types(blue + red))
         widest = max((table[:, BOX_LEFT] + table[:, BOX_RIGHT] + 1.0).max(), (table[:, BOX_UP] + table[:, BOX_DOWN] + 1.0).max())
         pitch = max(PLACED_PITCH, float(widest) + 4.0)  # marines (17 x 20 px): PLACED_PITCH, as it always was
         extent = (math.ceil(math.sqrt(n_max)) + 1) * pitch

@@ -20,7 +20,6 @@ from starcraft_rl.sim.battle import (
     BULLET_TARGET,
     COOLDOWN,
     HIT_BY,
-    HP,
     LOCK,
     ORDER,
     ORDER_ATTACK,
@@ -32,7 +31,6 @@ from starcraft_rl.sim.battle import (
     ORDER_Y,
     RECEIVED,
     RED,
-    SHIELDS,
     TEAM,
     TYPE,
     X,
@@ -50,6 +48,8 @@ from starcraft_rl.sim.rules import (
     TIMING_ENGINE,
     TIMING_FRAME,
     hit_damage,
+    life,
+    readies_order,
     restaggered_timer,
 )
 from starcraft_rl.sim.units import (
@@ -58,7 +58,6 @@ from starcraft_rl.sim.units import (
     BOX_LEFT,
     BOX_RIGHT,
     BOX_UP,
-    ORDER_ON_READY,
     SIGHT_RANGE,
 )
 
@@ -166,14 +165,6 @@ def living_centroid(u, team: int):
     if n == 0:
         return 0.0, 0.0, 0
     return cx / n, cy / n, n
-
-
-@inline_kernel
-def life(u, j: int) -> float:
-    """What is left to take off unit j before it dies: hit points and shields (shields go first,
-    sim/damage.py). The scripts that pick the weakest enemy count this; for units without shields
-    (the marine, the zerg) it is their hit points."""
-    return u[j, HP] + u[j, SHIELDS]
 
 
 @inline_kernel
@@ -470,7 +461,8 @@ def _order_frame(u, i: int, frame: int, table) -> bool:
     type runs its order whenever its weapon is ready and the tick's countdown leaves the weapon
     ready (the zergling: rules.ready_orders, after rules.cool_down). (A new order also runs at
     once; the callers take that into account.)"""
-    if table[int(u[i, TYPE]), ORDER_ON_READY] > 0.0 and u[i, COOLDOWN] <= 1.0:
+    c = u[i, COOLDOWN]
+    if readies_order(u, table, i, c - 1.0 if c > 0.0 else c):  # after the tick's rules.cool_down
         return True
     if frame % RESTAGGER_PERIOD == RESTAGGER_FIRST:
         return restaggered_timer(u, i) == 0.0

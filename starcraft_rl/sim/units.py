@@ -116,10 +116,11 @@ def _iscript_mover(**numbers) -> dict:
     """A row for a unit the engine moves by its Walking script (flingy movement type 2, like the
     marine): it stands while its heading is 45 degrees or more off its path, and turns at its
     flingy.dat turn rate. ``timing=frame``'s fields are NaN: that timing is run formats 1 and 2's,
-    marines only (settings.py refuses other types with it)."""
+    marines only (settings.py refuses other types with it). ``speed`` is the walk cycle's mean."""
     row = {**MARINE, "move_angle": math.radians(45.0), "first_attack_delay": math.nan,
            "repeat_attack_delay": math.nan, "bullet_delay": 1.0}
     row.update(numbers)
+    row["speed"] = sum(row["walk"]) / len(row["walk"])
     assert row.keys() == MARINE.keys()
     return row
 
@@ -132,7 +133,7 @@ def _iscript_mover(**numbers) -> dict:
 ZERGLING = _iscript_mover(
     hp_max=35.0, armor=0.0, damage=5.0, cooldown=8.0, weapon_range=15.0,
     box_left=8.0, box_up=4.0, box_right=7.0, box_down=11.0,
-    speed=39.0 / 7.0, turn_rate=27.0 * _TURN, attack_angle=16.0 * _TURN,
+    turn_rate=27.0 * _TURN, attack_angle=16.0 * _TURN,
     move_lock=3.0,  # the hit at frame 1, nobrkcodeend + gotorepeatattk at frame 4
     acquisition_range=96.0, sight_range=160.0,
     engine_first_shot=1.0, engine_repeat_shot=1.0,  # GndAttkInit is GndAttkRpt: attackmelee at frame 1
@@ -145,7 +146,7 @@ ZERGLING = _iscript_mover(
 HYDRALISK = _iscript_mover(
     hp_max=80.0, armor=0.0, damage=10.0, cooldown=15.0, weapon_range=128.0,
     box_left=10.0, box_up=10.0, box_right=10.0, box_down=12.0,
-    speed=26.0 / 7.0, turn_rate=27.0 * _TURN, attack_angle=16.0 * _TURN,
+    turn_rate=27.0 * _TURN, attack_angle=16.0 * _TURN,
     move_lock=2.0,  # the shot, then two frames to gotorepeatattk
     acquisition_range=128.0, sight_range=192.0,
     engine_first_shot=4.0, engine_repeat_shot=0.0,  # GndAttkInit's four frames, then GndAttkRpt's attack
@@ -156,7 +157,7 @@ HYDRALISK = _iscript_mover(
 ZEALOT = _iscript_mover(
     hp_max=100.0, armor=1.0, damage=8.0, cooldown=22.0, weapon_range=15.0,
     box_left=11.0, box_up=5.0, box_right=11.0, box_down=13.0,
-    speed=4.0, turn_rate=40.0 * _TURN, attack_angle=16.0 * _TURN,
+    turn_rate=40.0 * _TURN, attack_angle=16.0 * _TURN,
     move_lock=4.0,  # from the first blade (frame 3 of a first attack) to gotorepeatattk (frame 7)
     acquisition_range=96.0, sight_range=224.0,
     engine_first_shot=3.0, engine_repeat_shot=2.0,  # the first attackmelee; the second comes hit_gap later

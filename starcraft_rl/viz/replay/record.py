@@ -239,8 +239,7 @@ def load(path: str | Path) -> Recording:
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_1_FIELDS,))], axis=2)
         header = {**header, "timing": "frame", "fields": list(FIELD_NAMES),
                   "scenario": {**header.get("scenario", {}), "formation": "line"}}
-    elif header["format"] in (2, 3) and battle.ndim == 3 and battle.shape[2] == (FORMAT_2_FIELDS, FORMAT_3_FIELDS)[
-            header["format"] - 2]:
+    elif battle.ndim == 3 and battle.shape[2] == {2: FORMAT_2_FIELDS, 3: FORMAT_3_FIELDS}.get(header["format"]):
         # marines only: no shields, walk phase or hits to come (FORMAT)
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - battle.shape[2],))], axis=2)
         header = {**header, "fields": list(FIELD_NAMES)}

@@ -123,10 +123,9 @@ def unit_labels(rec: Recording) -> list[str]:
 
 
 def _type_legend(rec: Recording) -> str:
-    types = rec.scenario.table_types
     if not rec.scenario.types:
         return ""
-    return "   box: the unit's size; " + ", ".join(f"{TYPE_MARKS[t]}: {t}" for t in types)
+    return "   box: the unit's size; " + ", ".join(f"{TYPE_MARKS[t]}: {t}" for t in rec.scenario.table_types)
 
 
 def check_unit(rec: Recording, grids_of: int | None) -> None:
