@@ -8,6 +8,7 @@
 # make calibration  every scripted player against builtin, a markdown table (GAMES= WORKERS= OUT=)
 # make publish    compress the published runs' games, keep seed 0's networks (after a republishing sweep)
 # make ablations  one-at-a-time variants of our free choices against builtin (GAMES= SEEDS= WORKERS= OUT= RUNS= VARIANTS=)
+# make unit-types  marines learning against builtin armies of other unit types, sized near even (GAMES= SEEDS= WORKERS= OUT=)
 # make baselines  PPO from TorchRL (algo=ppo) beside the paper's learners, against builtin and focus_fire (GAMES= SEEDS= WORKERS=)
 # Each study target is `scrl <command> key=value ...` (conf/<command>.yaml); run it by hand for other keys.
 VENV ?= .venv
@@ -97,6 +98,23 @@ ablations: $(STAMP)
 	$(SCRL) ablations games="$(ABL_GAMES)" seeds="$(ABL_SEEDS)" workers="$(WORKERS)" \
 	    $(if $(OUT),out="$(OUT)") $(if $(RUNS),runs="$(RUNS)") \
 	    $(if $(VARIANTS),variants="[$(subst $(space),$(comma),$(strip $(subst $(comma), ,$(VARIANTS))))]") \
+	    $(if $(REPLACE),replace=true)
+
+# make unit-types [GAMES= SEEDS= WORKERS= OUT= ENEMIES=]: does the method adapt to other enemies (issue 26)?
+# A calibration duel sizes a builtin army of each other unit type against builtin marines near even;
+# then the scripts against each army, online Sarsa and NFS from scratch and from the published 6v6
+# networks of seed 0 (results/builtin/runs), and those networks played greedily (sweep/unit_types.py).
+# With the published settings (GAMES=20000 SEEDS=3, every enemy type) the tables and figure go to
+# results/unit-types and the run folders to outputs/unit-types/runs; other settings go to
+# outputs/unit-types_<games>games_<seeds>seeds. A rerun skips finished runs.
+#   make unit-types GAMES=300 SEEDS=1 ENEMIES=zergling          (a quick look)
+UT_SEEDS ?= $(if $(filter file,$(origin SEEDS)),3,$(SEEDS))
+ENEMIES ?=
+.PHONY: unit-types
+unit-types: $(STAMP)
+	$(SCRL) unit-types seeds="$(UT_SEEDS)" workers="$(WORKERS)" $(if $(GAMES),games="$(GAMES)") \
+	    $(if $(OUT),out="$(OUT)") \
+	    $(if $(ENEMIES),enemies="[$(subst $(space),$(comma),$(strip $(subst $(comma), ,$(ENEMIES))))]") \
 	    $(if $(REPLACE),replace=true)
 
 # make baselines [GAMES= SEEDS= WORKERS= BASELINE_OPPONENTS=]: the modern baseline, algo=ppo (issue 27: the

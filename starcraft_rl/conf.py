@@ -27,6 +27,7 @@ SCHEMAS: dict[str, type] = {
     "sweep": config.SweepConfig,
     "ablations": config.AblationsConfig,
     "calibration": config.CalibrationConfig,
+    "unit-types": config.UnitTypesConfig,
     "publish": config.PublishConfig,
 }
 """each command's structured config: conf/<command>.yaml's defaults name ``<command>_schema``"""

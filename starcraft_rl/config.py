@@ -36,6 +36,7 @@ from starcraft_rl.sim.settings import (
     MAX_LATENCY,
     MAX_SIDE,
     MAX_TIME_LIMIT,
+    PLAYABLE,
     TIME_LIMIT,
     TIMING,
     TIMINGS,
@@ -770,6 +771,10 @@ ABLATION_ALL = ABLATION_EXPERIMENTS + ABLATION_INCREMENTAL
 PUBLISHED_ABLATION_GAMES = 20_000
 PUBLISHED_ABLATION_SEEDS = 3
 CALIBRATION_OUT = "results/calibration.md"
+UNIT_TYPE_ENEMIES = tuple(t for t in PLAYABLE if t != "marine")
+"""the armies ``scrl unit-types`` sets the marines against, beside marines themselves (issue 26)"""
+PUBLISHED_UNIT_TYPES = {"games": 20_000, "seeds": 3, "duel_games": 2000, "eval_games": 2000}
+"""``scrl unit-types``' published settings (results/unit-types), with every enemy and the default start"""
 
 
 def file_names(key: str, value: Any, what: str) -> None:
@@ -915,6 +920,66 @@ class AblationsConfig:
             for name in self.experiments:
                 one_of("experiments", name, ABLATION_ALL)
             file_names("experiments", self.experiments, "an experiment file's name")
+
+
+@dataclass
+class UnitTypesConfig:
+    """``scrl unit-types``: marines learning against ``builtin`` armies of each other unit type, each army
+    sized by a calibration duel so that ``builtin`` against ``builtin`` is near even; beside them the
+    scripts, and the marine-against-marine networks played greedily and trained on (sweep/unit_types.py)."""
+
+    games: int = PUBLISHED_UNIT_TYPES["games"]
+    """games a training run"""
+    seeds: int = PUBLISHED_UNIT_TYPES["seeds"]
+    """seeds 0..seeds-1 of every (army, learner, start)"""
+    duel_games: int = PUBLISHED_UNIT_TYPES["duel_games"]
+    """games of each calibration cell and of each script's row (seed 0)"""
+    eval_games: int = PUBLISHED_UNIT_TYPES["eval_games"]
+    """games of each greedy play of the carried networks (scrl evaluate's seed)"""
+    enemies: Optional[list[str]] = None
+    """the armies' unit types (of UNIT_TYPE_ENEMIES); null: every one. The marines' own army (6v6) is
+    always played: it is what the others are compared with"""
+    start: str = "results/builtin/runs"
+    """the runs root whose ``6v6_sarsa/seed0`` and ``6v6_nfs/seed0`` networks (the published runs against
+    builtin) are carried into every army"""
+    workers: Optional[int] = None
+    """runs (and duel processes) at once; null: every core"""
+    out: Optional[str] = None
+    """the tables and the figure; null: results/unit-types for the published settings, else
+    outputs/unit-types_<games>games_<seeds>seeds"""
+    runs: Optional[str] = None
+    """the runs root; null: outputs/unit-types/runs for the published games, else OUT/runs; never inside
+    results/"""
+    replace: bool = False
+    """delete run folders that hold a run of another games count, opponent or learner and train them
+    again (without it: refused)"""
+    dry_run: bool = False
+    """play the calibration, print the plan and stop"""
+
+    def check(self) -> None:
+        count("games", self.games, 1, MAX_TRAIN_GAMES, "games a run")
+        count("seeds", self.seeds, 1, MAX_SWEEP_SEEDS, "seeds 0..seeds-1")
+        count("duel_games", self.duel_games, 1, MAX_GAMES, "games a calibration cell or script")
+        count("eval_games", self.eval_games, 1, MAX_GAMES, "games a greedy play")
+        if self.enemies is not None:
+            if not list(self.enemies):
+                raise UsageError(f"enemies=[]: name at least one of {', '.join(UNIT_TYPE_ENEMIES)} (or leave it out)")
+            for name in self.enemies:
+                one_of("enemies", name, UNIT_TYPE_ENEMIES)
+            file_names("enemies", self.enemies, "a unit type's name")
+        non_empty("start", self.start, "a runs root holding 6v6_sarsa/seed0 and 6v6_nfs/seed0")
+        workers_or_all("workers", self.workers)
+        for key in ("out", "runs"):
+            value = getattr(self, key)
+            if value is not None:
+                output_root(key, value, "a folder (or leave it out)")
+
+    @property
+    def published(self) -> bool:
+        """The published settings: every enemy, the default start, PUBLISHED_UNIT_TYPES."""
+        return (all(getattr(self, k) == v for k, v in PUBLISHED_UNIT_TYPES.items())
+                and (self.enemies is None or set(self.enemies) == set(UNIT_TYPE_ENEMIES))
+                and self.start == UnitTypesConfig.start)
 
 
 @dataclass

@@ -13,9 +13,9 @@ Imports of Hydra, OmegaConf and the commands' own modules are inside the functio
 keep them lazy: ``scrl --help`` and a misspelt command answer without them, and a command imports only
 its own module (numba, torch and matplotlib are what the commands' modules bring).
 
-The studies (``sweep``, ``ablations``, ``calibration``, ``publish``) run many runs or games and write
+The studies (``sweep``, ``ablations``, ``unit-types``, ``calibration``, ``publish``) run many runs or games and write
 nothing through Hydra: each is called on the config that the preflight composed and checked, outside
-a Hydra app (the sweep and the ablations compose ``scrl train``'s config for every run themselves),
+a Hydra app (the sweep, the ablations and unit-types compose ``scrl train``'s config for every run themselves),
 and its return value is the exit status (1: a run failed; 128 + a signal's number when one stopped it).
 """
 
@@ -98,6 +98,12 @@ COMMANDS: dict[str, Command] = {
         conf.SCHEMAS["ablations"],
         "our free choices changed one at a time (conf/ablation/), a table of their effects (make ablations)",
         "scrl ablations games=30 seeds=2 experiments=[3v3_sarsa] variants=[reward_scale_1]",
+        study=True,
+    ),
+    "unit-types": Command(
+        conf.SCHEMAS["unit-types"],
+        "marines learning against builtin armies of other unit types, sized near even (make unit-types)",
+        "scrl unit-types games=30 seeds=1 duel_games=20 eval_games=20 enemies=[zergling]",
         study=True,
     ),
     "calibration": Command(
@@ -266,6 +272,10 @@ def ablations_command(cfg: config.AblationsConfig, **hooks) -> int:
     return _entry_point("starcraft_rl.sweep.ablations", "run_ablations")(cfg, **hooks)
 
 
+def unit_types_command(cfg: config.UnitTypesConfig, **hooks) -> int:
+    return _entry_point("starcraft_rl.sweep.unit_types", "run_unit_types")(cfg, **hooks)
+
+
 def calibration_command(cfg: config.CalibrationConfig) -> int:
     return _entry_point("starcraft_rl.run.calibration", "calibrate")(cfg)
 
@@ -283,6 +293,7 @@ TASKS: dict[str, Callable] = {
     "replay": replay_command,
     "sweep": sweep_command,
     "ablations": ablations_command,
+    "unit-types": unit_types_command,
     "calibration": calibration_command,
     "publish": publish_command,
 }

@@ -24,7 +24,6 @@ never writes ``results/``. A runs folder inside ``results/`` is refused.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -47,11 +46,11 @@ from starcraft_rl.config import (
 from starcraft_rl.report import ablations as report
 from starcraft_rl.run import layout
 from starcraft_rl.run.folder import start_differences
-from starcraft_rl.sweep.display import STATUS_EVERY_S, Tracker, fmt_seconds, make_display, print_runs
+from starcraft_rl.sweep.display import STATUS_EVERY_S, fmt_seconds, print_runs
 from starcraft_rl.sweep.experiments import Experiment, load_experiments
 from starcraft_rl.sweep.plan import FolderLock, FolderState, Run, default_trainer, folder_state, refuse_others
-from starcraft_rl.sweep.pool import GRACE_S, Start, StopSignals, TrainProcess, execute
-from starcraft_rl.sweep.sittings import Sitting, SittingLog, now_utc, outcome_counts
+from starcraft_rl.sweep.pool import GRACE_S, Start, TrainProcess
+from starcraft_rl.sweep.study import SITTINGS, train_runs, wall_time
 
 BASE_EXPERIMENTS = ABLATION_EXPERIMENTS
 ALL_EXPERIMENTS = ABLATION_ALL
@@ -70,8 +69,6 @@ RESULTS = Path("results")
 DEFAULT = report.BASELINE
 """the name of the baseline: today's defaults, no override"""
 FIGURE = report.FIGURE
-SITTINGS = "sweep.json"
-"""the runs root's sittings log (sweep/sittings.py), copied beside the table"""
 
 
 @dataclass(frozen=True)
@@ -246,20 +243,12 @@ def plan(
     return Plan(cells, runs, root, games, seeds)
 
 
-def _wall_time(runs_root: Path) -> float | None:
-    """The sittings' total wall time from ``<runs>/sweep.json`` (sweep/sittings.py), None without one."""
-    try:
-        return float(json.loads((Path(runs_root) / SITTINGS).read_text())["wall_time_s"])
-    except (OSError, ValueError, KeyError, TypeError):
-        return None
-
-
 def write_outputs(p: Plan, out: Path) -> tuple[list[report.Row], list[str]]:
     """table.md, table.csv, runs.csv and the figure of the plan's finished runs, and a copy of the runs'
     sittings log (``<runs>/sweep.json``: when, how long, on what machine; if there is one), into ``out``
     (report/ablations.py write_outputs)."""
     cells = [report.Cell(c.experiment.name, c.variant.name, c.variant.changes) for c in p.cells]
-    wall = _wall_time(p.runs_root)
+    wall = wall_time(p.runs_root)
     return report.write_outputs(cells, p.runs, Path(out), p.games, p.seeds, OPPONENT,
                                 None if wall is None else fmt_seconds(wall), [Path(p.runs_root) / SITTINGS])
 
@@ -394,35 +383,5 @@ def run_ablations(
 def _train(console: Console, setup: Setup, start: Start, status_every_s: float, grace_s: float):
     """Train what is not finished through the sweep's pool; (exit code if stopped by a signal, failures)."""
     p = setup.plan
-    log = SittingLog(p.runs_root, Sitting(started=now_utc(), games=p.games, seeds=p.seeds, workers=setup.workers,
-                                          opponent=OPPONENT, launcher="local", runs_planned=len(p.runs)))
-    ended = []
-
-    def on_outcome(o) -> None:
-        ended.append(o)
-        log.update(**outcome_counts(ended))
-
-    with StopSignals() as signals:
-        tracker = Tracker(setup.todo, setup.workers)
-        display = make_display(console, tracker, status_every_s)
-        try:
-            result = execute(p.runs, setup.workers, start, display, tracker, on_outcome,
-                             frozenset(r.name for r in setup.others), grace_s=grace_s, stop=signals)
-        finally:
-            display.close()
-    counts = outcome_counts(result.outcomes)
-    record = log.update(**counts, interrupted=result.signum is not None)
-    failed = [o for o in result.outcomes if o.status in ("failed", "blocked")]
-    console.print(
-        f"[bold]Ablations[/]: {counts['runs_trained']} trained, {counts['runs_skipped']} finished before, "
-        f"{len(failed)} failed, in {fmt_seconds(log.sitting.wall_time_s)} (all sittings: "
-        f"{fmt_seconds(record['wall_time_s'])}); {escape(str(log.path))}",
-        soft_wrap=True,
-    )
-    for o in failed:
-        console.print(f"[red]FAILED[/] {o.run.name}: {escape(o.last_line)}  "
-                      f"(log: {escape(str(o.run.folder / 'train.log'))})", soft_wrap=True)
-    if result.signum is not None:
-        console.print("Stopped; rerun the same command to resume (finished runs are skipped).", soft_wrap=True)
-        return 128 + result.signum, failed
-    return None, failed
+    return train_runs(console, "Ablations", p.runs, setup.states, p.runs_root, setup.workers, p.games, p.seeds,
+                      OPPONENT, start, status_every_s, grace_s)
