@@ -120,7 +120,7 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["duel", "scenario=1zealot+3marine_vs_1zergling"], "in the order marine, zergling, hydralisk, zealot"),
         (["duel", "scenario=3marine_vs_3marine"], "write it 3v3"),
         (["duel", "scenario=3marine_vs_3Zergling"], "write it 3marine_vs_3zergling"),
-        (["duel", "scenario=3firebat_vs_3zergling"], "the firebat does not play yet"),
+        (["duel", "scenario=3vulture_vs_3zergling"], "the vulture does not play yet"),
         (["duel", "scenario=3marine_vs_4zergling", "timing=frame"], "needs timing=engine"),
         (["train", "scenario=3marine_vs_4zergling", "formation=line"], "needs formation=placed"),
         (["duel", "games=10000000000"], "games=10000000000: must be an integer in [1, 1,000,000,000]"),

@@ -111,21 +111,23 @@ def test_a_saved_recording_loads_unchanged(tmp_path):
     assert back.header["scenario"]["width"] == make_scenario("6v6").width and back.header["seed"] == 1
 
 
-@pytest.mark.parametrize("fmt, later", [(2, ("shields", "walk_phase", "hits_left")), (3, ("walk_phase", "hits_left"))])
-def test_a_format_2_or_3_recording_loads_with_the_later_fields_zero(tmp_path, fmt, later):
-    # format 2 (before the shields field) and 3 (before the walk phase and the hits to come, issue 26):
-    # the battle's first 28 or 29 fields, marines only
-    n_fields = (record.FORMAT_2_FIELDS, record.FORMAT_3_FIELDS)[fmt - 2]
+@pytest.mark.parametrize("fmt, later", [(2, ("shields", "walk_phase", "hits_left", "hit_next")),
+                                        (3, ("walk_phase", "hits_left", "hit_next")), (4, ("hit_next",))])
+def test_a_format_2_3_or_4_recording_loads_with_the_later_fields_zero(tmp_path, fmt, later):
+    # format 2 (before the shields field), 3 (before the walk phase and the hits to come) and 4 (before
+    # the firebat's next flame; issue 26): the battle's first 28, 29 or 31 fields
+    n_fields = (record.FORMAT_2_FIELDS, record.FORMAT_3_FIELDS, record.FORMAT_4_FIELDS)[fmt - 2]
     rec = record.record_scripted(GameSettings("3v3", time_limit=60, latency=0), "focus_fire", "builtin", seed=2, game=0)
     path = tmp_path / "old.npz"
     header = {**rec.header, "frames": rec.frames, "format": fmt, "fields": list(record.FIELD_NAMES[:n_fields])}
-    del header["scenario"]["types"]
+    if fmt < 4:
+        del header["scenario"]["types"]
     np.savez_compressed(path, header=np.array(json.dumps(header)), battle=rec.battle[:, :, :n_fields],
                         events=rec.events, result=rec.result)
     back = record.load(path)
     assert record.FIELD_NAMES[n_fields:] == later and not rec.battle[:, :, n_fields:].any()
     np.testing.assert_array_equal(back.battle, rec.battle)
-    assert back.header["fields"] == list(record.FIELD_NAMES) and back.scenario.types == ()
+    assert back.header["fields"] == list(record.FIELD_NAMES) and back.scenario.types == ((), (), rec.scenario.types)[fmt - 2]
 
 
 # --- rendering ----------------------------------------------------------------------------------

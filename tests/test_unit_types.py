@@ -18,7 +18,7 @@ from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_arr
 from starcraft_rl.sim.settings import GameSettings, ScenarioError, parse_armies, scenario_name
 from starcraft_rl.sim.units import COMBAT, UNIT_TYPES, unit_table
 
-PLAYING = ("marine", "zergling", "hydralisk", "zealot")
+PLAYING = ("marine", "firebat", "zergling", "hydralisk", "zealot")
 TABLE = unit_table(PLAYING)
 ID = {name: k for k, name in enumerate(PLAYING)}
 ARENA = 3000.0
@@ -35,9 +35,9 @@ def test_the_rows_carry_the_combat_numbers():
                 r[U.HITS]) == (c["hp"], c["shields"], c["armor"], c["damage"], c["cooldown"], c["range"], c["hits"])
         assert (r[U.SIZE], r[U.DAMAGE_TYPE]) == (SIZES[c["size"]], DAMAGE_TYPES[c["damage_type"]])
     # BWAPI UnitType.cpp unitDimensions (left, up, right, down) and the attack timing of the iscript
-    boxes = {"marine": (8, 9, 8, 10), "zergling": (8, 4, 7, 11), "hydralisk": (10, 10, 10, 12),
+    boxes = {"marine": (8, 9, 8, 10), "firebat": (11, 7, 11, 14), "zergling": (8, 4, 7, 11), "hydralisk": (10, 10, 10, 12),
              "zealot": (11, 5, 11, 13)}
-    shot = {"marine": (2, 0, 6), "zergling": (1, 1, 3), "hydralisk": (4, 0, 2), "zealot": (3, 2, 4)}
+    shot = {"marine": (2, 0, 6), "firebat": (0, 0, 9), "zergling": (1, 1, 3), "hydralisk": (4, 0, 2), "zealot": (3, 2, 4)}
     for name in PLAYING:
         r = TABLE[ID[name]]
         assert tuple(r[[U.BOX_LEFT, U.BOX_UP, U.BOX_RIGHT, U.BOX_DOWN]]) == boxes[name]
@@ -49,6 +49,7 @@ def test_the_rows_carry_the_combat_numbers():
 # --- walking ---------------------------------------------------------------------------------------
 CYCLES = {  # px a frame from the first frame of a walk (docs/unit-types.md section 4)
     "marine": [4],
+    "firebat": [4],
     "zergling": [8, 9, 5, 6, 7, 2, 2],
     "hydralisk": [2, 2, 6, 6, 6, 2, 2],
     "zealot": [4],
@@ -176,6 +177,62 @@ def test_a_zealot_that_dies_between_its_blades_lands_only_the_first():
     assert hp[4] == 32.0 and hp[9] == 32.0  # the second blade (due in tick 6) never came
 
 
+# --- the firebat's flames -------------------------------------------------------------------------
+def flames_field():
+    """A blue firebat (row 0) at (500, 500) facing east, ordered to attack a red zergling (row 2) at
+    (550, 500); a blue marine (row 1) at (552, 530) and a red marine (row 3) at (590, 500) stand by."""
+    u = B.place_units([(500.0, 500.0), (552.0, 530.0)], [(550.0, 500.0), (590.0, 500.0)], TABLE,
+                      blue_heading=0.0, red_heading=np.pi,
+                      types=[ID["firebat"], ID["marine"], ID["zergling"], ID["marine"]])
+    assert list(u[:, B.TYPE]) == [ID["firebat"], ID["marine"], ID["zergling"], ID["marine"]]
+    n = len(u)
+    reach, dist = np.zeros((n, n)), np.zeros((n, n))
+    update_geometry(u, TABLE, reach, dist)
+    u[0, B.ORDER], u[0, B.ORDER_TARGET] = B.ORDER_ATTACK, 2
+    return u, B.empty_events(n), reach, dist, new_state(0, 0, SIM_STREAM)
+
+
+def test_the_firebats_flames_splash_ahead_of_it_ring_by_ring():
+    """By hand: the flames land at x = 524, 552 and 580 (500 + 24, 52, 80; y 500), 5 frames after each
+    is made at frames 0, 1 and 2 (ticks 6, 7, 8). The zergling's box spans x 542..558, y 496..512:
+    the first flame is 18 px from it (the medium ring: 8 / 2 = 4), the second inside it (8), the
+    third 22 px (the outer ring: 8 / 4 = 2): 35 - 14 = 21. The red marine's box (x 582..599) is 2 px
+    from the third flame (8, no armor) and 30 px from the second (none). The blue marine's box (y
+    521..541) lies 21 px below the second flame, but an enemy splash spares the firebat's side."""
+    u, ev, reach, dist, rng = flames_field()
+    trace = []
+    for k in range(10):
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        trace.append((u[2, B.HP], u[3, B.HP], u[1, B.HP]))
+        if k == 0:
+            assert ev[0, B.SHOTS] == 1 and u[0, B.LOCK] == 9
+    assert trace[:6] == [(35.0, 40.0, 40.0)] * 6
+    r = 4.0 / 256.0  # a hurt zergling regains 4/256 of a point a tick, before the tick's hits
+    assert trace[6:10] == [(31.0, 40.0, 40.0), (31.0 + r - 8.0, 40.0, 40.0), (23.0 + 2 * r - 2.0, 32.0, 40.0),
+                           (21.0 + 3 * r, 32.0, 40.0)]
+
+
+def test_the_flames_not_yet_made_when_the_target_dies_never_come():
+    u, ev, reach, dist, rng = flames_field()
+    for k in range(10):
+        if k == 1:  # the red marine's shot kills the zergling in tick 1 (engine frame 0: flame 0 made)
+            u[3, B.BULLET_TARGET], u[3, B.BULLET_TIMER], u[2, B.HP] = 2.0, 1.0, 1.0
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+    assert u[2, B.ALIVE] == 0.0
+    assert u[3, B.HP] == 40.0  # the third flame was never made
+    assert u[0, B.BULLET_TARGET] == -1.0 and u[0, B.HITS_LEFT] == 0.0
+
+
+def test_flames_made_before_the_firebat_dies_still_land():
+    u, ev, reach, dist, rng = flames_field()
+    for k in range(10):
+        if k == 3:  # the red marine's shot kills the firebat in tick 3: its three flames are made
+            u[3, B.BULLET_TARGET], u[3, B.BULLET_TIMER], u[0, B.HP] = 0.0, 1.0, 1.0
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+    assert u[0, B.ALIVE] == 0.0
+    assert (u[2, B.HP], u[3, B.HP]) == (21.0 + 3 * 4.0 / 256.0, 32.0)
+
+
 # --- scenarios of mixed armies ---------------------------------------------------------------------
 @pytest.mark.parametrize("name, blue, red", [
     ("3v3", ("marine",) * 3, ("marine",) * 3),
@@ -190,10 +247,10 @@ def test_a_scenario_name_spells_each_army(name, blue, red):
 
 @pytest.mark.parametrize("name, message", [
     ("3marine_vs_3marine", "write it 3v3"),
-    ("1zealot+3marine_vs_1zergling", "in the order marine, zergling, hydralisk, zealot"),
+    ("1zealot+3marine_vs_1zergling", "in the order marine, firebat, zergling, hydralisk, zealot"),
     ("1marine+2marine_vs_1zergling", "list each unit once"),
     ("3marines_vs_1zealot", "unknown unit 'marines'"),
-    ("3firebat_vs_3marine", "the firebat does not play yet"),
+    ("3vulture_vs_3marine", "the vulture does not play yet"),
     ("3dragoon_vs_3marine", "the dragoon does not play yet"),
     ("0marine_vs_1zealot", "a count of 1 or more"),
     ("65zergling_vs_1marine", "1 to 64 units"),

@@ -26,7 +26,8 @@ For grid size G (9) and M unit slots a side (``max_units``, 6 by default):
 Other unit types than the marine (issue 26; one size for every army, so that networks trained on
 one army play another): every "hit points / hp_max" is (hit points + shields) / (hp_max +
 shields_max) (sensing.life_fraction), and * a shot's damage is the enemy type's attack on this
-unit's type through the damage rule (its hits, armor, size: rules.hit_damage), over this unit's hit
+unit's type through the damage rule (its hits, armor, size: rules.hit_damage; a firebat's three flames
+all count, the most one attack can deal to one unit, though a unit usually stands in two), over this unit's hit
 points and shields. For marines both are the paper's numbers, bit for bit. The unit's own type and
 weapon are not inputs yet.
 

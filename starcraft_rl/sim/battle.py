@@ -82,7 +82,8 @@ LIST_RANK = 27  # the unit's place in the engine's unit list, which the order ti
 SHIELDS = 28  # shield points (protoss; 0 for every other unit), whole or in 1/256 as the engine keeps them
 WALK_PHASE = 29  # the frame of the walk cycle the unit's next step takes (units.WALK_*); 0 when it stood
 HITS_LEFT = 30  # hits of the attack under way still to come, HIT_GAP apart (the zealot's second blade)
-N_FIELDS = 31
+HIT_NEXT = 31  # the attack's next hit, from 0: the firebat's flame k lands units.SHIFT_0 + k px ahead of it
+N_FIELDS = 32
 
 BLUE = 0
 RED = 1

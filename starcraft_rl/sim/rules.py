@@ -50,6 +50,7 @@ from starcraft_rl.sim.battle import (
     DEST_Y,
     DIED,
     HIT_BY,
+    HIT_NEXT,
     HIT_ON,
     HITS_LEFT,
     HP,
@@ -92,6 +93,7 @@ from starcraft_rl.sim.geometry import (
     refresh_pairs,
     turn_toward,
     type_constants,
+    xy_length,
 )
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import next_u64
@@ -119,8 +121,12 @@ from starcraft_rl.sim.units import (
     ORDER_ON_READY,
     REPEAT_ATTACK_DELAY,
     SHIELDS_MAX,
+    SHIFT_0,
     SIN_TURN,
     SIZE,
+    SPLASH_INNER,
+    SPLASH_MEDIUM,
+    SPLASH_OUTER,
     WALK_0,
     WALK_LEN,
 )
@@ -341,7 +347,8 @@ def life(u, j: int) -> float:
 def hit_damage(table, attacker: int, defender: int) -> float:
     """The hit points an attack of type ``attacker`` takes from a unit of type ``defender`` that has no
     shields: its hits through the engine's damage rule (``_hit``), in points (6 for a marine's on a
-    marine; what the scripts and replays count an attack as)."""
+    marine; what the scripts and replays count an attack as). A firebat's three flames count whole:
+    the most its attack can take from one unit (where the flames land decides, ``_land_flame``)."""
     return table[attacker, HITS] * _hit(table, attacker, defender, 0)[1] / FP
 
 
@@ -360,6 +367,10 @@ def land_bullets(u, ev, table) -> int:
     iscript has an ``attackmelee`` opcode for each blade (frames 3 and 5 of a first attack), and
     each deals its damage then (``melee_deal_damage``, OpenBW l. 13746). A later hit needs its
     attacker alive when it is due (the dead run no script), and is lost with its target.
+
+    A type with splash (the firebat, ``SPLASH_OUTER``) lands each of its hits as a flame at a point
+    ahead of it (``_land_flame``), whether its target lives or not; the flames not yet made when the
+    firebat or its target dies are dropped (``_drop_unmade_flames``).
     """
     n = u.shape[0]
     changed = 0
@@ -372,6 +383,9 @@ def land_bullets(u, ev, table) -> int:
         j = int(u[i, BULLET_TARGET])
         u[i, BULLET_TARGET] = -1.0
         t, s = int(u[i, TYPE]), int(u[j, TYPE])
+        if table[t, SPLASH_OUTER] > 0.0:
+            changed |= _land_flame(u, ev, table, i, j, t)
+            continue
         hits = int(table[t, HITS])
         gap = table[t, HIT_GAP]
         if gap > 0.0:  # one hit now, the next one gap frames on
@@ -416,7 +430,97 @@ def land_bullets(u, ev, table) -> int:
             u[j, ORDER] = ORDER_STOP
             u[j, SEEN_ORDER] = ORDER_STOP
             changed |= CH_ALIVE | CH_ORDER
+            if splashes(table):
+                _drop_unmade_flames(u, table, j)
     return changed
+
+
+@inline_kernel
+def splashes(table) -> bool:
+    """Whether a unit type of ``table`` has splash hits (the firebat's flames); marines do not."""
+    for t in range(table.shape[0]):
+        if table[t, SPLASH_OUTER] > 0.0:
+            return True
+    return False
+
+
+@inline_kernel
+def _land_flame(u, ev, table, i: int, j: int, t: int) -> int:
+    """One of unit i's (type t) flames lands (``bullet_deal_splash_damage``, OpenBW l. 13775-13822, for
+    the enemy splash of the firebat's Flame Thrower): its point is ``SHIFT_k`` px ahead of the firebat
+    along its heading (``fire_weapon``, l. 14528: the firebat's position plus ``direction_xy(heading,
+    offset)``, in whole pixels; it has neither moved nor turned since the attack started: the movement
+    lock outlasts its flames). Every living unit but the firebat and its own side's others (enemy
+    splash spares them, l. 13799; its target j is an enemy) whose box lies within ``SPLASH_OUTER`` px
+    of the point (``unit_distance_to``: the engine's ``xy_length`` from the point to the nearest point
+    of the box) takes one hit through the damage rule, its damage divided by 1 within ``SPLASH_INNER``,
+    2 within ``SPLASH_MEDIUM``, else 4 (``weapon_deal_damage``'s divisor, before the half-point floor).
+    ``HIT_ON`` is j only if the flame reached j. Returns what changed."""
+    k = int(u[i, HIT_NEXT])
+    u[i, HIT_NEXT] += 1.0
+    u[i, HITS_LEFT] -= 1.0
+    if u[i, HITS_LEFT] > 0.0:
+        u[i, BULLET_TARGET] = j
+        u[i, BULLET_TIMER] = table[t, HIT_GAP]
+    shift = table[t, SHIFT_0 + k]
+    # the engine's direction_xy rounds down; 1e-9 px keeps a float heading's noise (east as (1, -1e-17))
+    # from moving the point a whole pixel
+    px = int(u[i, X]) + math.floor(u[i, HX] * shift + 1e-9)
+    py = int(u[i, Y]) + math.floor(u[i, HY] * shift + 1e-9)
+    changed = 0
+    for v in range(u.shape[0]):
+        if v == i or u[v, ALIVE] == 0.0 or u[v, HP] <= 0.0 or u[v, TEAM] == u[i, TEAM]:
+            continue
+        s = int(u[v, TYPE])
+        vx, vy = int(u[v, X]), int(u[v, Y])
+        # the box's nearest point: the engine's bounding box spans position - from .. position + to + 1
+        nx = min(max(px, vx - int(table[s, BOX_LEFT])), vx + int(table[s, BOX_RIGHT]) + 1)
+        ny = min(max(py, vy - int(table[s, BOX_UP])), vy + int(table[s, BOX_DOWN]) + 1)
+        d = xy_length(px - nx, py - ny)
+        if d > table[t, SPLASH_OUTER]:
+            continue
+        divisor = 1 if d <= table[t, SPLASH_INNER] else (2 if d <= table[t, SPLASH_MEDIUM] else 4)
+        hp, shields = int(u[v, HP] * FP), int(u[v, SHIELDS] * FP)
+        lost_shields, lost_hp = deal_damage(int(table[t, DAMAGE]) * FP, divisor, shields, int(table[s, ARMOR]) * FP,
+                                            0, int(table[s, SIZE]), int(table[t, DAMAGE_TYPE]))
+        shields -= lost_shields
+        hp -= min(lost_hp, hp)
+        dmg = u[v, HP] - hp / FP + (u[v, SHIELDS] - shields / FP)
+        u[v, HP] = hp / FP
+        u[v, SHIELDS] = shields / FP
+        ev[i, DEALT] += dmg
+        ev[v, RECEIVED] += dmg
+        ev[v, HIT_BY] = i
+        if v == j:
+            ev[i, HIT_ON] = j
+        changed |= (CH_HP_BLUE if u[v, TEAM] == BLUE else CH_HP_RED) | CH_EVENTS
+        if u[v, HP] <= 0.0:
+            u[v, HP] = 0.0
+            ev[i, KILLS] += 1.0
+    return changed
+
+
+@inline_kernel
+def _drop_unmade_flames(u, table, dead: int) -> None:
+    """Unit ``dead`` has died in this tick: a firebat that is it, or whose target it is, makes no more
+    flames (``attack_with_forward_offset`` makes one only while the firebat has its target, l. 14696;
+    the dead run no script). A flame still to come in ``BULLET_TIMER`` + m ``HIT_GAP`` ticks was made
+    ``BULLET_DELAY`` ticks before it lands; it was made already (and lands) if that is this tick's
+    frame or earlier, i.e. if ``BULLET_TIMER`` + m ``HIT_GAP`` <= ``BULLET_DELAY`` - 1 (a flame made in
+    the frame of the death counts as made: the units' scripts run before the bullets' damage)."""
+    for i in range(u.shape[0]):
+        if u[i, BULLET_TARGET] < 0.0 or u[i, HITS_LEFT] <= 0.0:
+            continue
+        t = int(u[i, TYPE])
+        if table[t, SPLASH_OUTER] <= 0.0 or (i != dead and int(u[i, BULLET_TARGET]) != dead):
+            continue
+        made = 0
+        for m in range(int(u[i, HITS_LEFT])):
+            if u[i, BULLET_TIMER] + m * table[t, HIT_GAP] <= table[t, BULLET_DELAY] - 1.0:
+                made += 1
+        u[i, HITS_LEFT] = float(made)
+        if made == 0:
+            u[i, BULLET_TARGET] = -1.0
 
 
 @inline_kernel
@@ -461,6 +565,7 @@ def _launch(u, ev, table, i: int, j: int, t: int) -> None:
     u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
     if table[t, HIT_GAP] > 0.0:
         u[i, HITS_LEFT] = table[t, HITS]  # land_bullets deals them one by one
+        u[i, HIT_NEXT] = 0.0
     u[i, SHOT_TARGET] = j
     ev[i, SHOTS] += 1.0
 

@@ -49,11 +49,10 @@ of up to 8 facing the enemy (so 6v6 is one line of 6 a side); ``columns``, the s
 FORMATION = "placed"
 UNIT_NAMES = ("marine", "firebat", "vulture", "zergling", "hydralisk", "zealot", "dragoon")
 """Brood War's ground combat units (sim/units.py COMBAT), in the order a scenario name lists them"""
-PLAYABLE = ("marine", "zergling", "hydralisk", "zealot")
+PLAYABLE = ("marine", "firebat", "zergling", "hydralisk", "zealot")
 """the types the tick plays (sim/units.py UNIT_TYPES, which asserts the two agree); the others need
-rules it does not have yet: the firebat's splash, the vulture's acceleration, the dragoon's flying shot"""
-_NOT_YET = {"firebat": "its flames' splash", "vulture": "its acceleration (flingy movement)",
-            "dragoon": "its shot's flight"}
+rules it does not have yet: the vulture's acceleration, the dragoon's flying shot"""
+_NOT_YET = {"vulture": "its acceleration (flingy movement)", "dragoon": "its shot's flight"}
 _NVM = re.compile(r"^(\d+)v(\d+)$")
 _GROUP = re.compile(r"^(\d+)([a-z]+)$")
 

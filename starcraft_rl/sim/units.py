@@ -7,9 +7,9 @@ movement are read from the game's iscript and flingy.dat (docs/unit-types.md: wh
 from and how a frame is counted).
 
 Which types play: the rows of ``UNIT_TYPES`` (``settings.PLAYABLE``, the scenario names' spelling).
-The firebat (its flames splash where they land), the vulture (it moves by flingy physics, with
-acceleration) and the dragoon (its shot flies) need rules the tick does not have yet; their combat
-numbers are in ``COMBAT`` and the damage table tests them.
+The vulture (it moves by flingy physics, with acceleration) and the dragoon (its shot flies) need
+rules the tick does not have yet; their combat numbers are in ``COMBAT`` and the damage table tests
+them.
 """
 
 from __future__ import annotations
@@ -52,9 +52,17 @@ HITS = 24  # hits an attack, each through the whole damage rule (the zealot's tw
 HP_REGEN = 25  # 1/256 hit points a frame a hurt unit regains (zerg: 4; OpenBW update_unit_values)
 ORDER_ON_READY = 26  # 1: the order runs in every frame the weapon is ready (the zergling's rule; timing=engine)
 HIT_GAP = 27  # frames between an attack's hits (the zealot's second blade); 0: all hits at once
+# splash (the firebat's flames, rules.land_bullets): each hit lands at a point SHIFT_k px ahead of the
+# attacker and hits every enemy whose box is within SPLASH_OUTER px of it (full damage within
+# SPLASH_INNER, half within SPLASH_MEDIUM, a quarter beyond); SPLASH_OUTER 0: no splash
+SPLASH_INNER = 28
+SPLASH_MEDIUM = 29
+SPLASH_OUTER = 30
+SHIFT_0 = 31  # SHIFT_0 .. SHIFT_0 + MAX_HITS - 1: px ahead of the attacker of hit k's point
+MAX_HITS = 3
 # walking: px moved in each frame of the walk cycle (the iscript's Walking "move" opcodes, one a frame)
-WALK_LEN = 28  # frames in the cycle
-WALK_0 = 29  # WALK_0 .. WALK_0 + MAX_WALK - 1: the steps
+WALK_LEN = SHIFT_0 + MAX_HITS  # frames in the cycle
+WALK_0 = WALK_LEN + 1  # WALK_0 .. WALK_0 + MAX_WALK - 1: the steps
 MAX_WALK = 8
 N_DATA_FIELDS = WALK_0 + MAX_WALK
 # derived columns, filled by unit_table() so the compiled rules need no trigonometry
@@ -105,6 +113,12 @@ MARINE = {
     "hp_regen": 0.0,  # no regeneration (the zerg's 4/256 a frame: ut_regens_hp)
     "order_on_ready": 0.0,  # the zergling's rule of update_unit_values (l. 1221-1222) only
     "hit_gap": 0.0,  # one hit an attack
+    "splash_inner": 0.0,  # no splash (the firebat's flames: FIREBAT)
+    "splash_medium": 0.0,
+    "splash_outer": 0.0,
+    "shift_0": 0.0,
+    "shift_1": 0.0,
+    "shift_2": 0.0,
     # the marine's Walking script moves 4 px in each of its 8 frames (iscript @0x71b6)
     "walk": (4.0,),
 }
@@ -166,7 +180,30 @@ ZEALOT = _iscript_mover(
     walk=(4.0,),  # ZealotWalking: move 4 in each of its 8 frames
 )
 
-UNIT_TYPES: dict[str, dict] = {"marine": MARINE, "zergling": ZERGLING, "hydralisk": HYDRALISK, "zealot": ZEALOT}
+# The firebat's Flame Thrower (weapons.dat, ICE's copy: behaviour 5 "appear at source unit", hit type 3
+# enemy splash, radii 15/20/25, damage 8 concussive, factor 1, upward offset 0). Its attack script
+# (iscript 69, docs/unit-types.md section 3) makes three flames with ``attkshiftproj 24``, ``52`` and
+# ``80`` at frames 0, 1 and 2 of every attack (first or repeated): each a bullet at the firebat's
+# position plus 24, 52 or 80 px along its heading (``fire_weapon``, l. 14519-14534), whose script
+# (iscript 292: ``wait 5, domissiledmg``) deals its splash 5 frames later (``bullet_deal_splash_damage``,
+# l. 13775-13822). A flame is made only while the firebat has its target (``attack_with_forward_offset``,
+# l. 14696-14701): rules.land_bullets drops the flames not yet made when the firebat or its target dies.
+FIREBAT = _iscript_mover(
+    hp_max=50.0, armor=1.0, damage=8.0, cooldown=22.0, weapon_range=32.0,
+    box_left=11.0, box_up=7.0, box_right=11.0, box_down=14.0,
+    turn_rate=40.0 * _TURN, attack_angle=16.0 * _TURN,
+    bullet_delay=6.0,  # the first flame's splash 5 frames after the attack starts; the tick lands a hit
+    # at the start of the next tick (a marine's hit, dealt in its shot's frame, has bullet_delay 1)
+    move_lock=9.0,  # the FlameThrower overlay (image 421, iscript 312): nobrkcodeend, gotorepeatattk at frame 9
+    acquisition_range=96.0, sight_range=224.0,
+    engine_first_shot=0.0, engine_repeat_shot=0.0,  # the first attkshiftproj at frame 0 of either
+    shields_max=0.0, size=float(SIZES["small"]), damage_type=float(DAMAGE_TYPES["concussive"]), hits=3.0,
+    hp_regen=0.0, order_on_ready=0.0, hit_gap=1.0,  # three flames, a frame apart
+    splash_inner=15.0, splash_medium=20.0, splash_outer=25.0, shift_0=24.0, shift_1=52.0, shift_2=80.0,
+    walk=(4.0,),  # FirebatWalking: move 4 in each of its 8 frames
+)
+
+UNIT_TYPES: dict[str, dict] = {"marine": MARINE, "firebat": FIREBAT, "zergling": ZERGLING, "hydralisk": HYDRALISK, "zealot": ZEALOT}
 """the types that play, in the order of settings.UNIT_NAMES"""
 _FIELD_ORDER = [k for k in MARINE if k != "walk"]
 assert len(_FIELD_ORDER) == WALK_LEN

@@ -43,24 +43,26 @@ from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.settings import FRAMES_PER_SECOND, GameSettings
 from starcraft_rl.sim.units import BULLET_DELAY
 
-FORMAT = 4
-"""4: the battle's ``walk_phase`` and ``hits_left`` fields and the header's ``scenario.types``
+FORMAT = 5
+"""5: the battle's ``hit_next`` field (the firebat's flames); a format 4 recording (31 fields) is read
+with it zero. 4: the battle's ``walk_phase`` and ``hits_left`` fields and the header's ``scenario.types``
 (other unit types than the marine, issue 26); a format 3 recording (29 fields, marines only) is read
 with them zero. 3: the battle's ``shields`` field (issue 26). 2: the battle's fields of ``timing=engine`` (order and
 chase timers, chase destination, the order last seen, the unit list's rank) and the header's
 ``timing`` and ``scenario.formation``. A format 2 recording (28 fields, marines only) is read with no
 shields; a format 1 recording (19 fields, made under run format 2's rules: ``timing=frame``,
 ``formation=line``) with all those fields zero and those rules named."""
-FORMATS = (1, 2, 3, 4)
+FORMATS = (1, 2, 3, 4, 5)
 FIELD_NAMES = (
     "x", "y", "hx", "hy", "hp", "alive", "team", "type", "cooldown", "windup", "lock", "order",
     "order_target", "order_x", "order_y", "shot_target", "bullet_target", "bullet_timer", "in_range",
     "order_timer", "move_timer", "dest_x", "dest_y", "seen_order", "seen_target", "seen_x", "seen_y", "list_rank",
-    "shields", "walk_phase", "hits_left",
+    "shields", "walk_phase", "hits_left", "hit_next",
 )
 FORMAT_1_FIELDS = 19
 FORMAT_2_FIELDS = 28
 FORMAT_3_FIELDS = 29
+FORMAT_4_FIELDS = 31
 EVENT_NAMES = ("dealt", "received", "kills", "shots", "died", "hit_by", "hit_on")
 assert len(FIELD_NAMES) == B.N_FIELDS and len(EVENT_NAMES) == B.N_EVENTS
 
@@ -239,8 +241,8 @@ def load(path: str | Path) -> Recording:
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_1_FIELDS,))], axis=2)
         header = {**header, "timing": "frame", "fields": list(FIELD_NAMES),
                   "scenario": {**header.get("scenario", {}), "formation": "line"}}
-    elif battle.ndim == 3 and battle.shape[2] == {2: FORMAT_2_FIELDS, 3: FORMAT_3_FIELDS}.get(header["format"]):
-        # marines only: no shields, walk phase or hits to come (FORMAT)
+    elif battle.ndim == 3 and battle.shape[2] == {2: FORMAT_2_FIELDS, 3: FORMAT_3_FIELDS, 4: FORMAT_4_FIELDS}.get(header["format"]):
+        # formats 2 and 3, marines only: no shields, walk phase or hits to come; format 4: no firebat (FORMAT)
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - battle.shape[2],))], axis=2)
         header = {**header, "fields": list(FIELD_NAMES)}
     try:

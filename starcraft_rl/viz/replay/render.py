@@ -110,7 +110,7 @@ def vision_grids(rec: Recording, unit: int, f: int, table=None) -> tuple[np.ndar
     return x[: N_GRIDS * g * g].reshape(N_GRIDS, g, g), cand
 
 
-TYPE_MARKS = {"marine": "m", "zergling": "zl", "hydralisk": "hy", "zealot": "zt"}
+TYPE_MARKS = {"marine": "m", "firebat": "fb", "zergling": "zl", "hydralisk": "hy", "zealot": "zt"}
 """the mark after a unit's row number in a scenario of other types than the marine"""
 
 
