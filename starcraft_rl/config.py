@@ -78,8 +78,8 @@ MAX_PASSES = 1000
 MAX_FPS = 1000.0
 MAX_RECORDING_BYTES = 2 * 2**30
 """a replay keeps every frame in memory: (time_limit + 1) x units x RECORDED_NUMBERS numbers of 8 bytes"""
-RECORDED_NUMBERS = 39
-"""numbers a recording keeps per unit and frame: the battle matrix's 32 columns and the events' 7
+RECORDED_NUMBERS = 42
+"""numbers a recording keeps per unit and frame: the battle matrix's 35 columns and the events' 7
 (sim/battle.py N_FIELDS + N_EVENTS; tests/test_replay.py holds the two equal)"""
 SEED_LIMIT = 2**63
 """the random streams take the seed as an unsigned 64-bit integer (sim/rng.py)"""

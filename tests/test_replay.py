@@ -111,11 +111,14 @@ def test_a_saved_recording_loads_unchanged(tmp_path):
     assert back.header["scenario"]["width"] == make_scenario("6v6").width and back.header["seed"] == 1
 
 
-@pytest.mark.parametrize("fmt, later", [(2, ("shields", "walk_phase", "hits_left", "hit_next")),
-                                        (3, ("walk_phase", "hits_left", "hit_next")), (4, ("hit_next",))])
+LATER_4 = ("hit_next", "bullet_x", "bullet_y", "bullet_speed")
+
+
+@pytest.mark.parametrize("fmt, later", [(2, ("shields", "walk_phase", "hits_left", *LATER_4)),
+                                        (3, ("walk_phase", "hits_left", *LATER_4)), (4, LATER_4)])
 def test_a_format_2_3_or_4_recording_loads_with_the_later_fields_zero(tmp_path, fmt, later):
     # format 2 (before the shields field), 3 (before the walk phase and the hits to come) and 4 (before
-    # the firebat's next flame; issue 26): the battle's first 28, 29 or 31 fields
+    # the firebat's next flame and the dragoon's flying shot; issue 26): the battle's first 28, 29 or 31 fields
     n_fields = (record.FORMAT_2_FIELDS, record.FORMAT_3_FIELDS, record.FORMAT_4_FIELDS)[fmt - 2]
     rec = record.record_scripted(GameSettings("3v3", time_limit=60, latency=0), "focus_fire", "builtin", seed=2, game=0)
     path = tmp_path / "old.npz"

@@ -18,7 +18,7 @@ from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_arr
 from starcraft_rl.sim.settings import GameSettings, ScenarioError, parse_armies, scenario_name
 from starcraft_rl.sim.units import COMBAT, UNIT_TYPES, unit_table
 
-PLAYING = ("marine", "firebat", "zergling", "hydralisk", "zealot")
+PLAYING = ("marine", "firebat", "zergling", "hydralisk", "zealot", "dragoon")
 TABLE = unit_table(PLAYING)
 ID = {name: k for k, name in enumerate(PLAYING)}
 ARENA = 3000.0
@@ -36,8 +36,8 @@ def test_the_rows_carry_the_combat_numbers():
         assert (r[U.SIZE], r[U.DAMAGE_TYPE]) == (SIZES[c["size"]], DAMAGE_TYPES[c["damage_type"]])
     # BWAPI UnitType.cpp unitDimensions (left, up, right, down) and the attack timing of the iscript
     boxes = {"marine": (8, 9, 8, 10), "firebat": (11, 7, 11, 14), "zergling": (8, 4, 7, 11), "hydralisk": (10, 10, 10, 12),
-             "zealot": (11, 5, 11, 13)}
-    shot = {"marine": (2, 0, 6), "firebat": (0, 0, 9), "zergling": (1, 1, 3), "hydralisk": (4, 0, 2), "zealot": (3, 2, 4)}
+             "zealot": (11, 5, 11, 13), "dragoon": (15, 15, 16, 16)}
+    shot = {"marine": (2, 0, 6), "firebat": (0, 0, 9), "zergling": (1, 1, 3), "hydralisk": (4, 0, 2), "zealot": (3, 2, 4), "dragoon": (7, 1, 1)}
     for name in PLAYING:
         r = TABLE[ID[name]]
         assert tuple(r[[U.BOX_LEFT, U.BOX_UP, U.BOX_RIGHT, U.BOX_DOWN]]) == boxes[name]
@@ -53,6 +53,7 @@ CYCLES = {  # px a frame from the first frame of a walk (docs/unit-types.md sect
     "zergling": [8, 9, 5, 6, 7, 2, 2],
     "hydralisk": [2, 2, 6, 6, 6, 2, 2],
     "zealot": [4],
+    "dragoon": [6, 8, 8, 2, 2, 6, 6, 4],
 }
 
 
@@ -233,6 +234,63 @@ def test_flames_made_before_the_firebat_dies_still_land():
     assert (u[2, B.HP], u[3, B.HP]) == (21.0 + 3 * 4.0 / 256.0, 32.0)
 
 
+# --- the dragoon's flying shot ----------------------------------------------------------------------
+def shot_field(distance: float):
+    """A blue dragoon (row 0) at (500, 500) facing east, ordered to attack a red marine (row 1) standing
+    ``distance`` px east of it, centre to centre."""
+    u = B.place_units([(500.0, 500.0)], [(500.0 + distance, 500.0)], TABLE, blue_heading=0.0, red_heading=np.pi,
+                      types=[ID["dragoon"], ID["marine"]])
+    reach, dist = np.zeros((2, 2)), np.zeros((2, 2))
+    update_geometry(u, TABLE, reach, dist)
+    assert reach[0, 1] == 1.0
+    u[0, B.ORDER], u[0, B.ORDER_TARGET] = B.ORDER_ATTACK, 1
+    return u, B.empty_events(2), reach, dist, new_state(0, 0, SIM_STREAM)
+
+
+@pytest.mark.parametrize("distance, flight", [(150.0, 10), (60.0, 6)])
+def test_the_dragoons_shot_flies_to_its_target(distance, flight):
+    """By hand: the shot leaves at frame 7 of a first attack; the bullet's speed is 850 k / 256 px in
+    its k-th frame (top 17067 / 256, not reached here), and it arrives in the frame its speed reaches
+    the distance left: after n frames with 850 n (n + 1) / 2 / 256 >= the distance (150 px: n = 10,
+    since 45 x 850 / 256 = 149.4; 60 px: n = 6). It moves first in the shot's frame, so the hit lands
+    at the start of tick 7 + n: 20 explosive on a small marine, 10."""
+    u, ev, reach, dist, rng = shot_field(distance)
+    shots, hp = [], []
+    for k in range(7 + flight + 2):
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        if ev[0, B.SHOTS] > 0:
+            shots.append(k)
+        hp.append(u[1, B.HP])
+    assert shots == [7]
+    assert hp[7 + flight - 1] == 40.0 and hp[7 + flight] == 30.0
+
+
+def test_an_order_before_the_dragoons_shot_cancels_it():
+    u, ev, reach, dist, rng = shot_field(150.0)
+    for k in range(30):
+        if k == 6:  # one frame before attackwith: the dragoon's script has no nobrk
+            u[0, B.ORDER] = B.ORDER_STOP
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        assert ev[0, B.SHOTS] == 0
+    assert u[1, B.HP] == 40.0 and u[0, B.BULLET_TARGET] == -1.0
+
+
+def test_a_dragoons_shot_lands_after_the_dragoon_dies_and_follows_a_walking_target():
+    u, ev, reach, dist, rng = shot_field(150.0)
+    for k in range(8):  # the shot leaves in tick 7
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+    u[0, B.HP], u[0, B.SHIELDS], u[0, B.ALIVE] = 0.0, 0.0, 0.0  # the dragoon is gone; its bullet flies on
+    u[1, B.ORDER], u[1, B.ORDER_X], u[1, B.ORDER_Y] = B.ORDER_MOVE, 2000.0, 500.0  # the marine walks away
+    landed = None
+    for k in range(8, 30):
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        if landed is None and u[1, B.HP] < 40.0:
+            landed = k
+    # the bullet follows: it lands on the marine, who has walked away from the point it was fired at;
+    # its 10th step (10 x 850 / 256 = 33.2 px) covers the 0.6 px left and the marine's few steps since
+    assert u[1, B.HP] == 30.0 and landed == 7 + 10 and u[1, B.X] > 650.0 + 8.0
+
+
 # --- scenarios of mixed armies ---------------------------------------------------------------------
 @pytest.mark.parametrize("name, blue, red", [
     ("3v3", ("marine",) * 3, ("marine",) * 3),
@@ -247,11 +305,10 @@ def test_a_scenario_name_spells_each_army(name, blue, red):
 
 @pytest.mark.parametrize("name, message", [
     ("3marine_vs_3marine", "write it 3v3"),
-    ("1zealot+3marine_vs_1zergling", "in the order marine, firebat, zergling, hydralisk, zealot"),
+    ("1zealot+3marine_vs_1zergling", "in the order marine, firebat, zergling, hydralisk, zealot, dragoon"),
     ("1marine+2marine_vs_1zergling", "list each unit once"),
     ("3marines_vs_1zealot", "unknown unit 'marines'"),
     ("3vulture_vs_3marine", "the vulture does not play yet"),
-    ("3dragoon_vs_3marine", "the dragoon does not play yet"),
     ("0marine_vs_1zealot", "a count of 1 or more"),
     ("65zergling_vs_1marine", "1 to 64 units"),
     ("3marine-vs-1zealot", "unknown scenario"),

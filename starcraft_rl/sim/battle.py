@@ -66,7 +66,8 @@ ORDER_X = 13  # point, for ORDER_MOVE
 ORDER_Y = 14
 SHOT_TARGET = 15  # target of the last shot, fired without moving since (a repeat is faster); -1 none
 BULLET_TARGET = 16  # target of the bullet in flight; -1 none
-BULLET_TIMER = 17  # frames until it lands
+BULLET_TIMER = 17  # frames until it lands; a flying shot (units.FLIGHT_TOP): BULLET_DELAY at the shot, then
+# BULLET_DELAY + 1 while it flies (it lands when it reaches its target: rules._fly, BULLET_X/Y below)
 IN_RANGE = 18  # 1.0 if the unit stands for its attack: its target was in weapon range this frame
 # (timing=engine: at its last order frame, or an attack is under way)
 # timing=engine only (rules.py; all 0 under timing=frame, the rules of run identity formats 1 and 2)
@@ -83,7 +84,10 @@ SHIELDS = 28  # shield points (protoss; 0 for every other unit), whole or in 1/2
 WALK_PHASE = 29  # the frame of the walk cycle the unit's next step takes (units.WALK_*); 0 when it stood
 HITS_LEFT = 30  # hits of the attack under way still to come, HIT_GAP apart (the zealot's second blade)
 HIT_NEXT = 31  # the attack's next hit, from 0: the firebat's flame k lands units.SHIFT_0 + k px ahead of it
-N_FIELDS = 32
+BULLET_X = 32  # a flying shot's position (the dragoon's: units.FLIGHT_TOP), and its speed in 1/256 px a frame
+BULLET_Y = 33
+BULLET_SPEED = 34
+N_FIELDS = 35
 
 BLUE = 0
 RED = 1

@@ -42,8 +42,11 @@ import numpy as np
 from starcraft_rl.sim.battle import (
     ALIVE,
     BLUE,
+    BULLET_SPEED,
     BULLET_TARGET,
     BULLET_TIMER,
+    BULLET_X,
+    BULLET_Y,
     COOLDOWN,
     DEALT,
     DEST_X,
@@ -113,6 +116,8 @@ from starcraft_rl.sim.units import (
     ENGINE_FIRST_SHOT,
     ENGINE_REPEAT_SHOT,
     FIRST_ATTACK_DELAY,
+    FLIGHT_ACCEL,
+    FLIGHT_TOP,
     HIT_GAP,
     HITS,
     HP_MAX,
@@ -371,15 +376,21 @@ def land_bullets(u, ev, table) -> int:
     A type with splash (the firebat, ``SPLASH_OUTER``) lands each of its hits as a flame at a point
     ahead of it (``_land_flame``), whether its target lives or not; the flames not yet made when the
     firebat or its target dies are dropped (``_drop_unmade_flames``).
+
+    A flying shot (the dragoon's, ``FLIGHT_TOP``) lands when it reaches its target (``_fly``).
     """
     n = u.shape[0]
     changed = 0
     for i in range(n):
         if u[i, BULLET_TARGET] < 0.0:
             continue
-        u[i, BULLET_TIMER] -= 1.0
-        if u[i, BULLET_TIMER] > 0.0:
-            continue
+        if table[int(u[i, TYPE]), FLIGHT_TOP] > 0.0:
+            if not _fly(u, table, i, int(u[i, TYPE])):
+                continue
+        else:
+            u[i, BULLET_TIMER] -= 1.0
+            if u[i, BULLET_TIMER] > 0.0:
+                continue
         j = int(u[i, BULLET_TARGET])
         u[i, BULLET_TARGET] = -1.0
         t, s = int(u[i, TYPE]), int(u[j, TYPE])
@@ -433,6 +444,31 @@ def land_bullets(u, ev, table) -> int:
             if splashes(table):
                 _drop_unmade_flames(u, table, j)
     return changed
+
+
+@inline_kernel
+def _fly(u, table, i: int, t: int) -> bool:
+    """One frame of unit i's (type t) flying shot; True if it reaches its target now. The bullet follows
+    its target (weapons.dat's "follow target": each frame it heads for the target's centre, OpenBW
+    ``bullet_state_follow``, l. 14274-14281): its speed grows by ``FLIGHT_ACCEL`` up to ``FLIGHT_TOP``
+    (1/256 px a frame, the bullet's flingy.dat; ``update_current_speed``, l. 8741-8745), and it arrives in
+    the frame its speed reaches the distance left (l. 8783-8786). It moves first in the frame it is made
+    (this tick's first call stands for the shot's frame, as a marine's hit made in its shot's frame
+    lands at the next tick's start). A target that died meanwhile is still flown to: the hit is then
+    wasted (``land_bullets``)."""
+    j = int(u[i, BULLET_TARGET])
+    speed = min(u[i, BULLET_SPEED] + table[t, FLIGHT_ACCEL], table[t, FLIGHT_TOP])
+    u[i, BULLET_SPEED] = speed
+    dx, dy = u[j, X] - u[i, BULLET_X], u[j, Y] - u[i, BULLET_Y]
+    d = math.sqrt(dx * dx + dy * dy)
+    step = speed / FP
+    if step >= d:
+        u[i, BULLET_X], u[i, BULLET_Y] = u[j, X], u[j, Y]
+        return True
+    u[i, BULLET_X] += dx / d * step
+    u[i, BULLET_Y] += dy / d * step
+    u[i, BULLET_TIMER] = table[t, BULLET_DELAY] + 1.0  # in flight (battle.BULLET_TIMER)
+    return False
 
 
 @inline_kernel
@@ -563,6 +599,8 @@ def _launch(u, ev, table, i: int, j: int, t: int) -> None:
     u[i, LOCK] = table[t, MOVE_LOCK]
     u[i, BULLET_TARGET] = j
     u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
+    if table[t, FLIGHT_TOP] > 0.0:  # a flying shot starts at the shooter's centre, at rest (_fly)
+        u[i, BULLET_X], u[i, BULLET_Y], u[i, BULLET_SPEED] = u[i, X], u[i, Y], 0.0
     if table[t, HIT_GAP] > 0.0:
         u[i, HITS_LEFT] = table[t, HITS]  # land_bullets deals them one by one
         u[i, HIT_NEXT] = 0.0
@@ -1059,6 +1097,8 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
         return 0
     for i in range(u.shape[0]):
         if u[i, BULLET_TARGET] >= 0.0:
+            if table[int(u[i, TYPE]), FLIGHT_TOP] > 0.0:  # a flying shot: its landing is not foreseen
+                return 0
             k = min(k, _steps_while_positive(u[i, BULLET_TIMER]) - 1)
             if k <= 0:
                 return 0

@@ -7,9 +7,8 @@ movement are read from the game's iscript and flingy.dat (docs/unit-types.md: wh
 from and how a frame is counted).
 
 Which types play: the rows of ``UNIT_TYPES`` (``settings.PLAYABLE``, the scenario names' spelling).
-The vulture (it moves by flingy physics, with acceleration) and the dragoon (its shot flies) need
-rules the tick does not have yet; their combat numbers are in ``COMBAT`` and the damage table tests
-them.
+The vulture (it moves by flingy physics, with acceleration) needs a rule the tick does not have
+yet; its combat numbers are in ``COMBAT`` and the damage table tests them.
 """
 
 from __future__ import annotations
@@ -60,8 +59,12 @@ SPLASH_MEDIUM = 29
 SPLASH_OUTER = 30
 SHIFT_0 = 31  # SHIFT_0 .. SHIFT_0 + MAX_HITS - 1: px ahead of the attacker of hit k's point
 MAX_HITS = 3
+# a flying shot (the dragoon's Phase Disruptor, rules._fly): the bullet's flingy.dat acceleration and top
+# speed, 1/256 px a frame; FLIGHT_TOP 0: the shot does not fly (it lands BULLET_DELAY frames on)
+FLIGHT_ACCEL = SHIFT_0 + MAX_HITS
+FLIGHT_TOP = FLIGHT_ACCEL + 1
 # walking: px moved in each frame of the walk cycle (the iscript's Walking "move" opcodes, one a frame)
-WALK_LEN = SHIFT_0 + MAX_HITS  # frames in the cycle
+WALK_LEN = FLIGHT_TOP + 1  # frames in the cycle
 WALK_0 = WALK_LEN + 1  # WALK_0 .. WALK_0 + MAX_WALK - 1: the steps
 MAX_WALK = 8
 N_DATA_FIELDS = WALK_0 + MAX_WALK
@@ -119,6 +122,8 @@ MARINE = {
     "shift_0": 0.0,
     "shift_1": 0.0,
     "shift_2": 0.0,
+    "flight_accel": 0.0,  # the Gauss Rifle's bullet appears at its target: no flight
+    "flight_top": 0.0,
     # the marine's Walking script moves 4 px in each of its 8 frames (iscript @0x71b6)
     "walk": (4.0,),
 }
@@ -203,7 +208,29 @@ FIREBAT = _iscript_mover(
     walk=(4.0,),  # FirebatWalking: move 4 in each of its 8 frames
 )
 
-UNIT_TYPES: dict[str, dict] = {"marine": MARINE, "firebat": FIREBAT, "zergling": ZERGLING, "hydralisk": HYDRALISK, "zealot": ZEALOT}
+# The dragoon: its Phase Disruptor's bullet follows its target (weapons.dat behaviour 1, flingy 159:
+# top speed 17067, acceleration 850, in 1/256 px a frame; ICE's copy, docs/unit-types.md section 3),
+# made at the dragoon's centre (forward and upward offsets 0) by ``attackwith`` at frame 7 of a first
+# attack and frame 1 of a repeat (iscript 153: GndAttkInit's six frames, then GndAttkRpt's two). Its
+# script has no nobrk: as for every type here, a new order before the shot cancels it.
+DRAGOON = _iscript_mover(
+    hp_max=100.0, armor=1.0, damage=20.0, cooldown=30.0, weapon_range=128.0,
+    box_left=15.0, box_up=15.0, box_right=16.0, box_down=16.0,
+    turn_rate=40.0 * _TURN, attack_angle=128.0 * _TURN,  # Phase Disruptor: 128/256, a half turn
+    bullet_delay=1.0,  # the shot's tick marker (battle.BULLET_TIMER); it lands when it reaches its target
+    move_lock=1.0,  # gotorepeatattk one frame after attackwith
+    acquisition_range=128.0, sight_range=256.0,  # units.dat 0 tiles, raised to the weapon's 4
+    engine_first_shot=7.0, engine_repeat_shot=1.0,
+    shields_max=80.0, size=float(SIZES["large"]), damage_type=float(DAMAGE_TYPES["explosive"]), hits=1.0,
+    hp_regen=0.0, order_on_ready=0.0, hit_gap=0.0,
+    flight_accel=850.0, flight_top=17067.0,
+    # DragoonWalking: move 4, 6, 8, 8, 2, 2, 6, 6, loop (iscript.lua 9331-9357); as for the zergling, a
+    # walk's first frame runs the script past its first move, so a cycle moves:
+    walk=(6.0, 8.0, 8.0, 2.0, 2.0, 6.0, 6.0, 4.0),
+)
+
+UNIT_TYPES: dict[str, dict] = {"marine": MARINE, "firebat": FIREBAT, "zergling": ZERGLING, "hydralisk": HYDRALISK,
+                               "zealot": ZEALOT, "dragoon": DRAGOON}
 """the types that play, in the order of settings.UNIT_NAMES"""
 _FIELD_ORDER = [k for k in MARINE if k != "walk"]
 assert len(_FIELD_ORDER) == WALK_LEN

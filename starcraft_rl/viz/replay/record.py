@@ -44,8 +44,8 @@ from starcraft_rl.sim.settings import FRAMES_PER_SECOND, GameSettings
 from starcraft_rl.sim.units import BULLET_DELAY
 
 FORMAT = 5
-"""5: the battle's ``hit_next`` field (the firebat's flames); a format 4 recording (31 fields) is read
-with it zero. 4: the battle's ``walk_phase`` and ``hits_left`` fields and the header's ``scenario.types``
+"""5: the battle's ``hit_next`` field (the firebat's flames) and ``bullet_x``, ``bullet_y`` and
+``bullet_speed`` (the dragoon's flying shot); a format 4 recording (31 fields) is read with them zero. 4: the battle's ``walk_phase`` and ``hits_left`` fields and the header's ``scenario.types``
 (other unit types than the marine, issue 26); a format 3 recording (29 fields, marines only) is read
 with them zero. 3: the battle's ``shields`` field (issue 26). 2: the battle's fields of ``timing=engine`` (order and
 chase timers, chase destination, the order last seen, the unit list's rank) and the header's
@@ -57,7 +57,7 @@ FIELD_NAMES = (
     "x", "y", "hx", "hy", "hp", "alive", "team", "type", "cooldown", "windup", "lock", "order",
     "order_target", "order_x", "order_y", "shot_target", "bullet_target", "bullet_timer", "in_range",
     "order_timer", "move_timer", "dest_x", "dest_y", "seen_order", "seen_target", "seen_x", "seen_y", "list_rank",
-    "shields", "walk_phase", "hits_left", "hit_next",
+    "shields", "walk_phase", "hits_left", "hit_next", "bullet_x", "bullet_y", "bullet_speed",
 )
 FORMAT_1_FIELDS = 19
 FORMAT_2_FIELDS = 28
@@ -242,7 +242,8 @@ def load(path: str | Path) -> Recording:
         header = {**header, "timing": "frame", "fields": list(FIELD_NAMES),
                   "scenario": {**header.get("scenario", {}), "formation": "line"}}
     elif battle.ndim == 3 and battle.shape[2] == {2: FORMAT_2_FIELDS, 3: FORMAT_3_FIELDS, 4: FORMAT_4_FIELDS}.get(header["format"]):
-        # formats 2 and 3, marines only: no shields, walk phase or hits to come; format 4: no firebat (FORMAT)
+        # formats 2 and 3, marines only: no shields, walk phase or hits to come; format 4: no firebat or
+        # dragoon (FORMAT)
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - battle.shape[2],))], axis=2)
         header = {**header, "fields": list(FIELD_NAMES)}
     try:
