@@ -30,6 +30,8 @@ FIGURE = "unit-types.png"
 FILES = ("table.md", "table.csv", "calibration.csv", "runs.csv", FIGURE)
 MADE_BY = "`scrl unit-types` (`make unit-types`)"
 SCRIPT_COLUMNS = ("builtin", "focus_fire", "no_overkill", "kiter")
+FIGURE_COLUMNS = 3
+"""panels a row of the figure"""
 
 
 @dataclass(frozen=True)
@@ -265,8 +267,13 @@ def write_figure(study: Study, runs: Sequence, path: Path) -> None:
     from matplotlib.figure import Figure
 
     armies = list(study.armies)
-    fig = Figure(figsize=(3.6 * max(len(armies), 1) + 0.6, 3.6), layout="constrained")
-    axes = fig.subplots(1, max(len(armies), 1), sharey=True, squeeze=False)[0]
+    cols = min(max(len(armies), 1), FIGURE_COLUMNS)
+    rows = -(-max(len(armies), 1) // cols)
+    fig = Figure(figsize=(3.6 * cols + 0.6, 3.2 * rows + 0.4), layout="constrained")
+    grid = fig.subplots(rows, cols, sharey=True, squeeze=False)
+    axes = list(grid.flat)
+    for ax in axes[len(armies):]:
+        ax.set_axis_off()
     block = block_size(study.games)
     for ax, army in zip(axes, armies):
         for (kind, algo), (colour, style) in LINE_STYLES.items():
@@ -287,8 +294,9 @@ def write_figure(study: Study, runs: Sequence, path: Path) -> None:
         ax.set_xlim(left=0)
         ax.grid(True, alpha=0.3)
         ax.xaxis.set_major_formatter(lambda x, _: f"{x / 1000:g}k" if x >= 1000 else f"{x:g}")
-    axes[0].set_ylabel(f"win ratio per {block}-game block")
-    axes[-1].legend(loc="best", fontsize=7, framealpha=0.8)
+    for row in grid:
+        row[0].set_ylabel(f"win ratio per {block}-game block")
+    axes[len(armies) - 1].legend(loc="best", fontsize=7, framealpha=0.8)
     fig.suptitle("Marines against builtin armies of other types: learners (mean over seeds) and scripts",
                  fontsize=11)
     fig.savefig(path, dpi=130)
