@@ -4,14 +4,17 @@ A config's ``check()`` (config.py) checks values only; what needs the file syste
 exist, a folder or file that must be writable) is checked here, by each command's own entry
 function (``check_paths`` in run/train.py, run/evaluate.py, report/, viz/inspect.py, viz/replay/),
 which ``scrl`` calls before Hydra runs and the plain function calls again. A problem is a
-``UsageError`` (one line naming the key, the value and what is allowed).
+``UsageError`` (one line naming the key, the value and what is allowed). ``written_together`` is how
+the reports write a set of files: all of them or none.
 """
 
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -79,3 +82,23 @@ def image_suffixes() -> tuple[str, ...]:
 def replay_suffixes() -> tuple[str, ...]:
     """What ``scrl replay out=`` writes: a rendered replay, or the recording alone."""
     return (*RENDER_FORMATS, RECORDING_SUFFIX)
+
+
+@contextmanager
+def written_together(out: Path, prefix: str) -> Iterator[Path]:
+    """A temporary folder inside ``out`` (made if missing) to write a set of files into; when the block
+    ends without an error, each file written there replaces its namesake in ``out``, all of them at once
+    for a Ctrl-C (which waits for the whole set), so a failure leaves the old files and no mix of old
+    and new. The temporary folder is removed either way."""
+    from starcraft_rl import interrupt
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=prefix, dir=out))
+    try:
+        yield staging
+        with interrupt.deferred():
+            for path in sorted(staging.iterdir()):
+                os.replace(path, out / path.name)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)

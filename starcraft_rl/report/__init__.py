@@ -22,15 +22,13 @@ refused).
 from __future__ import annotations
 
 import os
-import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
 from rich.markup import escape
 
-from starcraft_rl import interrupt
 from starcraft_rl.config import UsageError
+from starcraft_rl.paths import written_together
 from starcraft_rl.report import figures, stats, table2
 from starcraft_rl.report.runs import RunRecord, load_runs
 from starcraft_rl.run import layout
@@ -234,10 +232,8 @@ def report(runs: str, out: str, games: int | None = None, beside: str | None = N
             f"Fewer than {stats.WINDOW} games in some runs of {', '.join(short)}: their win ratio is over all their games."
         )
 
-    out_dir.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=".report-", dir=out_dir))
-    try:
-        names = [f.file for f in figures.FIGURES] + ["table2.csv", "table2.md"]
+    names = [f.file for f in figures.FIGURES] + ["table2.csv", "table2.md"]
+    with written_together(out_dir, ".report-") as staging:
         figures.write_figures(
             bands,
             {k: v.mean for k, v in paper.items()},
@@ -255,11 +251,6 @@ def report(runs: str, out: str, games: int | None = None, beside: str | None = N
             notes,
             unfinished,
         )
-        with interrupt.deferred():  # a Ctrl-C waits for the whole set: no mix of old and new files
-            for name in names:
-                os.replace(staging / name, out_dir / name)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
 
     console.print(table2.rich_table(rows, console.width))
     if missing:

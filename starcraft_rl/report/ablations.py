@@ -10,16 +10,14 @@ from __future__ import annotations
 
 import csv
 import math
-import os
 import shutil
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl import interrupt
+from starcraft_rl.paths import written_together
 from starcraft_rl.report.stats import WINDOW, Difference, welch_difference
 from starcraft_rl.run import layout
 
@@ -234,21 +232,12 @@ def write_outputs(cells: Sequence[Cell], runs: Sequence, out: Path, games: int, 
     moved into place, so a failure leaves the old files). Returns the rows and the unfinished runs."""
     results, missing = collect(runs)
     rows = table_rows(cells, results)
-    out.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=".ablations-", dir=out))
-    try:
+    with written_together(out, ".ablations-") as staging:
         write_runs_csv(results, staging / "runs.csv")
         write_table_csv(rows, staging / "table.csv")
         write_table_md(rows, staging / "table.md", games, seeds, opponent, missing, wall_time)
         write_figure(rows, staging / FIGURE)
-        names = ["runs.csv", "table.csv", "table.md", FIGURE]
         for extra in map(Path, beside):
             if extra.is_file():
                 shutil.copyfile(extra, staging / extra.name)
-                names.append(extra.name)
-        with interrupt.deferred():  # a Ctrl-C waits for the whole set: no mix of old and new files
-            for name in names:
-                os.replace(staging / name, out / name)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
     return rows, missing

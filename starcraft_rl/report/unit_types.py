@@ -9,16 +9,14 @@ from __future__ import annotations
 
 import csv
 import math
-import os
 import shutil
-import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from starcraft_rl import interrupt
+from starcraft_rl.paths import written_together
 from starcraft_rl.report.ablations import read_last_window
 from starcraft_rl.report.stats import WINDOW, block_size, block_win_ratios, mean_band, stack_blocks
 from starcraft_rl.run import layout
@@ -309,22 +307,13 @@ def write_outputs(study: Study, runs: Sequence, out: Path, beside: Sequence[Path
     not finished (left out)."""
     results, missing = collect(runs)
     rows = table_rows(study, results)
-    out.mkdir(parents=True, exist_ok=True)
-    staging = Path(tempfile.mkdtemp(prefix=".unit-types-", dir=out))
-    try:
+    with written_together(out, ".unit-types-") as staging:
         write_table_md(study, rows, staging / "table.md", missing, wall_time)
         write_table_csv(rows, staging / "table.csv")
         write_calibration_csv(study.calibration, staging / "calibration.csv")
         write_runs_csv(results, staging / "runs.csv")
         write_figure(study, runs, staging / FIGURE)
-        names = list(FILES)
         for extra in map(Path, beside):
             if extra.is_file():
                 shutil.copyfile(extra, staging / extra.name)
-                names.append(extra.name)
-        with interrupt.deferred():  # a Ctrl-C waits for the whole set: no mix of old and new files
-            for name in names:
-                os.replace(staging / name, out / name)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
     return missing

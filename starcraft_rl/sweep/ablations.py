@@ -50,7 +50,7 @@ from starcraft_rl.sweep.display import STATUS_EVERY_S, fmt_seconds, print_runs
 from starcraft_rl.sweep.experiments import Experiment, load_experiments
 from starcraft_rl.sweep.plan import FolderLock, FolderState, Run, default_trainer, folder_state, refuse_others
 from starcraft_rl.sweep.pool import GRACE_S, Start, TrainProcess
-from starcraft_rl.sweep.study import SITTINGS, train_runs, wall_time
+from starcraft_rl.sweep.study import SITTINGS, study_folders, train_runs, wall_time
 
 BASE_EXPERIMENTS = ABLATION_EXPERIMENTS
 ALL_EXPERIMENTS = ABLATION_ALL
@@ -64,8 +64,6 @@ PUBLISHED_OUT = Path("results/ablations")
 """the table, the figure and runs.csv of the published settings"""
 PUBLISHED_RUNS = Path("outputs/ablations/runs")
 """the run folders of the published settings (outputs/ is git-ignored: ~120 games.csv files)"""
-RESULTS = Path("results")
-"""no runs folder may lie inside it"""
 DEFAULT = report.BASELINE
 """the name of the baseline: today's defaults, no override"""
 FIGURE = report.FIGURE
@@ -296,26 +294,8 @@ def prepare(
                        [e for e in ALL_EXPERIMENTS if e in cfg.experiments])
     published = (cfg.games == PUBLISHED_GAMES and cfg.seeds == PUBLISHED_SEEDS
                  and set(names) == set(by_name) and len(experiments) == len(ALL_EXPERIMENTS))
-    if cfg.out is not None:
-        out = Path(cfg.out)
-    elif published:
-        out = PUBLISHED_OUT
-    else:
-        out = Path("outputs") / f"ablations_{cfg.games}games_{cfg.seeds}seeds"
-    if cfg.runs is not None:
-        runs_root = Path(cfg.runs)
-    elif cfg.games == PUBLISHED_GAMES and cfg.out is None:
-        runs_root = PUBLISHED_RUNS  # the same runs, whatever subset of them is asked for
-    else:
-        runs_root = out / "runs"
-    if runs_root.resolve().is_relative_to(RESULTS.resolve()):
-        raise UsageError(f"runs={runs_root}: the run folders do not go inside {RESULTS}/ (too big to "
-                         "publish); choose a folder elsewhere, e.g. under outputs/")
-    try:
-        layout.check_output_folder("out", out)
-        layout.check_output_folder("runs", runs_root)
-    except ValueError as e:
-        raise UsageError(str(e)) from None
+    out, runs_root = study_folders(cfg.out, cfg.runs, published, cfg.games == PUBLISHED_GAMES, PUBLISHED_OUT,
+                                   PUBLISHED_RUNS, Path("outputs") / f"ablations_{cfg.games}games_{cfg.seeds}seeds")
     chosen = [by_name[n] for n in names]
     trainer = tuple(trainer) if trainer is not None else default_trainer()
     try:

@@ -11,6 +11,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.markup import escape
 
+from starcraft_rl.config import UsageError
+from starcraft_rl.run import layout
 from starcraft_rl.sweep.display import Tracker, fmt_seconds, make_display
 from starcraft_rl.sweep.plan import FolderState, Run
 from starcraft_rl.sweep.pool import Start, StopSignals, execute
@@ -18,6 +20,33 @@ from starcraft_rl.sweep.sittings import Sitting, SittingLog, now_utc, outcome_co
 
 SITTINGS = "sweep.json"
 """a runs root's sittings log (sweep/sittings.py)"""
+RESULTS = Path("results")
+"""no study's runs folder may lie inside it"""
+
+
+def study_folders(out: str | None, runs: str | None, published: bool, published_games: bool,
+                  published_out: Path, published_runs: Path, other_out: Path) -> tuple[Path, Path]:
+    """(tables folder, runs root) of a study: ``out=`` if given, else ``published_out`` for the published
+    settings (``published``) and ``other_out`` for any others; ``runs=`` if given, else ``published_runs``
+    when the runs are the published ones (``published_games``) and no ``out=`` is given (a partial study
+    reuses the full one's runs), else ``<out>/runs``. The run folders are too big to publish: a runs root
+    inside results/ is refused, as is a folder that cannot be written (UsageError, one line)."""
+    out_dir = Path(out) if out is not None else (published_out if published else other_out)
+    if runs is not None:
+        root = Path(runs)
+    elif published_games and out is None:
+        root = published_runs
+    else:
+        root = out_dir / "runs"
+    if root.resolve().is_relative_to(RESULTS.resolve()):
+        raise UsageError(f"runs={root}: the run folders do not go inside {RESULTS}/ (too big to publish); "
+                         "choose a folder elsewhere, e.g. under outputs/")
+    try:
+        layout.check_output_folder("out", out_dir)
+        layout.check_output_folder("runs", root)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    return out_dir, root
 
 
 def wall_time(runs_root: Path) -> float | None:

@@ -51,7 +51,7 @@ from starcraft_rl.sweep.display import STATUS_EVERY_S, fmt_seconds, print_runs
 from starcraft_rl.sweep.experiments import load_experiments
 from starcraft_rl.sweep.plan import FolderLock, FolderState, Run, default_trainer, folder_state, refuse_others
 from starcraft_rl.sweep.pool import GRACE_S, Start, TrainProcess
-from starcraft_rl.sweep.study import SITTINGS, train_runs, wall_time
+from starcraft_rl.sweep.study import SITTINGS, study_folders, train_runs, wall_time
 
 OPPONENT = "builtin"
 """the armies' player, and the calibration's both sides"""
@@ -68,7 +68,6 @@ PRECISION = "float64"
 """every training run's algo.precision: the published runs' (and the carried networks')"""
 PUBLISHED_OUT = Path("results/unit-types")
 PUBLISHED_RUNS = Path("outputs/unit-types/runs")
-RESULTS = Path("results")
 
 
 # ---------------------------------------------------------------- 1. the calibration
@@ -171,26 +170,8 @@ def prepare(cfg: UnitTypesConfig) -> Setup:
     """Check what the config names (before any game); UsageError in one line otherwise."""
     cfg.check()
     enemies = tuple(UNIT_TYPE_ENEMIES if cfg.enemies is None else [e for e in UNIT_TYPE_ENEMIES if e in cfg.enemies])
-    if cfg.out is not None:
-        out = Path(cfg.out)
-    elif cfg.published:
-        out = PUBLISHED_OUT
-    else:
-        out = Path("outputs") / f"unit-types_{cfg.games}games_{cfg.seeds}seeds"
-    if cfg.runs is not None:
-        runs_root = Path(cfg.runs)
-    elif cfg.games == UnitTypesConfig.games and cfg.out is None:
-        runs_root = PUBLISHED_RUNS  # the same runs, whatever subset of the enemies is asked for
-    else:
-        runs_root = out / "runs"
-    if runs_root.resolve().is_relative_to(RESULTS.resolve()):
-        raise UsageError(f"runs={runs_root}: the run folders do not go inside {RESULTS}/ (too big to publish); "
-                         "choose a folder elsewhere, e.g. under outputs/")
-    try:
-        layout.check_output_folder("out", out)
-        layout.check_output_folder("runs", runs_root)
-    except ValueError as e:
-        raise UsageError(str(e)) from None
+    out, runs_root = study_folders(cfg.out, cfg.runs, cfg.published, cfg.games == UnitTypesConfig.games, PUBLISHED_OUT,
+                                   PUBLISHED_RUNS, Path("outputs") / f"unit-types_{cfg.games}games_{cfg.seeds}seeds")
     start = Path(cfg.start)
     check_start(start)
     workers = cfg.workers if cfg.workers is not None else os.cpu_count() or 1
