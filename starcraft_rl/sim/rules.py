@@ -187,13 +187,20 @@ SHIELD_REGEN = 7
 
 
 @inline_kernel
+def any_type_has(table, column: int) -> bool:
+    """Whether a unit type of ``table`` has a positive ``column``: the rules a game's types need at all
+    (a marine battle skips the others)."""
+    for t in range(table.shape[0]):
+        if table[t, column] > 0.0:
+            return True
+    return False
+
+
+@inline_kernel
 def regenerates(table) -> bool:
     """Whether any unit type of ``table`` regenerates (shields, or zerg hit points); marines do not,
     so a marine battle skips ``regenerate``."""
-    for t in range(table.shape[0]):
-        if table[t, SHIELDS_MAX] > 0.0 or table[t, HP_REGEN] > 0.0:
-            return True
-    return False
+    return any_type_has(table, SHIELDS_MAX) or any_type_has(table, HP_REGEN)
 
 
 @inline_kernel
@@ -229,10 +236,7 @@ def regenerate(u, table) -> int:
 @inline_kernel
 def orders_on_ready(table) -> bool:
     """Whether a unit type of ``table`` has the zergling's rule (ORDER_ON_READY); marines do not."""
-    for t in range(table.shape[0]):
-        if table[t, ORDER_ON_READY] > 0.0:
-            return True
-    return False
+    return any_type_has(table, ORDER_ON_READY)
 
 
 @inline_kernel
@@ -474,10 +478,7 @@ def _fly(u, table, i: int, t: int) -> bool:
 @inline_kernel
 def splashes(table) -> bool:
     """Whether a unit type of ``table`` has splash hits (the firebat's flames); marines do not."""
-    for t in range(table.shape[0]):
-        if table[t, SPLASH_OUTER] > 0.0:
-            return True
-    return False
+    return any_type_has(table, SPLASH_OUTER)
 
 
 @inline_kernel
