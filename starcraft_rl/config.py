@@ -78,8 +78,8 @@ MAX_PASSES = 1000
 MAX_FPS = 1000.0
 MAX_RECORDING_BYTES = 2 * 2**30
 """a replay keeps every frame in memory: (time_limit + 1) x units x RECORDED_NUMBERS numbers of 8 bytes"""
-RECORDED_NUMBERS = 42
-"""numbers a recording keeps per unit and frame: the battle matrix's 35 columns and the events' 7
+RECORDED_NUMBERS = 45
+"""numbers a recording keeps per unit and frame: the battle matrix's 38 columns and the events' 7
 (sim/battle.py N_FIELDS + N_EVENTS; tests/test_replay.py holds the two equal)"""
 SEED_LIMIT = 2**63
 """the random streams take the seed as an unsigned 64-bit integer (sim/rng.py)"""
@@ -263,6 +263,11 @@ class AgentConfig:
     ``all`` every unit that decided in the game, dead or alive (the runs published before format 2, and
     algo=ppo's: conf/algo/ppo.yaml says why).
     Training and the environments pay by this one rule (agent/controller.py)"""
+    own_type: bool = False
+    """the unit's own type and weapon as nine more inputs (agent/layout.py says which): for armies
+    whose learning units are of several types (issue 26). Off by default: the paper's inputs, the
+    published networks' 747, and a marine-only battle, where every unit reads the same nine numbers,
+    gains nothing from them"""
 
     def check(self, prefix: str = "agent.") -> None:
         count(prefix + "max_units", self.max_units, 1, MAX_SIDE, "input slots a side")

@@ -117,10 +117,9 @@ def test_scrl_help_lists_every_command_with_an_example(tmp_path):
         (["duel", "scenario=3V3"], "scenario='3V3': write it 3v3"),
         (["train", "scenario=6v06"], "write it 6v6"),
         # armies of other types (issue 26): one spelling, playable types only, today's rules only
-        (["duel", "scenario=1zealot+3marine_vs_1zergling"], "in the order marine, firebat, zergling, hydralisk, zealot, dragoon"),
+        (["duel", "scenario=1zealot+3marine_vs_1zergling"], "in the order marine, firebat, vulture, zergling, hydralisk, zealot, dragoon"),
         (["duel", "scenario=3marine_vs_3marine"], "write it 3v3"),
         (["duel", "scenario=3marine_vs_3Zergling"], "write it 3marine_vs_3zergling"),
-        (["duel", "scenario=3vulture_vs_3zergling"], "the vulture does not play yet"),
         (["duel", "scenario=3marine_vs_4zergling", "timing=frame"], "needs timing=engine"),
         (["train", "scenario=3marine_vs_4zergling", "formation=line"], "needs formation=placed"),
         (["duel", "games=10000000000"], "games=10000000000: must be an integer in [1, 1,000,000,000]"),

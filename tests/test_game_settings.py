@@ -103,7 +103,7 @@ def test_the_recording_size_check_counts_the_recorded_columns():
     from starcraft_rl.sim.battle import N_EVENTS, N_FIELDS
 
     assert RECORDED_NUMBERS == N_FIELDS + N_EVENTS
-    # 86,401 frames x 128 units x 42 numbers x 8 bytes = 3.46 GiB; 49,001 frames: 1.96 GiB
-    with pytest.raises(UsageError, match=r"^time_limit=86400: a recording of 128 units that long needs 3.5 GiB"):
+    # 86,401 frames x 128 units x 45 numbers x 8 bytes = 3.71 GiB; 46,001 frames: 1.97 GiB
+    with pytest.raises(UsageError, match=r"^time_limit=86400: a recording of 128 units that long needs 3.7 GiB"):
         ReplayConfig(scenario="64v64", time_limit=86400).check()
-    ReplayConfig(scenario="64v64", time_limit=49000).check()  # allowed
+    ReplayConfig(scenario="64v64", time_limit=46000).check()  # allowed

@@ -65,11 +65,24 @@ def test_scripted_recording_is_the_simulators_game():
 
 
 @pytest.mark.parametrize(("scenario", "blue", "red"), [("3v3", "focus_fire", "builtin"), ("6v6", "kiter", "random"),
-                                                       ("5v6", "attack_weakest", "attack_closest")])
+                                                       ("5v6", "attack_weakest", "attack_closest"),
+                                                       ("2marine+1firebat+1vulture_vs_2zealot+1dragoon", "builtin", "builtin"),
+                                                       ("3marine_vs_2vulture+2zergling+1hydralisk", "focus_fire", "builtin")])
 def test_events_rebuilt_from_the_battle_are_the_simulators(scenario, blue, red):
     rec = record.record_scripted(GameSettings(scenario, latency=0), blue, red, seed=4, game=1)
     assert rec.events[:, :, B.SHOTS].sum() > 0 and rec.events[:, :, B.DIED].sum() > 0
-    np.testing.assert_array_equal(record.events_from_battle(rec.battle, unit_table()), rec.events)
+    table = unit_table(make_scenario(scenario).table_types)
+    np.testing.assert_array_equal(record.events_from_battle(rec.battle, table), rec.events)
+
+
+def test_every_unit_type_has_a_mark_and_renders(tmp_path):
+    from starcraft_rl.sim.settings import UNIT_NAMES
+
+    assert tuple(render.TYPE_MARKS) == UNIT_NAMES and len(set(render.TYPE_MARKS.values())) == len(UNIT_NAMES)
+    rec = record.record_scripted(GameSettings("1marine+1firebat+1vulture_vs_1zergling+1hydralisk+1zealot+1dragoon",
+                                              time_limit=20, latency=0), "builtin", "builtin", seed=0, game=0)
+    assert render.unit_labels(rec) == ["0m", "1fb", "2vu", "3zl", "4hy", "5zt", "6dg"]
+    assert render.render(rec, tmp_path / "all.gif", fps=12, skip=5) > 0 and (tmp_path / "all.gif").stat().st_size > 0
 
 
 def _run_folder(tmp_path, scenario="3v3"):
@@ -111,15 +124,17 @@ def test_a_saved_recording_loads_unchanged(tmp_path):
     assert back.header["scenario"]["width"] == make_scenario("6v6").width and back.header["seed"] == 1
 
 
-LATER_4 = ("hit_next", "bullet_x", "bullet_y", "bullet_speed")
+LATER_5 = ("flingy_speed", "vel_x", "vel_y")
+LATER_4 = ("hit_next", "bullet_x", "bullet_y", "bullet_speed", *LATER_5)
 
 
 @pytest.mark.parametrize("fmt, later", [(2, ("shields", "walk_phase", "hits_left", *LATER_4)),
-                                        (3, ("walk_phase", "hits_left", *LATER_4)), (4, LATER_4)])
-def test_a_format_2_3_or_4_recording_loads_with_the_later_fields_zero(tmp_path, fmt, later):
-    # format 2 (before the shields field), 3 (before the walk phase and the hits to come) and 4 (before
-    # the firebat's next flame and the dragoon's flying shot; issue 26): the battle's first 28, 29 or 31 fields
-    n_fields = (record.FORMAT_2_FIELDS, record.FORMAT_3_FIELDS, record.FORMAT_4_FIELDS)[fmt - 2]
+                                        (3, ("walk_phase", "hits_left", *LATER_4)), (4, LATER_4), (5, LATER_5)])
+def test_a_format_2_3_4_or_5_recording_loads_with_the_later_fields_zero(tmp_path, fmt, later):
+    # format 2 (before the shields field), 3 (before the walk phase and the hits to come), 4 (before
+    # the firebat's next flame and the dragoon's flying shot) and 5 (before the vulture's flingy
+    # movement; issue 26): the battle's first 28, 29, 31 or 35 fields
+    n_fields = (record.FORMAT_2_FIELDS, record.FORMAT_3_FIELDS, record.FORMAT_4_FIELDS, record.FORMAT_5_FIELDS)[fmt - 2]
     rec = record.record_scripted(GameSettings("3v3", time_limit=60, latency=0), "focus_fire", "builtin", seed=2, game=0)
     path = tmp_path / "old.npz"
     header = {**rec.header, "frames": rec.frames, "format": fmt, "fields": list(record.FIELD_NAMES[:n_fields])}
@@ -130,7 +145,8 @@ def test_a_format_2_3_or_4_recording_loads_with_the_later_fields_zero(tmp_path, 
     back = record.load(path)
     assert record.FIELD_NAMES[n_fields:] == later and not rec.battle[:, :, n_fields:].any()
     np.testing.assert_array_equal(back.battle, rec.battle)
-    assert back.header["fields"] == list(record.FIELD_NAMES) and back.scenario.types == ((), (), rec.scenario.types)[fmt - 2]
+    assert back.header["fields"] == list(record.FIELD_NAMES) and back.scenario.types == ((), (), rec.scenario.types,
+                                                                                       rec.scenario.types)[fmt - 2]
 
 
 # --- rendering ----------------------------------------------------------------------------------

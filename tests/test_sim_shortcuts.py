@@ -152,8 +152,9 @@ def test_the_shortcuts_hold_at_the_time_limit():
         assert fast[:, 1].max() <= limit
 
 
-def _battles(scenario: str, blue: str, red: str, games: int, timing: int = TIMING_FRAME):
+def _battles(scenario: str, blue: str, red: str, games: int, timing: int = TIMING_FRAME, table=TABLE):
     """Every frame of real games, as (u, ev, reach, dist, rng, sc, frame) just before the tick."""
+    TABLE = table
     s = make_scenario(scenario)
     sc = scenario_array(s)
     n = s.n_units
@@ -190,12 +191,15 @@ def _quiet(timing: int):
 @pytest.mark.parametrize(("scenario", "blue", "red", "timing"), [
     ("3v3", "focus_fire", "focus_fire", TIMING_FRAME), ("6v6", "attack_weakest", "attack_closest", TIMING_FRAME),
     ("3v3", "focus_fire", "focus_fire", TIMING_ENGINE), ("6v6", "attack_weakest", "attack_closest", TIMING_ENGINE),
-    ("6v6", "no_overkill", "focus_fire", TIMING_ENGINE)])
+    ("6v6", "no_overkill", "focus_fire", TIMING_ENGINE),
+    ("4marine_vs_3vulture", "focus_fire", "builtin", TIMING_ENGINE)])
 def test_quiet_ticks_played_at_once_equal_the_ticks_one_by_one(scenario, blue, red, timing):
-    """The state after the quiet ticks played at once is the state after as many ticks, in both timings."""
+    """The state after the quiet ticks played at once is the state after as many ticks, in both timings
+    (and with the vulture's flingy movement and grenade)."""
     how_many, skip = _quiet(timing)
+    TABLE = unit_table(make_scenario(scenario).table_types)
     checked = shots = 0
-    for u, ev, reach, dist, rng, sc, frame in _battles(scenario, blue, red, games=8, timing=timing):
+    for u, ev, reach, dist, rng, sc, frame in _battles(scenario, blue, red, games=8, timing=timing, table=TABLE):
         k = how_many(u, TABLE, reach, 2400, frame)
         if k == 0:
             continue

@@ -18,7 +18,7 @@ from starcraft_rl.sim.scenarios import make_scenario, reset_battle, scenario_arr
 from starcraft_rl.sim.settings import GameSettings, ScenarioError, parse_armies, scenario_name
 from starcraft_rl.sim.units import COMBAT, UNIT_TYPES, unit_table
 
-PLAYING = ("marine", "firebat", "zergling", "hydralisk", "zealot", "dragoon")
+PLAYING = ("marine", "firebat", "vulture", "zergling", "hydralisk", "zealot", "dragoon")
 TABLE = unit_table(PLAYING)
 ID = {name: k for k, name in enumerate(PLAYING)}
 ARENA = 3000.0
@@ -35,15 +35,22 @@ def test_the_rows_carry_the_combat_numbers():
                 r[U.HITS]) == (c["hp"], c["shields"], c["armor"], c["damage"], c["cooldown"], c["range"], c["hits"])
         assert (r[U.SIZE], r[U.DAMAGE_TYPE]) == (SIZES[c["size"]], DAMAGE_TYPES[c["damage_type"]])
     # BWAPI UnitType.cpp unitDimensions (left, up, right, down) and the attack timing of the iscript
-    boxes = {"marine": (8, 9, 8, 10), "firebat": (11, 7, 11, 14), "zergling": (8, 4, 7, 11), "hydralisk": (10, 10, 10, 12),
-             "zealot": (11, 5, 11, 13), "dragoon": (15, 15, 16, 16)}
-    shot = {"marine": (2, 0, 6), "firebat": (0, 0, 9), "zergling": (1, 1, 3), "hydralisk": (4, 0, 2), "zealot": (3, 2, 4), "dragoon": (7, 1, 1)}
+    boxes = {"marine": (8, 9, 8, 10), "firebat": (11, 7, 11, 14), "vulture": (16, 16, 15, 15), "zergling": (8, 4, 7, 11),
+             "hydralisk": (10, 10, 10, 12), "zealot": (11, 5, 11, 13), "dragoon": (15, 15, 16, 16)}
+    shot = {"marine": (2, 0, 6), "firebat": (0, 0, 9), "vulture": (0, 0, 0), "zergling": (1, 1, 3), "hydralisk": (4, 0, 2),
+            "zealot": (3, 2, 4), "dragoon": (7, 1, 1)}
     for name in PLAYING:
         r = TABLE[ID[name]]
         assert tuple(r[[U.BOX_LEFT, U.BOX_UP, U.BOX_RIGHT, U.BOX_DOWN]]) == boxes[name]
         assert tuple(r[[U.ENGINE_FIRST_SHOT, U.ENGINE_REPEAT_SHOT, U.MOVE_LOCK]]) == shot[name]
     assert TABLE[ID["zealot"], U.HIT_GAP] == 2 and TABLE[ID["zergling"], U.ORDER_ON_READY] == 1
     assert TABLE[ID["zergling"], U.HP_REGEN] == TABLE[ID["hydralisk"], U.HP_REGEN] == 4
+    # flingy.dat 88 and 145, weapons.dat: only the vulture moves by acceleration; its grenade flies to a point
+    v = TABLE[ID["vulture"]]
+    assert (v[U.ACCEL], v[U.TOP_SPEED], v[U.FLIGHT_ACCEL], v[U.FLIGHT_TOP], v[U.FLIGHT_FOLLOWS], v[U.FLIGHT_FORWARD]) == (
+        100, 1707, 667, 8533, 0, 20)
+    assert [n for n in PLAYING if TABLE[ID[n], U.ACCEL] > 0] == ["vulture"]
+    assert TABLE[ID["dragoon"], U.FLIGHT_FOLLOWS] == 1
 
 
 # --- walking ---------------------------------------------------------------------------------------
@@ -82,7 +89,7 @@ class Field:
         return out
 
 
-@pytest.mark.parametrize("name", PLAYING)
+@pytest.mark.parametrize("name", list(CYCLES))
 def test_a_walk_steps_through_the_iscript_cycle_and_starts_it_again_after_standing(name):
     cycle = CYCLES[name]
     f = Field(name)
@@ -291,6 +298,122 @@ def test_a_dragoons_shot_lands_after_the_dragoon_dies_and_follows_a_walking_targ
     assert u[1, B.HP] == 30.0 and landed == 7 + 10 and u[1, B.X] > 650.0 + 8.0
 
 
+# --- the vulture: flingy movement and a grenade that flies to a point --------------------------------
+def vulture_field(goal_x: float):
+    """A blue vulture (row 0) at rest at (500, 500) facing east, ordered to move to (goal_x, 500); a red
+    marine (row 1) far away, stopped."""
+    u = B.place_units([(500.0, 500.0)], [(2500.0, 2500.0)], TABLE, blue_heading=0.0, red_heading=np.pi,
+                      types=[ID["vulture"], ID["marine"]])
+    u[0, B.ORDER], u[0, B.ORDER_X], u[0, B.ORDER_Y] = B.ORDER_MOVE, goal_x, 500.0
+    reach, dist = np.zeros((2, 2)), np.zeros((2, 2))
+    update_geometry(u, TABLE, reach, dist)
+    return u, B.empty_events(2), reach, dist, new_state(0, 0, SIM_STREAM)
+
+
+def _straight_run(start: float, goal: float, speed: int = 0):
+    """By hand, the engine's rule on a straight line (flingy.dat 88: acceleration 100, top 1707, in
+    1/256 px a frame): each frame the speed grows by 100 up to 1707, unless the halt distance
+    speed^2 / 100 / 2 (in whole 1/256ths) already reaches what is left, then it shrinks by 100; the
+    unit moves its speed, or onto the goal once its speed reaches it; at the goal a speed under 192
+    becomes 0. Returns each frame's (x, speed)."""
+    x, out = start, []
+    while True:
+        left = goal - x
+        if left == 0.0:
+            speed = 0 if speed < 192 else speed - 100
+            out.append((x, speed))
+            if speed == 0:
+                return out
+            continue
+        halt = (speed * speed // 100) // 2 if speed else 0
+        speed = max(0, speed - 100) if halt >= left * 256 else min(1707, speed + 100)
+        x = goal if speed / 256 >= left else x + speed / 256
+        out.append((x, speed))
+
+
+def test_a_vulture_accelerates_to_its_top_speed_and_brakes_onto_its_point():
+    u, ev, reach, dist, rng = vulture_field(900.0)
+    expected = _straight_run(500.0, 900.0)
+    assert expected[16][1] == 1700 and expected[17][1] == 1707  # top speed in its 18th frame
+    assert round(expected[16][0] - 500.0, 6) == round(sum(range(100, 1701, 100)) / 256, 6)  # 53.1 px
+    for k, (x, speed) in enumerate(expected):
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        assert (u[0, B.X], u[0, B.FLINGY_SPEED]) == pytest.approx((x, speed), abs=1e-9), k
+        assert u[0, B.Y] == 500.0
+    assert u[0, B.X] == 900.0 and u[0, B.FLINGY_SPEED] == 0.0 and u[0, B.ORDER] == B.ORDER_STOP
+    braking = [k for k in range(1, len(expected)) if expected[k][1] < expected[k - 1][1]]
+    assert expected[braking[0]][0] < 900.0 - 14569 / 256 / 2  # it brakes well before the point
+
+
+def test_a_moving_vulture_told_to_stop_slides_its_halt_distance():
+    u, ev, reach, dist, rng = vulture_field(2000.0)
+    for k in range(30):  # at top speed by frame 17
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+    assert u[0, B.FLINGY_SPEED] == 1707.0
+    x0 = u[0, B.X]
+    u[0, B.ORDER] = B.ORDER_STOP
+    expected = _straight_run(x0, x0 + 14569 / 256, speed=1707)  # stop_flingy: its halt distance ahead
+    for k, (x, speed) in enumerate(expected):
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + 30 + k)
+        assert (u[0, B.X], u[0, B.FLINGY_SPEED]) == pytest.approx((x, speed), abs=1e-9), k
+    assert u[0, B.X] == pytest.approx(x0 + 56.91015625) and u[0, B.FLINGY_SPEED] == 0.0
+    # it brakes only while its halt distance reaches what is left: 1607^2 / 200 = 12912 < 14569 - 1607,
+    # so it speeds up again once, as the engine's rule does
+    assert [s for _, s in expected[:4]] == [1607, 1707, 1607, 1507]
+
+
+def test_a_vultures_velocity_turns_at_half_its_turn_rate_and_it_never_stands_to_turn():
+    u, ev, reach, dist, rng = vulture_field(2000.0)
+    for k in range(20):
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+    u[0, B.ORDER_X], u[0, B.ORDER_Y] = 500.0, 500.0  # turn back west
+    x0 = u[0, B.X]
+    tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + 20)
+    turned = np.degrees(np.arctan2(u[0, B.VEL_Y], u[0, B.VEL_X]))
+    heading = np.degrees(np.arctan2(u[0, B.HY], u[0, B.HX]))
+    assert abs(turned) == pytest.approx(20 / 256 * 360) and abs(heading) == pytest.approx(40 / 256 * 360)
+    assert u[0, B.X] > x0  # it runs on east, away from its goal, while it turns
+
+
+@pytest.mark.parametrize("distance, flight", [(150.0, 10), (100.0, 8)])
+def test_the_vultures_grenade_flies_to_where_its_target_stood(distance, flight):
+    """By hand: the vulture fires in the first frame of its attack (``wait 1, attackwith 1``), the
+    grenade is made 20 px ahead of it and its speed is 667 k / 256 px in its k-th frame (top 8533 / 256
+    not reached): it arrives after n frames with 667 n (n + 1) / 2 / 256 >= the distance - 20 (130 px:
+    n = 10, as 667 x 55 / 256 = 143.3 and 667 x 45 / 256 = 117.2; 80 px: n = 8, 667 x 36 / 256 = 93.8,
+    667 x 28 / 256 = 73.0), and lands at the start of tick n, wherever its target went: 20 concussive
+    on a small marine, all 20."""
+    u = B.place_units([(500.0, 500.0)], [(500.0 + distance, 500.0)], TABLE, blue_heading=0.0, red_heading=0.0,
+                      types=[ID["vulture"], ID["marine"]])
+    reach, dist = np.zeros((2, 2)), np.zeros((2, 2))
+    update_geometry(u, TABLE, reach, dist)
+    ev, rng = B.empty_events(2), new_state(0, 0, SIM_STREAM)
+    u[0, B.ORDER], u[0, B.ORDER_TARGET] = B.ORDER_ATTACK, 1
+    u[1, B.ORDER], u[1, B.ORDER_X], u[1, B.ORDER_Y] = B.ORDER_MOVE, 2000.0, 500.0  # the marine walks away
+    shots, hp = [], []
+    for k in range(flight + 2):
+        tick(u, ev, TABLE, reach, dist, ARENA, ARENA, rng, TIMING_ENGINE, START + k)
+        if ev[0, B.SHOTS] > 0:
+            shots.append(k)
+        hp.append(u[1, B.HP])
+    assert shots == [0]
+    assert hp[flight - 1] == 40.0 and hp[flight] == 20.0
+
+
+@pytest.mark.parametrize("script", ["builtin", "focus_fire", "kiter"])
+def test_vultures_play_whole_games_with_and_without_the_shortcuts(script):
+    from starcraft_rl.sim.game import play_scripted_games
+    from starcraft_rl.sim.scenarios import game_of
+    from starcraft_rl.sim.scripts import script_index
+
+    game = game_of(GameSettings("3marine_vs_2vulture"))
+    games = np.arange(20, dtype=np.int64)
+    res = play_scripted_games(3, games, game, script_index("builtin"), script_index(script))
+    np.testing.assert_array_equal(res, play_scripted_games(3, games, game, script_index("builtin"),
+                                                           script_index(script), shortcuts=False))
+    assert (res[:, B.R_FRAMES] > 0).all() and (res[:, B.R_TIMEOUT] == 0).all()
+
+
 # --- scenarios of mixed armies ---------------------------------------------------------------------
 @pytest.mark.parametrize("name, blue, red", [
     ("3v3", ("marine",) * 3, ("marine",) * 3),
@@ -305,10 +428,9 @@ def test_a_scenario_name_spells_each_army(name, blue, red):
 
 @pytest.mark.parametrize("name, message", [
     ("3marine_vs_3marine", "write it 3v3"),
-    ("1zealot+3marine_vs_1zergling", "in the order marine, firebat, zergling, hydralisk, zealot, dragoon"),
+    ("1zealot+3marine_vs_1zergling", "in the order marine, firebat, vulture, zergling, hydralisk, zealot, dragoon"),
     ("1marine+2marine_vs_1zergling", "list each unit once"),
     ("3marines_vs_1zealot", "unknown unit 'marines'"),
-    ("3vulture_vs_3marine", "the vulture does not play yet"),
     ("0marine_vs_1zealot", "a count of 1 or more"),
     ("65zergling_vs_1marine", "1 to 64 units"),
     ("3marine-vs-1zealot", "unknown scenario"),
@@ -391,3 +513,34 @@ def test_the_agents_inputs_count_shields_and_each_enemys_real_damage():
     # two blades of 8 less the zealot's armor 1 (rules.hit_damage: the hit-point damage), over its
     # hit points and shields
     assert x[G_DANGER * g2 + (g2 // 2)] == 14.0 / 110.0
+
+
+# the own-type entries of each type, written by hand from COMBAT and the walk cycles (layout.py's
+# scales): life / 200, shield share, armor / 4, size, range / 256, damage an attack / 40,
+# cooldown / 32, speed / 8, damage type
+OWN_TYPE = {
+    "marine": (40 / 200, 0.0, 0.0, 0.0, 128 / 256, 6 / 40, 15 / 32, 4 / 8, 0.0),
+    "firebat": (50 / 200, 0.0, 1 / 4, 0.0, 32 / 256, 24 / 40, 22 / 32, 4 / 8, 0.5),
+    "zergling": (35 / 200, 0.0, 0.0, 0.0, 15 / 256, 5 / 40, 8 / 32, (39 / 7) / 8, 0.0),
+    "hydralisk": (80 / 200, 0.0, 0.0, 0.5, 128 / 256, 10 / 40, 15 / 32, (26 / 7) / 8, 1.0),
+    "zealot": (160 / 200, 60 / 160, 1 / 4, 0.0, 15 / 256, 16 / 40, 22 / 32, 4 / 8, 0.0),
+    "dragoon": (180 / 200, 80 / 180, 1 / 4, 1.0, 128 / 256, 20 / 40, 30 / 32, (42 / 8) / 8, 1.0),
+}
+
+
+@pytest.mark.parametrize("name", sorted(OWN_TYPE))
+def test_agent_own_type_adds_the_units_type_and_weapon_as_nine_inputs(name):
+    from starcraft_rl.agent.layout import input_size, layout_of
+    from starcraft_rl.agent.params import agent_params
+    from starcraft_rl.agent.sensing import sense_dense
+    from starcraft_rl.config import AgentConfig
+
+    plain, own = agent_params(AgentConfig()), agent_params(AgentConfig(own_type=True))
+    assert (plain.input_size, own.input_size) == (747, 756) == (input_size(9, 6), input_size(9, 6, True))
+    assert layout_of(747, 6) == (9, False) and layout_of(756, 6) == (9, True)
+    u = B.place_units([(500.0, 500.0), (470.0, 520.0)], [(600.0, 500.0)], TABLE,
+                      types=[ID[name], ID["zealot"], ID["marine"]])
+    for j in (-1, 2):  # the evade row and an attack candidate's
+        x, y = sense_dense(u, 0, j, -1, TABLE, own, 2, 1, 1000.0), sense_dense(u, 0, j, -1, TABLE, plain, 2, 1, 1000.0)
+        np.testing.assert_array_equal(x[:747], y)  # the other entries are today's, bit for bit
+        np.testing.assert_allclose(x[747:], OWN_TYPE[name], rtol=1e-15, atol=0)

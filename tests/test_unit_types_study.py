@@ -80,7 +80,7 @@ def test_the_plan_trains_each_army_from_scratch_and_from_the_published_6v6_netwo
 def test_the_published_settings_go_to_results_and_any_others_to_outputs():
     published = ut.prepare(UnitTypesConfig())
     assert published.out == Path("results/unit-types") and published.runs_root == Path("outputs/unit-types/runs")
-    assert published.enemies == ("firebat", "zergling", "hydralisk", "zealot", "dragoon")
+    assert published.enemies == ("firebat", "vulture", "zergling", "hydralisk", "zealot", "dragoon")
     quick = ut.prepare(UnitTypesConfig(games=30, seeds=1))
     assert quick.out == Path("outputs/unit-types_30games_1seeds") and quick.runs_root == quick.out / "runs"
     part = ut.prepare(UnitTypesConfig(enemies=["zealot"]))
@@ -89,9 +89,9 @@ def test_the_published_settings_go_to_results_and_any_others_to_outputs():
 
 
 @pytest.mark.parametrize(("argv", "says"), [
-    (["enemies=[vulture]"], "enemies='vulture' is not one of firebat, zergling, hydralisk, zealot, dragoon"),
-    (["enemies=[marine]"], "enemies='marine' is not one of firebat, zergling, hydralisk, zealot, dragoon"),
-    (["enemies=[]"], "enemies=[]: name at least one of firebat, zergling, hydralisk, zealot, dragoon"),
+    (["enemies=[scv]"], "enemies='scv' is not one of firebat, vulture, zergling, hydralisk, zealot, dragoon"),
+    (["enemies=[marine]"], "enemies='marine' is not one of firebat, vulture, zergling, hydralisk, zealot, dragoon"),
+    (["enemies=[]"], "enemies=[]: name at least one of firebat, vulture, zergling, hydralisk, zealot, dragoon"),
     (["games=0"], "games=0"),
     (["start=/nonexistent/runs"], "start=/nonexistent/runs: /nonexistent/runs/6v6_sarsa/seed0 is not a finished run"),
     (["runs=results/unit-types/runs"], "runs=results/unit-types/runs: the run folders do not go inside results/"),

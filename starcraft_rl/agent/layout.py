@@ -28,8 +28,27 @@ one army play another): every "hit points / hp_max" is (hit points + shields) / 
 shields_max) (sensing.life_fraction), and * a shot's damage is the enemy type's attack on this
 unit's type through the damage rule (its hits, armor, size: rules.hit_damage; a firebat's three flames
 all count, the most one attack can deal to one unit, though a unit usually stands in two), over this unit's hit
-points and shields. For marines both are the paper's numbers, bit for bit. The unit's own type and
-weapon are not inputs yet.
+points and shields. For marines both are the paper's numbers, bit for bit.
+
+With ``agent.own_type=true`` (off by default, so the published networks keep their 747 inputs) nine
+entries follow the enemy slots, the unit's own type and weapon as scalars, each over a fixed scale
+(``OWN_TYPE_SCALES``: a type always reads the same, whatever the army or the unit table):
+
+    9 G*G + 2 M + 6 + 0         1       (hp_max + shields_max) / 200
+    ... + 1                     1       shields_max / (hp_max + shields_max)
+    ... + 2                     1       armor / 4
+    ... + 3                     1       size: small 0, medium 0.5, large 1
+    ... + 4                     1       weapon range / 256 px (edge to edge; melee 15)
+    ... + 5                     1       damage an attack (damage a hit x hits) / 40
+    ... + 6                     1       nominal cooldown / 32 frames
+    ... + 7                     1       speed (px a frame: the walk cycle's mean, or the top speed) / 8
+    ... + 8                     1       damage type: normal 0, concussive 0.5, explosive 1
+
+Why these and not a one-hot type: they say what a type does (it reaches, hits, lasts and runs),
+so a network trained on some types reads a new one's numbers; a one-hot entry of a type no run has
+met would be a weight never trained. They are the same for every row of a unit, so they shift the
+first layer's input of that unit's decisions. A marine-only battle (the paper's) gains nothing from
+them: every learning unit reads the same nine numbers.
 
 Size: 9 G^2 + 2 M + 6 = 747 for G = 9, M = 6. The paper reports 671 inputs without their layout; nine
 9x9 grids alone are 729 cells, so its grids cannot all have been 9x9 or not all cells were inputs.
@@ -60,14 +79,25 @@ GRID_NAMES = (
 )
 S_HP, S_WEAPON, S_DIST, S_SAME, S_ALLIES_ON_TARGET, S_ENEMIES_ON_ME, S_TARGET_HP = range(7)
 N_SCALARS = 7
+OWN_LIFE, OWN_SHIELD_SHARE, OWN_ARMOR, OWN_SIZE, OWN_RANGE, OWN_DAMAGE, OWN_COOLDOWN, OWN_SPEED, OWN_DAMAGE_TYPE = range(9)
+N_OWN_TYPE = 9
+OWN_TYPE_NAMES = ("own life (hp + shields)", "own shield share", "own armor", "own size", "own weapon range",
+                  "own damage an attack", "own cooldown", "own speed", "own damage type")
+OWN_TYPE_SCALES = (200.0, 1.0, 4.0, 1.0, 256.0, 40.0, 32.0, 8.0, 1.0)
+"""what each own-type entry is divided by (size and damage type are mapped to 0, 0.5, 1 first)"""
 
 
-def input_size(grid_cells: int = 9, max_units: int = 6) -> int:
-    """Length of the input vector for G = grid_cells and M = max_units."""
-    return N_GRIDS * grid_cells * grid_cells + N_SCALARS + (max_units - 1) + max_units
+def input_size(grid_cells: int = 9, max_units: int = 6, own_type: bool = False) -> int:
+    """Length of the input vector for G = grid_cells and M = max_units (and the own-type entries)."""
+    return N_GRIDS * grid_cells * grid_cells + N_SCALARS + (max_units - 1) + max_units + (N_OWN_TYPE if own_type else 0)
 
 
-def describe(grid_cells: int = 9, max_units: int = 6) -> list[tuple[int, int, str]]:
+def own_type_offset(grid_cells: int, max_units: int) -> int:
+    """Where the own-type entries start (agent.own_type=true)."""
+    return input_size(grid_cells, max_units)
+
+
+def describe(grid_cells: int = 9, max_units: int = 6, own_type: bool = False) -> list[tuple[int, int, str]]:
     """(offset, size, name) of every block, in order."""
     g2 = grid_cells * grid_cells
     out = [(k * g2, g2, f"grid: {name}") for k, name in enumerate(GRID_NAMES)]
@@ -77,6 +107,9 @@ def describe(grid_cells: int = 9, max_units: int = 6) -> list[tuple[int, int, st
     out += [(base + k, 1, n) for k, n in enumerate(names)]
     out.append((base + N_SCALARS, max_units - 1, "ally hit points, nearest first"))
     out.append((base + N_SCALARS + max_units - 1, max_units, "enemy hit points, nearest first"))
+    if own_type:
+        off = own_type_offset(grid_cells, max_units)
+        out += [(off + k, 1, n) for k, n in enumerate(OWN_TYPE_NAMES)]
     return out
 
 
@@ -91,10 +124,17 @@ def candidate_blocks(grid_cells: int = 9) -> tuple[slice, slice]:
     return slice(G_CANDIDATE * g2, (G_CANDIDATE + 1) * g2), slice(base + S_DIST, base + S_TARGET_HP + 1)
 
 
+def layout_of(size: int, max_units: int) -> tuple[int, bool]:
+    """(G, own_type) of an input vector of ``size`` entries for M = ``max_units`` (input_size's
+    inverse; unique: the own-type entries are nine, and 9 G^2 + 9 is 9 G'^2 for no G >= 1)."""
+    for own_type in (False, True):
+        rest = size - N_SCALARS - (max_units - 1) - max_units - (N_OWN_TYPE if own_type else 0)
+        g = math.isqrt(max(0, rest) // N_GRIDS)
+        if g >= 1 and input_size(g, max_units, own_type) == size:
+            return g, own_type
+    raise ValueError(f"{size} inputs fit no grid size with max_units={max_units}")
+
+
 def grid_cells_of(size: int, max_units: int) -> int:
-    """The grid size G of an input vector of ``size`` entries for M = ``max_units`` (input_size's
-    inverse)."""
-    g = math.isqrt(max(0, size - N_SCALARS - (max_units - 1) - max_units) // N_GRIDS)
-    if input_size(g, max_units) != size:
-        raise ValueError(f"{size} inputs fit no grid size with max_units={max_units}")
-    return g
+    """The grid size G of an input vector of ``size`` entries for M = ``max_units``."""
+    return layout_of(size, max_units)[0]

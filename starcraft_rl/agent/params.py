@@ -36,10 +36,12 @@ class AgentParams(NamedTuple):
     end_reward_all: bool
     """agent.end_reward == all"""
     timeout_reward: float
+    own_type: bool
+    """agent.own_type: the unit's own type and weapon are inputs (layout.py)"""
 
 
 (AP_MAX_UNITS, AP_GRID, AP_CELL, AP_NEAR, AP_TIME_LIMIT, AP_REACH_MARGIN, AP_SURROUNDED, AP_HOLD, AP_KAPPA,
- AP_KILL, AP_WIN, AP_LOSS, AP_SCALE, AP_DEAD_MEAN, AP_INPUT_SIZE, AP_END_ALL, AP_TIMEOUT) = range(len(AgentParams._fields))
+ AP_KILL, AP_WIN, AP_LOSS, AP_SCALE, AP_DEAD_MEAN, AP_INPUT_SIZE, AP_END_ALL, AP_TIMEOUT, AP_OWN_TYPE) = range(len(AgentParams._fields))
 N_AP = len(AgentParams._fields)
 
 
@@ -49,4 +51,4 @@ def agent_params(cfg: AgentConfig) -> AgentParams:
     hints = get_type_hints(AgentParams)
     same = {name: hints[name](getattr(cfg, name)) for name in AgentParams._fields if hasattr(cfg, name)}
     return AgentParams(**same, dead_reward_mean=cfg.dead_reward == "mean_living",
-                       input_size=input_size(cfg.grid_cells, cfg.max_units), end_reward_all=cfg.end_reward == "all")
+                       input_size=input_size(cfg.grid_cells, cfg.max_units, cfg.own_type), end_reward_all=cfg.end_reward == "all")

@@ -24,7 +24,18 @@ from starcraft_rl.agent.layout import (
     G_ENEMY_TARGETS,
     G_SUPPORT,
     N_GRIDS,
+    N_OWN_TYPE,
     N_SCALARS,
+    OWN_ARMOR,
+    OWN_COOLDOWN,
+    OWN_DAMAGE,
+    OWN_DAMAGE_TYPE,
+    OWN_LIFE,
+    OWN_RANGE,
+    OWN_SHIELD_SHARE,
+    OWN_SIZE,
+    OWN_SPEED,
+    OWN_TYPE_SCALES,
     S_ALLIES_ON_TARGET,
     S_DIST,
     S_ENEMIES_ON_ME,
@@ -33,7 +44,7 @@ from starcraft_rl.agent.layout import (
     S_TARGET_HP,
     S_WEAPON,
 )
-from starcraft_rl.agent.params import AP_CELL, AP_GRID, AP_MAX_UNITS, AP_REACH_MARGIN
+from starcraft_rl.agent.params import AP_CELL, AP_GRID, AP_MAX_UNITS, AP_OWN_TYPE, AP_REACH_MARGIN
 from starcraft_rl.sim.battle import (
     ALIVE,
     COOLDOWN,
@@ -48,10 +59,23 @@ from starcraft_rl.sim.battle import (
     X,
     Y,
 )
+from starcraft_rl.sim.damage import DAMAGE_NORMAL, SIZE_SMALL
 from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rules import hit_damage, life
+from starcraft_rl.sim.units import (
+    ARMOR,
+    DAMAGE,
+    DAMAGE_TYPE,
+    HITS,
+    HP_MAX,
+    SHIELDS_MAX,
+    SIZE,
+    SPEED,
+    WEAPON_RANGE,
+)
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
-from starcraft_rl.sim.units import HP_MAX, SHIELDS_MAX, WEAPON_RANGE
+
+_SCALE = OWN_TYPE_SCALES
 
 
 @inline_kernel
@@ -193,6 +217,25 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
         for s in range(min(cnt, slots)):
             k = order_buf[s]
             x[off + s] = life_fraction(u, k, table)
+    if ap[AP_OWN_TYPE]:
+        own_type_inputs(table, ti, x[base + N_SCALARS + 2 * m - 1 : base + N_SCALARS + 2 * m - 1 + N_OWN_TYPE])
+
+
+@inline_kernel
+def own_type_inputs(table, t: int, out) -> None:
+    """The nine own-type entries of a unit of type t (agent.own_type=true; layout.py): what the type
+    is and does, each over its fixed scale. Size and damage type (the engine's numbers, sim/damage.py)
+    become 0, 0.5 and 1: small / medium / large, normal / concussive / explosive."""
+    life = table[t, HP_MAX] + table[t, SHIELDS_MAX]
+    out[OWN_LIFE] = life / _SCALE[OWN_LIFE]
+    out[OWN_SHIELD_SHARE] = table[t, SHIELDS_MAX] / life / _SCALE[OWN_SHIELD_SHARE]
+    out[OWN_ARMOR] = table[t, ARMOR] / _SCALE[OWN_ARMOR]
+    out[OWN_SIZE] = (table[t, SIZE] - SIZE_SMALL) / 2.0 / _SCALE[OWN_SIZE]
+    out[OWN_RANGE] = table[t, WEAPON_RANGE] / _SCALE[OWN_RANGE]
+    out[OWN_DAMAGE] = table[t, DAMAGE] * table[t, HITS] / _SCALE[OWN_DAMAGE]
+    out[OWN_COOLDOWN] = table[t, NOMINAL_COOLDOWN] / _SCALE[OWN_COOLDOWN]
+    out[OWN_SPEED] = table[t, SPEED] / _SCALE[OWN_SPEED]
+    out[OWN_DAMAGE_TYPE] = (DAMAGE_NORMAL - table[t, DAMAGE_TYPE]) / 2.0 / _SCALE[OWN_DAMAGE_TYPE]
 
 
 @kernel

@@ -46,7 +46,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from starcraft_rl.sim.units import HP_MAX, SHIELDS_MAX
+from starcraft_rl.sim.units import ACCEL, HP_MAX, SHIELDS_MAX
 
 # --- unit state columns -------------------------------------------------------------------------
 X = 0
@@ -66,8 +66,9 @@ ORDER_X = 13  # point, for ORDER_MOVE
 ORDER_Y = 14
 SHOT_TARGET = 15  # target of the last shot, fired without moving since (a repeat is faster); -1 none
 BULLET_TARGET = 16  # target of the bullet in flight; -1 none
-BULLET_TIMER = 17  # frames until it lands; a flying shot (units.FLIGHT_TOP): BULLET_DELAY at the shot, then
-# BULLET_DELAY + 1 while it flies (it lands when it reaches its target: rules._fly, BULLET_X/Y below)
+BULLET_TIMER = 17  # frames until it lands; a shot following its target (units.FLIGHT_FOLLOWS): BULLET_DELAY at the shot, then
+# BULLET_DELAY + 1 while it flies (it lands when it reaches its target: rules._fly, BULLET_X/Y below); one
+# flying to a point (the vulture's grenade): its whole flight, counted at the shot (rules._flight_frames)
 IN_RANGE = 18  # 1.0 if the unit stands for its attack: its target was in weapon range this frame
 # (timing=engine: at its last order frame, or an attack is under way)
 # timing=engine only (rules.py; all 0 under timing=frame, the rules of run identity formats 1 and 2)
@@ -87,7 +88,11 @@ HIT_NEXT = 31  # the attack's next hit, from 0: the firebat's flame k lands unit
 BULLET_X = 32  # a flying shot's position (the dragoon's: units.FLIGHT_TOP), and its speed in 1/256 px a frame
 BULLET_Y = 33
 BULLET_SPEED = 34
-N_FIELDS = 35
+# a unit moved by its flingy.dat physics (the vulture: units.ACCEL > 0, rules._move_flingy); 0 for every other
+FLINGY_SPEED = 35  # its speed, 1/256 px a frame (the engine's current_speed)
+VEL_X = 36  # the direction it moves in, a unit vector (current_velocity_direction); its heading turns apart
+VEL_Y = 37
+N_FIELDS = 38
 
 BLUE = 0
 RED = 1
@@ -156,4 +161,6 @@ def place_units(
         u[i, HP] = table[t, HP_MAX]
         u[i, SHIELDS] = table[t, SHIELDS_MAX]
         u[i, ALIVE] = 1.0
+        if table[t, ACCEL] > 0.0:  # a flingy mover's velocity starts along its heading
+            u[i, VEL_X], u[i, VEL_Y] = u[i, HX], u[i, HY]
     return u

@@ -52,6 +52,7 @@ from starcraft_rl.sim.battle import (
     DEST_X,
     DEST_Y,
     DIED,
+    FLINGY_SPEED,
     HIT_BY,
     HIT_NEXT,
     HIT_ON,
@@ -82,6 +83,8 @@ from starcraft_rl.sim.battle import (
     SHOTS,
     TEAM,
     TYPE,
+    VEL_X,
+    VEL_Y,
     WALK_PHASE,
     WINDUP,
     X,
@@ -102,6 +105,7 @@ from starcraft_rl.sim.jit import inline_kernel, kernel
 from starcraft_rl.sim.rng import next_u64
 from starcraft_rl.sim.settings import TIMINGS
 from starcraft_rl.sim.units import (
+    ACCEL,
     ARMOR,
     BOX_DOWN,
     BOX_LEFT,
@@ -111,13 +115,17 @@ from starcraft_rl.sim.units import (
     COS_ATTACK_ANGLE,
     COS_MOVE_ANGLE,
     COS_TURN,
+    COS_VELOCITY_TURN,
     DAMAGE,
     DAMAGE_TYPE,
     ENGINE_FIRST_SHOT,
     ENGINE_REPEAT_SHOT,
     FIRST_ATTACK_DELAY,
     FLIGHT_ACCEL,
+    FLIGHT_FOLLOWS,
+    FLIGHT_FORWARD,
     FLIGHT_TOP,
+    FULL_TURN,
     HIT_GAP,
     HITS,
     HP_MAX,
@@ -128,10 +136,13 @@ from starcraft_rl.sim.units import (
     SHIELDS_MAX,
     SHIFT_0,
     SIN_TURN,
+    SIN_VELOCITY_TURN,
     SIZE,
     SPLASH_INNER,
     SPLASH_MEDIUM,
     SPLASH_OUTER,
+    TOP_SPEED,
+    TURN_RATE,
     WALK_0,
     WALK_LEN,
 )
@@ -278,7 +289,7 @@ def _pending_order(u, i: int) -> bool:
 
 
 @inline_kernel
-def new_orders(u) -> None:
+def new_orders(u, table) -> None:
     """``timing=engine``: a unit whose order differs from the one the last tick saw has a new order
     (``activate_next_order``, l. 16893-16933): its order runs in this tick (order timer 0, l. 16904),
     its chase destination is refreshed at once (``move_target_timer`` 0, l. 16905), an attack under
@@ -289,7 +300,9 @@ def new_orders(u) -> None:
 
     Ours: the engine's ``attack_unit_reacquire_target`` switches an attack's target without a new
     order (``builtin`` does that at its order frames); here any change of target is a new order, so
-    such a switch starts the next attack from rest (two frames to the shot, not zero)."""
+    such a switch starts the next attack from rest (two frames to the shot, not zero).
+
+    A flingy mover (the vulture) told to stop brakes and slides to its halt point (``stop_flingy``)."""
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0:
             continue
@@ -303,6 +316,8 @@ def new_orders(u) -> None:
             u[i, WINDUP] = 0.0
             u[i, IN_RANGE] = 0.0
             u[i, SHOT_TARGET] = -1.0
+            if u[i, ORDER] == ORDER_STOP and table[int(u[i, TYPE]), ACCEL] > 0.0:
+                stop_flingy(u, i, table)  # a vulture told to stop slides to a halt
 
 
 @inline_kernel
@@ -381,14 +396,16 @@ def land_bullets(u, ev, table) -> int:
     ahead of it (``_land_flame``), whether its target lives or not; the flames not yet made when the
     firebat or its target dies are dropped (``_drop_unmade_flames``).
 
-    A flying shot (the dragoon's, ``FLIGHT_TOP``) lands when it reaches its target (``_fly``).
+    A flying shot that follows its target (the dragoon's, ``FLIGHT_FOLLOWS``) lands when it reaches
+    it (``_fly``); one that flies to a point (the vulture's grenade) lands when the flight counted
+    at the shot ends (``_flight_frames``).
     """
     n = u.shape[0]
     changed = 0
     for i in range(n):
         if u[i, BULLET_TARGET] < 0.0:
             continue
-        if table[int(u[i, TYPE]), FLIGHT_TOP] > 0.0:
+        if table[int(u[i, TYPE]), FLIGHT_FOLLOWS] > 0.0:
             if not _fly(u, table, i, int(u[i, TYPE])):
                 continue
         else:
@@ -473,6 +490,25 @@ def _fly(u, table, i: int, t: int) -> bool:
     u[i, BULLET_Y] += dy / d * step
     u[i, BULLET_TIMER] = table[t, BULLET_DELAY] + 1.0  # in flight (battle.BULLET_TIMER)
     return False
+
+
+@inline_kernel
+def _flight_frames(d: float, accel: float, top: float) -> float:
+    """Frames a bullet flies to a point ``d`` px away, counting the frame it is made (it moves in that
+    frame, as ``_fly``'s): its speed grows by ``accel`` up to ``top`` (1/256 px a frame) and it arrives
+    in the frame its speed reaches the distance left (OpenBW ``bullet_state_move``, l. 14262-14270,
+    and the flingy movement of l. 8741-8786). Ours: a straight flight (the bullet made facing its point;
+    the engine's may turn at its flingy turn rate on the way). A shot made in tick T then lands in tick
+    T + frames, as a marine's (``BULLET_DELAY`` 1) lands in T + 1."""
+    left = d * FP
+    speed = 0.0
+    frames = 0.0
+    while True:
+        frames += 1.0
+        speed = min(speed + accel, top)
+        if speed >= left:
+            return frames
+        left -= speed
 
 
 @inline_kernel
@@ -600,8 +636,14 @@ def _launch(u, ev, table, i: int, j: int, t: int) -> None:
     u[i, LOCK] = table[t, MOVE_LOCK]
     u[i, BULLET_TARGET] = j
     u[i, BULLET_TIMER] = table[t, BULLET_DELAY]
-    if table[t, FLIGHT_TOP] > 0.0:  # a flying shot starts at the shooter's centre, at rest (_fly)
+    if table[t, FLIGHT_FOLLOWS] > 0.0:  # a shot that follows its target starts at the shooter's centre, at rest (_fly)
         u[i, BULLET_X], u[i, BULLET_Y], u[i, BULLET_SPEED] = u[i, X], u[i, Y], 0.0
+    elif table[t, FLIGHT_TOP] > 0.0:  # one that flies to where its target is now: its flight is known now
+        sx = u[i, X] + table[t, FLIGHT_FORWARD] * u[i, HX]
+        sy = u[i, Y] + table[t, FLIGHT_FORWARD] * u[i, HY]
+        u[i, BULLET_X], u[i, BULLET_Y], u[i, BULLET_SPEED] = sx, sy, 0.0
+        d = math.sqrt((u[j, X] - sx) ** 2 + (u[j, Y] - sy) ** 2)
+        u[i, BULLET_TIMER] = _flight_frames(d, table[t, FLIGHT_ACCEL], table[t, FLIGHT_TOP])
     if table[t, HIT_GAP] > 0.0:
         u[i, HITS_LEFT] = table[t, HITS]  # land_bullets deals them one by one
         u[i, HIT_NEXT] = 0.0
@@ -743,6 +785,8 @@ def engine_orders(u, ev, table, reach, rng) -> int:
             u[i, IN_RANGE] = 0.0
             u[i, ORDER] = ORDER_STOP
             u[i, SEEN_ORDER] = ORDER_STOP
+            if table[int(u[i, TYPE]), ACCEL] > 0.0:
+                stop_flingy(u, i, table)
             changed |= CH_ORDER
             continue
         t = int(u[i, TYPE])
@@ -752,7 +796,8 @@ def engine_orders(u, ev, table, reach, rng) -> int:
                 _shoot(u, ev, table, i, j, t)
                 changed |= CH_EVENTS
         committed = u[i, WINDUP] > 0.0
-        locked = u[i, LOCK] != 0.0
+        # a flingy mover sliding to a halt turns with its movement (_move_flingy), not toward its target
+        locked = u[i, LOCK] != 0.0 or sliding(u, i, table)
         if not order_frame:
             if u[i, IN_RANGE] == 1.0 and not locked and not committed:
                 _turn_unit(u, i, u[j, X], u[j, Y], table, t)
@@ -765,8 +810,12 @@ def engine_orders(u, ev, table, reach, rng) -> int:
                 u[i, MOVE_TIMER] = MOVE_TARGET_TIMER
             continue
         if u[i, IN_RANGE] == 0.0:  # stop_unit
-            u[i, DEST_X] = u[i, X]
-            u[i, DEST_Y] = u[i, Y]
+            if table[t, ACCEL] > 0.0:
+                stop_flingy(u, i, table)  # (sliding from here on: no turning toward the target)
+                locked = locked or sliding(u, i, table)
+            else:
+                u[i, DEST_X] = u[i, X]
+                u[i, DEST_Y] = u[i, Y]
             u[i, MOVE_TIMER] = MOVE_TARGET_TIMER
         u[i, IN_RANGE] = 1.0
         facing = 1.0
@@ -798,6 +847,34 @@ def _free_at(u, i: int, x: float, y: float, table, one: int, c) -> bool:
 
 
 @inline_kernel
+def _goal(u, i: int, timing: int):
+    """Where unit i, moving, goes: a move order's point; an attack order's target where it is now
+    (``timing=frame``), or the destination its last order frame set (``timing=engine``)."""
+    if u[i, ORDER] == ORDER_ATTACK:
+        if timing == TIMING_ENGINE:
+            return u[i, DEST_X], u[i, DEST_Y]
+        j = int(u[i, ORDER_TARGET])
+        return u[j, X], u[j, Y]
+    return u[i, ORDER_X], u[i, ORDER_Y]
+
+
+@inline_kernel
+def _allowed_step(u, i: int, nx: float, ny: float, table, t: int, width: float, height: float, one: int, c):
+    """Where unit i (type t) may step toward (nx, ny): inside the arena (its whole box), and by the
+    collision rule (``move_units``): the step whole, or along x alone, or along y alone. Returns (x, y,
+    whether any of them is free)."""
+    nx = min(max(nx, table[t, BOX_LEFT]), width - 1.0 - table[t, BOX_RIGHT])
+    ny = min(max(ny, table[t, BOX_UP]), height - 1.0 - table[t, BOX_DOWN])
+    if _free_at(u, i, nx, ny, table, one, c):
+        return nx, ny, True
+    if _free_at(u, i, nx, u[i, Y], table, one, c):
+        return nx, u[i, Y], True
+    if _free_at(u, i, u[i, X], ny, table, one, c):
+        return u[i, X], ny, True
+    return nx, ny, False
+
+
+@inline_kernel
 def move_units(u, table, width: float, height: float, one: int, c, timing: int):
     """Units that are not standing to shoot turn toward their goal and walk.
 
@@ -814,6 +891,9 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
     moves nothing (its script's first step comes after that frame's movement); ours takes the
     cycle's first step in it, as our marines always have. Units stay inside the arena (their whole box).
 
+    A unit the engine moves by its flingy.dat physics (the vulture, ``ACCEL`` > 0) moves by
+    ``_move_flingy`` instead, with the same goals, bounds and collision rule.
+
     Collision rule (ours; the engine's pathing and unit pushing are far more elaborate): units move
     one at a time in row order; a step that would make two boxes overlap is tried along x alone,
     then along y alone, and otherwise not taken. So units never overlap, but a crowd can jam where
@@ -825,7 +905,15 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
     changed = 0
     movers = 0
     n_moved = 0
+    flingy = any_type_has(table, ACCEL)
     for i in range(u.shape[0]):
+        if flingy and u[i, ALIVE] == 1.0 and table[int(u[i, TYPE]), ACCEL] > 0.0:
+            ch, moved = _move_flingy(u, i, table, int(u[i, TYPE]), width, height, one, c, timing)
+            changed |= ch
+            if moved:
+                movers = movers | (1 << i) if i < MASK_ROWS and movers >= 0 else -1
+                n_moved += 1
+            continue
         if u[i, ALIVE] == 0.0 or u[i, LOCK] > 0.0 or u[i, WINDUP] > 0.0:
             u[i, WALK_PHASE] = 0.0
             continue
@@ -833,14 +921,7 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
         if order == ORDER_STOP or (order == ORDER_ATTACK and u[i, IN_RANGE] == 1.0):
             u[i, WALK_PHASE] = 0.0
             continue
-        if order == ORDER_ATTACK:
-            if timing == TIMING_ENGINE:
-                gx, gy = u[i, DEST_X], u[i, DEST_Y]
-            else:
-                j = int(u[i, ORDER_TARGET])
-                gx, gy = u[j, X], u[j, Y]
-        else:
-            gx, gy = u[i, ORDER_X], u[i, ORDER_Y]
+        gx, gy = _goal(u, i, timing)
         dx, dy = gx - u[i, X], gy - u[i, Y]
         dist = math.sqrt(dx * dx + dy * dy)
         if dist < 1e-9:
@@ -863,15 +944,9 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
         else:
             nx = u[i, X] + speed * hx
             ny = u[i, Y] + speed * hy
-        nx = min(max(nx, table[t, BOX_LEFT]), width - 1.0 - table[t, BOX_RIGHT])
-        ny = min(max(ny, table[t, BOX_UP]), height - 1.0 - table[t, BOX_DOWN])
-        if not _free_at(u, i, nx, ny, table, one, c):
-            if _free_at(u, i, nx, u[i, Y], table, one, c):
-                ny = u[i, Y]
-            elif _free_at(u, i, u[i, X], ny, table, one, c):
-                nx = u[i, X]
-            else:
-                continue
+        nx, ny, free = _allowed_step(u, i, nx, ny, table, t, width, height, one, c)
+        if not free:
+            continue
         if nx != u[i, X] or ny != u[i, Y]:
             u[i, X] = nx
             u[i, Y] = ny
@@ -880,6 +955,122 @@ def move_units(u, table, width: float, height: float, one: int, c, timing: int):
             movers = movers | (1 << i) if i < MASK_ROWS and movers >= 0 else -1
             n_moved += 1
     return changed, movers, n_moved
+
+
+@inline_kernel
+def halt_distance(speed: float, accel: float) -> float:
+    """How far a flingy mover at ``speed`` (1/256 px a frame) runs on while it brakes at ``accel``, in
+    1/256 px (OpenBW ``unit_halt_distance``, l. 13416-13425: speed^2 / accel / 2 in whole 1/256ths;
+    at the vulture's top speed 1707 and acceleration 100, 14569, flingy.dat's own halt distance)."""
+    if speed <= 0.0:
+        return 0.0
+    return math.floor(math.floor(speed * speed / accel) / 2.0)
+
+
+@inline_kernel
+def sliding(u, i: int, table) -> bool:
+    """Unit i is a flingy mover still running toward its destination (the engine's movement flag 2:
+    it is not at its move target and has speed)."""
+    return (table[int(u[i, TYPE]), ACCEL] > 0.0 and u[i, FLINGY_SPEED] > 0.0
+            and (u[i, X] != u[i, DEST_X] or u[i, Y] != u[i, DEST_Y]))
+
+
+@inline_kernel
+def stop_flingy(u, i: int, table) -> None:
+    """A flingy mover told to stand (``stop_flingy``, l. 1935-1949, through ``stop_unit``): if it is
+    moving, its destination becomes the point its halt distance ahead along its velocity, so it brakes
+    and slides there; otherwise where it stands."""
+    if sliding(u, i, table):
+        t = int(u[i, TYPE])
+        d = halt_distance(u[i, FLINGY_SPEED], table[t, ACCEL]) / FP
+        u[i, DEST_X] = u[i, X] + d * u[i, VEL_X]
+        u[i, DEST_Y] = u[i, Y] + d * u[i, VEL_Y]
+    else:
+        u[i, DEST_X] = u[i, X]
+        u[i, DEST_Y] = u[i, Y]
+
+
+@inline_kernel
+def _move_flingy(u, i: int, table, t: int, width: float, height: float, one: int, c, timing: int):
+    """One frame of living unit i (type t), moved by its flingy.dat physics (movement type 0: the
+    vulture), as OpenBW's ``update_unit_movement_values`` (l. 8795-8803) does it:
+
+    - The goal: a move order's point; an attack order's destination out of range (the chase's
+      remembered point, ``engine_orders``); standing (stopped, in range for its attack, or in an
+      attack's lock) the point ``stop_flingy`` set, where it slides to a stop. At rest and standing
+      it does nothing here (``engine_orders`` turns it toward its target).
+    - Its velocity turns toward the goal at half its turn rate (``unit_turn_rate``, l. 8624-8632), its
+      heading at the full rate (``update_unit_heading``, l. 8654-8679); unlike a walker it never
+      stands to turn: it runs on along its velocity.
+    - Its speed (``update_current_speed_towards_waypoint``, l. 8680-8746) grows by ``ACCEL`` a frame
+      up to ``TOP_SPEED`` while the velocity points at the goal or the goal is 32 px or more away (or
+      far enough for the turn still to come), and shrinks by ``ACCEL`` once its halt distance reaches
+      the distance left. At the goal it stops if its speed is under 192 (0.75 px a frame), and
+      otherwise brakes in place.
+    - It moves its speed along its velocity, or onto the goal when that is within this step
+      (``set_movement_values``, l. 8775-8793).
+
+    Ours: directions are exact (the engine's are 256ths of a turn); a unit starting from rest starts
+    with its velocity along its heading (the engine's velocity kept turning while it stood); a step
+    the collision rule refuses whole stops the unit (speed 0). Returns (what changed, whether it moved).
+    """
+    order = u[i, ORDER]
+    speed = u[i, FLINGY_SPEED]
+    stand = (u[i, LOCK] > 0.0 or u[i, WINDUP] > 0.0 or order == ORDER_STOP
+             or (order == ORDER_ATTACK and u[i, IN_RANGE] == 1.0))
+    if stand:
+        if speed == 0.0:
+            return 0, False
+        gx, gy = u[i, DEST_X], u[i, DEST_Y]
+    else:
+        gx, gy = _goal(u, i, timing)
+    accel = table[t, ACCEL]
+    dx, dy = gx - u[i, X], gy - u[i, Y]
+    dist = math.sqrt(dx * dx + dy * dy)
+    if dist < 1e-9:  # at its move target
+        u[i, FLINGY_SPEED] = 0.0 if speed < 192.0 else max(speed - accel, 0.0)
+        if order == ORDER_MOVE and not stand:
+            u[i, ORDER] = ORDER_STOP
+            u[i, DEST_X], u[i, DEST_Y] = u[i, X], u[i, Y]  # arrived: a stop here slides nowhere
+            return CH_ORDER, False
+        return 0, False
+    if speed == 0.0:
+        u[i, VEL_X], u[i, VEL_Y] = u[i, HX], u[i, HY]
+    ux, uy = dx / dist, dy / dist
+    vx, vy, vfacing = turn_toward(u[i, VEL_X], u[i, VEL_Y], ux, uy, table[t, COS_VELOCITY_TURN],
+                                  table[t, SIN_VELOCITY_TURN])
+    u[i, VEL_X], u[i, VEL_Y] = vx, vy
+    hx, hy, _ = turn_toward(u[i, HX], u[i, HY], ux, uy, table[t, COS_TURN], table[t, SIN_TURN])
+    u[i, HX], u[i, HY] = hx, hy
+    accelerate = vfacing == 1.0 or dist >= 32.0
+    if not accelerate:
+        # the frames the velocity still needs to turn (it turns half the turn rate a frame) times the
+        # speed: accelerate if the goal is half as far again as that (l. 8721-8727)
+        diff = math.acos(min(1.0, max(-1.0, vfacing))) / FULL_TURN * 256.0
+        rate = table[t, TURN_RATE] / FULL_TURN * 256.0
+        run = math.floor((2.0 * diff + rate - 1.0) / rate * speed / FP)
+        accelerate = run * 3 // 2 <= dist
+    if accelerate and halt_distance(speed, accel) >= dist * FP:
+        accelerate = False
+    speed = speed + accel if accelerate else speed - accel
+    speed = min(max(speed, 0.0), table[t, TOP_SPEED])
+    u[i, FLINGY_SPEED] = speed
+    step = speed / FP
+    if step >= dist:
+        nx, ny = gx, gy
+    else:
+        nx = u[i, X] + step * vx
+        ny = u[i, Y] + step * vy
+    nx, ny, free = _allowed_step(u, i, nx, ny, table, t, width, height, one, c)
+    if not free:
+        u[i, FLINGY_SPEED] = 0.0
+        return 0, False
+    if nx == u[i, X] and ny == u[i, Y]:
+        return 0, False
+    u[i, X] = nx
+    u[i, Y] = ny
+    u[i, SHOT_TARGET] = -1.0  # a unit that moved starts its next attack afresh
+    return CH_POS, True
 
 
 NEVER = 1 << 40  # a tick number beyond any game
@@ -1085,7 +1276,7 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
     ``frame``) ``engine_skip_quiet_ticks`` can play at once: ticks in which timers count down and
     standing units' attacks start (in the last of them only), but no bullet lands, nobody moves or
     turns, no order changes, no attack is under way and no re-stagger comes. 0 if the next tick does
-    more. Per unit: no new order pending; a bullet in flight stays in flight; stopped or dead: no
+    more. Per unit: no new order pending; no flingy mover has speed; a bullet in flight stays in flight; stopped or dead: no
     attack under way; moving: locked after a shot throughout; attacking: standing for its attack
     (IN_RANGE), none under way, its heading settled, and ``_standing_plan`` foresees it; no unit
     regenerates, and no type has the zergling's order rule (``ready_orders``, which this does not foresee)."""
@@ -1098,7 +1289,7 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
         return 0
     for i in range(u.shape[0]):
         if u[i, BULLET_TARGET] >= 0.0:
-            if table[int(u[i, TYPE]), FLIGHT_TOP] > 0.0:  # a flying shot: its landing is not foreseen
+            if table[int(u[i, TYPE]), FLIGHT_FOLLOWS] > 0.0:  # a shot following its target: its landing is not foreseen
                 return 0
             k = min(k, _steps_while_positive(u[i, BULLET_TIMER]) - 1)
             if k <= 0:
@@ -1107,7 +1298,7 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
             return 0
         if u[i, ALIVE] == 0.0:
             continue
-        if _pending_order(u, i):
+        if _pending_order(u, i) or u[i, FLINGY_SPEED] != 0.0:  # (a vulture with speed runs or brakes)
             return 0
         order = u[i, ORDER]
         if order == ORDER_STOP:
@@ -1170,7 +1361,7 @@ def tick(u, ev, table, reach, dist, width: float, height: float, rng, timing: in
     the units that moved or died, since nothing else changes it."""
     clear_events(ev)
     if timing == TIMING_ENGINE:
-        new_orders(u)
+        new_orders(u, table)
         restagger(u, frame)
     cool_down(u)
     if timing == TIMING_ENGINE and orders_on_ready(table):

@@ -44,6 +44,8 @@ from starcraft_rl.sim.battle import (
     SHOT_TARGET,
     TEAM,
     TYPE,
+    VEL_X,
+    VEL_Y,
     X,
     Y,
 )
@@ -64,7 +66,16 @@ from starcraft_rl.sim.settings import (
     parse_sides,
     scenario_name,
 )
-from starcraft_rl.sim.units import BOX_DOWN, BOX_LEFT, BOX_RIGHT, BOX_UP, HP_MAX, SHIELDS_MAX, unit_table
+from starcraft_rl.sim.units import (
+    ACCEL,
+    BOX_DOWN,
+    BOX_LEFT,
+    BOX_RIGHT,
+    BOX_UP,
+    HP_MAX,
+    SHIELDS_MAX,
+    unit_table,
+)
 
 __all__ = ["MAX_SIDE", "Scenario", "ScenarioError", "arena_of", "game_of", "make_scenario", "parse_sides",
            "reset_battle", "scenario_array", "shuffle_unit_list"]
@@ -222,6 +233,8 @@ def reset_battle(u, sc, table, rng) -> None:
         u[i, ALIVE] = 1.0
         u[i, TEAM] = BLUE if i < n_blue else RED
         u[i, HX], u[i, HY] = (1.0, 0.0) if i < n_blue else (-1.0, 0.0)
+        if table[t, ACCEL] > 0.0:  # a flingy mover's velocity starts along its heading
+            u[i, VEL_X], u[i, VEL_Y] = u[i, HX], u[i, HY]
     if formation == FORMATION_PLACED:
         _place_sides(u, n_blue, n_red, cx, cy, gap, jitter, mirror, table, width, height, rng)
         return

@@ -406,8 +406,8 @@ def _acquire(u, i: int, team: int, table, dist) -> int:
     centre ``xy_length`` among those within its acquisition range (box distance, ``units_distance``
     <= acquisition range, each type's own: sim/units.py; no playable type has a minimum range);
     every enemy is in the first priority class (``unit_target_attack_priority``, l. 1841: a target
-    that can attack the unit is class 0, and every playable type, marine, firebat, zergling,
-    hydralisk and zealot, can attack every other on the ground). Ties by row (the engine: the unit finder's
+    that can attack the unit is class 0, and every playable type, marine, firebat, vulture,
+    zergling, hydralisk, zealot and dragoon, can attack every other on the ground). Ties by row (the engine: the unit finder's
     order). -1 if none."""
     ti = int(u[i, TYPE])
     acq = table[ti, ACQUISITION_RANGE]

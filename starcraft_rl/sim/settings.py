@@ -49,10 +49,10 @@ of up to 8 facing the enemy (so 6v6 is one line of 6 a side); ``columns``, the s
 FORMATION = "placed"
 UNIT_NAMES = ("marine", "firebat", "vulture", "zergling", "hydralisk", "zealot", "dragoon")
 """Brood War's ground combat units (sim/units.py COMBAT), in the order a scenario name lists them"""
-PLAYABLE = ("marine", "firebat", "zergling", "hydralisk", "zealot", "dragoon")
-"""the types the tick plays (sim/units.py UNIT_TYPES, which asserts the two agree); the vulture needs a
-rule it does not have yet: its acceleration"""
-_NOT_YET = {"vulture": "its acceleration (flingy movement)"}
+PLAYABLE = UNIT_NAMES
+"""the types the tick plays (sim/units.py UNIT_TYPES, which asserts the two agree): all of them"""
+_NOT_YET: dict[str, str] = {}
+"""a type of UNIT_NAMES the tick cannot play yet, and the rule it lacks (none now)"""
 _NVM = re.compile(r"^(\d+)v(\d+)$")
 _GROUP = re.compile(r"^(\d+)([a-z]+)$")
 

@@ -7,8 +7,8 @@ movement are read from the game's iscript and flingy.dat (docs/unit-types.md: wh
 from and how a frame is counted).
 
 Which types play: the rows of ``UNIT_TYPES`` (``settings.PLAYABLE``, the scenario names' spelling).
-The vulture (it moves by flingy physics, with acceleration) needs a rule the tick does not have
-yet; its combat numbers are in ``COMBAT`` and the damage table tests them.
+All seven play. Six move by their Walking script (a fixed step a frame); the vulture moves by its
+flingy.dat physics (``ACCEL``, ``TOP_SPEED``: rules._move_flingy).
 """
 
 from __future__ import annotations
@@ -63,8 +63,15 @@ MAX_HITS = 3
 # speed, 1/256 px a frame; FLIGHT_TOP 0: the shot does not fly (it lands BULLET_DELAY frames on)
 FLIGHT_ACCEL = SHIFT_0 + MAX_HITS
 FLIGHT_TOP = FLIGHT_ACCEL + 1
+FLIGHT_FOLLOWS = FLIGHT_TOP + 1  # 1: the bullet follows its target (the dragoon's); 0: it flies to the point
+# its target stood at when it was made (the vulture's grenade; weapons.dat "fly"), its flight then known at once
+FLIGHT_FORWARD = FLIGHT_FOLLOWS + 1  # px ahead of the shooter (along its heading) where the bullet is made
+# a unit the engine moves by its flingy.dat physics (movement type 0, the vulture; rules._move_flingy):
+# its acceleration and top speed in 1/256 px a frame; ACCEL 0: the unit moves by its walk cycle below
+ACCEL = FLIGHT_FORWARD + 1
+TOP_SPEED = ACCEL + 1
 # walking: px moved in each frame of the walk cycle (the iscript's Walking "move" opcodes, one a frame)
-WALK_LEN = FLIGHT_TOP + 1  # frames in the cycle
+WALK_LEN = TOP_SPEED + 1  # frames in the cycle
 WALK_0 = WALK_LEN + 1  # WALK_0 .. WALK_0 + MAX_WALK - 1: the steps
 MAX_WALK = 8
 N_DATA_FIELDS = WALK_0 + MAX_WALK
@@ -73,7 +80,9 @@ COS_TURN = N_DATA_FIELDS
 SIN_TURN = N_DATA_FIELDS + 1
 COS_MOVE_ANGLE = N_DATA_FIELDS + 2
 COS_ATTACK_ANGLE = N_DATA_FIELDS + 3
-N_UNIT_FIELDS = N_DATA_FIELDS + 4
+COS_VELOCITY_TURN = N_DATA_FIELDS + 4  # a flingy mover's velocity turns at half its turn rate (unit_turn_rate)
+SIN_VELOCITY_TURN = N_DATA_FIELDS + 5
+N_UNIT_FIELDS = N_DATA_FIELDS + 6
 
 FULL_TURN = 2.0 * math.pi
 
@@ -124,6 +133,10 @@ MARINE = {
     "shift_2": 0.0,
     "flight_accel": 0.0,  # the Gauss Rifle's bullet appears at its target: no flight
     "flight_top": 0.0,
+    "flight_follows": 0.0,
+    "flight_forward": 0.0,
+    "accel": 0.0,  # moved by its Walking script (flingy.dat movement type 2), not by acceleration
+    "top_speed": 0.0,
     # the marine's Walking script moves 4 px in each of its 8 frames (iscript @0x71b6)
     "walk": (4.0,),
 }
@@ -223,14 +236,44 @@ DRAGOON = _iscript_mover(
     engine_first_shot=7.0, engine_repeat_shot=1.0,
     shields_max=80.0, size=float(SIZES["large"]), damage_type=float(DAMAGE_TYPES["explosive"]), hits=1.0,
     hp_regen=0.0, order_on_ready=0.0, hit_gap=0.0,
-    flight_accel=850.0, flight_top=17067.0,
+    flight_accel=850.0, flight_top=17067.0, flight_follows=1.0,
     # DragoonWalking: move 4, 6, 8, 8, 2, 2, 6, 6, loop (iscript.lua 9331-9357); as for the zergling, a
     # walk's first frame runs the script past its first move, so a cycle moves:
     walk=(6.0, 8.0, 8.0, 2.0, 2.0, 6.0, 6.0, 4.0),
 )
 
-UNIT_TYPES: dict[str, dict] = {"marine": MARINE, "firebat": FIREBAT, "zergling": ZERGLING, "hydralisk": HYDRALISK,
-                               "zealot": ZEALOT, "dragoon": DRAGOON}
+# The vulture: the one unit here the engine moves by its flingy.dat physics (movement type 0; flingy 88:
+# top speed 1707, acceleration 100, halt distance 14569, turn rate 40; ICE's copy of flingy.dat,
+# docs/unit-types.md section 4). BWAPI's topSpeed 6.4 px is a rounding; 1707 / 256 = 6.67 px a frame,
+# and 1707^2 / (2 x 100) = 14569 is BWAPI's own halt distance. No Walking script moves it (its
+# Walking is ``wait 125``): rules._move_flingy accelerates it, turns its velocity at half its turn
+# rate, brakes it within its halt distance, and slides it to a stop. Its Fragmentation Grenade
+# (weapons.dat behaviour 0 "fly", flingy 145: top speed 8533, acceleration 667; made 20 px ahead of
+# it, attack angle 64/256) is fired by ``wait 1, attackwith 1, gotorepeatattk`` (iscript 86, its
+# GndAttkInit and GndAttkRpt alike): at frame 0 of either attack, no lock after it.
+VULTURE = {
+    **MARINE,
+    "hp_max": 80.0, "armor": 0.0, "damage": 20.0, "cooldown": 30.0, "weapon_range": 160.0,
+    "box_left": 16.0, "box_up": 16.0, "box_right": 15.0, "box_down": 15.0,
+    "speed": 1707.0 / 256.0,  # its top speed, px a frame
+    "turn_rate": 40.0 * _TURN,
+    "move_angle": math.pi,  # a flingy mover never stands to turn (the 45 degree rule is movement type 2's)
+    "attack_angle": 64.0 * _TURN,
+    "first_attack_delay": math.nan, "repeat_attack_delay": math.nan,  # timing=frame: marines only
+    "bullet_delay": 1.0,  # unused: the grenade's flight is counted at the shot (rules._launch)
+    "move_lock": 0.0,  # gotorepeatattk right after attackwith
+    "acquisition_range": 160.0,  # units.dat 0 tiles, raised to the weapon's 5 (set_acquisition_ranges)
+    "sight_range": 256.0,  # BWAPI UnitType.cpp: 8 tiles
+    "engine_first_shot": 0.0, "engine_repeat_shot": 0.0,
+    "shields_max": 0.0, "size": float(SIZES["medium"]), "damage_type": float(DAMAGE_TYPES["concussive"]),
+    "hits": 1.0, "hp_regen": 0.0, "order_on_ready": 0.0, "hit_gap": 0.0,
+    "flight_accel": 667.0, "flight_top": 8533.0, "flight_follows": 0.0, "flight_forward": 20.0,
+    "accel": 100.0, "top_speed": 1707.0,
+    "walk": (1707.0 / 256.0,),  # unused (ACCEL > 0)
+}
+
+UNIT_TYPES: dict[str, dict] = {"marine": MARINE, "firebat": FIREBAT, "vulture": VULTURE, "zergling": ZERGLING,
+                               "hydralisk": HYDRALISK, "zealot": ZEALOT, "dragoon": DRAGOON}
 """the types that play, in the order of settings.UNIT_NAMES"""
 _FIELD_ORDER = [k for k in MARINE if k != "walk"]
 assert len(_FIELD_ORDER) == WALK_LEN
@@ -255,6 +298,8 @@ def unit_table(names: list[str] | tuple[str, ...] = ("marine",)) -> np.ndarray:
     table[:, SIN_TURN] = np.sin(table[:, TURN_RATE])
     table[:, COS_MOVE_ANGLE] = np.cos(table[:, MOVE_ANGLE])
     table[:, COS_ATTACK_ANGLE] = np.cos(table[:, ATTACK_ANGLE])
+    table[:, COS_VELOCITY_TURN] = np.cos(table[:, TURN_RATE] / 2.0)
+    table[:, SIN_VELOCITY_TURN] = np.sin(table[:, TURN_RATE] / 2.0)
     return table
 
 

@@ -41,10 +41,10 @@ from starcraft_rl.sim.rules import land_bullets, regenerate, regenerates
 from starcraft_rl.sim.scenarios import Scenario, arena_of, game_of
 from starcraft_rl.sim.scripts import script_index
 from starcraft_rl.sim.settings import FRAMES_PER_SECOND, GameSettings
-from starcraft_rl.sim.units import BULLET_DELAY
 
-FORMAT = 5
-"""5: the battle's ``hit_next`` field (the firebat's flames) and ``bullet_x``, ``bullet_y`` and
+FORMAT = 6
+"""6: the battle's ``flingy_speed``, ``vel_x`` and ``vel_y`` (the vulture's flingy movement); a format 5
+recording (35 fields) is read with them zero. 5: the battle's ``hit_next`` field (the firebat's flames) and ``bullet_x``, ``bullet_y`` and
 ``bullet_speed`` (the dragoon's flying shot); a format 4 recording (31 fields) is read with them zero. 4: the battle's ``walk_phase`` and ``hits_left`` fields and the header's ``scenario.types``
 (other unit types than the marine, issue 26); a format 3 recording (29 fields, marines only) is read
 with them zero. 3: the battle's ``shields`` field (issue 26). 2: the battle's fields of ``timing=engine`` (order and
@@ -52,17 +52,19 @@ chase timers, chase destination, the order last seen, the unit list's rank) and 
 ``timing`` and ``scenario.formation``. A format 2 recording (28 fields, marines only) is read with no
 shields; a format 1 recording (19 fields, made under run format 2's rules: ``timing=frame``,
 ``formation=line``) with all those fields zero and those rules named."""
-FORMATS = (1, 2, 3, 4, 5)
+FORMATS = (1, 2, 3, 4, 5, 6)
 FIELD_NAMES = (
     "x", "y", "hx", "hy", "hp", "alive", "team", "type", "cooldown", "windup", "lock", "order",
     "order_target", "order_x", "order_y", "shot_target", "bullet_target", "bullet_timer", "in_range",
     "order_timer", "move_timer", "dest_x", "dest_y", "seen_order", "seen_target", "seen_x", "seen_y", "list_rank",
     "shields", "walk_phase", "hits_left", "hit_next", "bullet_x", "bullet_y", "bullet_speed",
+    "flingy_speed", "vel_x", "vel_y",
 )
 FORMAT_1_FIELDS = 19
 FORMAT_2_FIELDS = 28
 FORMAT_3_FIELDS = 29
 FORMAT_4_FIELDS = 31
+FORMAT_5_FIELDS = 35
 EVENT_NAMES = ("dealt", "received", "kills", "shots", "died", "hit_by", "hit_on")
 assert len(FIELD_NAMES) == B.N_FIELDS and len(EVENT_NAMES) == B.N_EVENTS
 
@@ -184,7 +186,7 @@ def record_agent(weights, agent: AgentConfig, settings: GameSettings, red: str, 
 def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:
     """The event matrices (frames + 1, units, N_EVENTS) of a game, rebuilt from its battle matrices.
 
-    A shot fired in frame f leaves a bullet with the full flight time at f's end; the bullets of frame
+    A shot fired in frame f leaves a bullet at f's end where none was left after f's landing; the bullets of frame
     f land as the tick lands them: the simulator's own ``rules.land_bullets`` on a copy of frame
     f - 1, after that frame's regeneration (``rules.regenerate``), so hits, damage and kills are the
     tick's. (A test holds the whole to the simulator's recorded events.)
@@ -200,8 +202,8 @@ def events_from_battle(battle: np.ndarray, table: np.ndarray) -> np.ndarray:
         if regen:
             regenerate(u, table)
         land_bullets(u, e, table)
-        types = now[:, B.TYPE].astype(np.int64)
-        e[:, B.SHOTS] = (now[:, B.BULLET_TARGET] >= 0) & (now[:, B.BULLET_TIMER] == table[types, BULLET_DELAY])
+        # a unit with a bullet whose last one (if any) landed in this frame's landing has just fired
+        e[:, B.SHOTS] = (now[:, B.BULLET_TARGET] >= 0) & (u[:, B.BULLET_TARGET] < 0)
         e[:, B.DIED] = (prev[:, B.ALIVE] == 1.0) & (now[:, B.ALIVE] == 0.0)
     return ev
 
@@ -241,9 +243,10 @@ def load(path: str | Path) -> Recording:
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - FORMAT_1_FIELDS,))], axis=2)
         header = {**header, "timing": "frame", "fields": list(FIELD_NAMES),
                   "scenario": {**header.get("scenario", {}), "formation": "line"}}
-    elif battle.ndim == 3 and battle.shape[2] == {2: FORMAT_2_FIELDS, 3: FORMAT_3_FIELDS, 4: FORMAT_4_FIELDS}.get(header["format"]):
+    elif battle.ndim == 3 and battle.shape[2] == {2: FORMAT_2_FIELDS, 3: FORMAT_3_FIELDS, 4: FORMAT_4_FIELDS,
+                                                            5: FORMAT_5_FIELDS}.get(header["format"]):
         # formats 2 and 3, marines only: no shields, walk phase or hits to come; format 4: no firebat or
-        # dragoon (FORMAT)
+        # dragoon; format 5: no vulture (FORMAT)
         battle = np.concatenate([battle, np.zeros(battle.shape[:2] + (B.N_FIELDS - battle.shape[2],))], axis=2)
         header = {**header, "fields": list(FIELD_NAMES)}
     try:

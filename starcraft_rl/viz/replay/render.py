@@ -110,8 +110,10 @@ def vision_grids(rec: Recording, unit: int, f: int, table=None) -> tuple[np.ndar
     return x[: N_GRIDS * g * g].reshape(N_GRIDS, g, g), cand
 
 
-TYPE_MARKS = {"marine": "m", "firebat": "fb", "zergling": "zl", "hydralisk": "hy", "zealot": "zt"}
-"""the mark after a unit's row number in a scenario of other types than the marine"""
+TYPE_MARKS = {"marine": "m", "firebat": "fb", "vulture": "vu", "zergling": "zl", "hydralisk": "hy", "zealot": "zt",
+              "dragoon": "dg"}
+"""the mark after a unit's row number in a scenario of other types than the marine, one a type of
+settings.UNIT_NAMES (tests/test_replay.py holds them to it)"""
 
 
 def unit_labels(rec: Recording) -> list[str]:
