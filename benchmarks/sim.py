@@ -10,8 +10,8 @@ cost of a frame per unit.
 - The second table, for 3v3 and 6v6: focus_fire with every frame played in full, ``builtin`` on
   both sides (a script the shortcuts do not apply to), and ``random`` against ``attack_closest``
   (issue 12's duel) with and without the shortcuts, so the shortcuts' share is plain.
-- The third, issue 26's: the mixed 6v6 ``MIXED_6V6`` beside marines' 6v6, builtin against builtin
-  and focus_fire against builtin.
+- The third, issue 26's: the mixed 6v6s ``MIXED_6V6`` and ``FLINGY_6V6`` beside marines' 6v6, builtin
+  against builtin and focus_fire against builtin.
 
 Every row plays ``play_scripted_games`` at its defaults (seed 0, time limit 2400 frames, no command
 latency; ``scrl duel`` plays ``latency=2``) in batches of about 0.1 s of new game indices until
@@ -33,6 +33,8 @@ SCENARIOS = ("3v3", "6v6", "12v12", "24v24", "48v48")
 SECONDS = 3.0  # measured time per scenario
 MIXED_6V6 = "4marine+2zealot_vs_3zergling+3hydralisk"
 """a mixed 6v6 (issue 26): the README's games a second of mixed armies"""
+FLINGY_6V6 = "3marine+1firebat+2vulture_vs_2zergling+2hydralisk+2dragoon"
+"""a mixed 6v6 with vultures (flingy movement) and dragoons (flying shots): every rule of issue 26"""
 
 
 def measure(scenario: str, seconds: float = SECONDS, script: str = "focus_fire", shortcuts: bool = True,
@@ -124,13 +126,13 @@ def main(seconds: float | None = None) -> list[dict]:
     print("\nmixed armies (issue 26), 6 a side, beside marines: builtin on both sides, and focus_fire"
           " against builtin (regeneration and the zergling's order rule leave no quiet frames to skip):")
     mixed = []
-    for scenario in ("6v6", MIXED_6V6):
+    for scenario in ("6v6", MIXED_6V6, FLINGY_6V6):
         mixed.append(measure(scenario, seconds, "builtin"))
         mixed.append(measure(scenario, seconds, "focus_fire", red="builtin"))
-    head = f"{'scenario':>40} {'blue vs red':>24} {'games/s':>10} {'frames/s':>11} {'frames/game':>11}"
+    head = f"{'scenario':>58} {'blue vs red':>24} {'games/s':>10} {'frames/s':>11} {'frames/game':>11}"
     print(head + "\n" + "-" * len(head))
     for r in mixed:
-        print(f"{r['scenario']:>40} {r['script'] + ' vs ' + r['red']:>24} {r['games_per_second']:>10,.0f} "
+        print(f"{r['scenario']:>58} {r['script'] + ' vs ' + r['red']:>24} {r['games_per_second']:>10,.0f} "
               f"{r['frames_per_second']:>11,.0f} {r['mean_frames']:>11.1f}")
     return rows + extra + mixed
 
