@@ -1,0 +1,58 @@
+scenario: 6v6
+algo:
+  name: ppo
+  hidden: 64
+  learning_rate: 0.0005
+  discount: 0.99
+  temperature_start: 0.51
+  temperature_decay: 0.995
+  temperature_every: 100
+  nfs_every: 50
+  nfs_passes: 5
+  nfs_window: 50
+  nfs_epochs: 1
+  init_scale: 1.0
+  output_init_scale: 0.0
+  precision: float32
+  ppo_depth: 2
+  ppo_lambda: 0.95
+  ppo_clip: 0.2
+  ppo_epochs: 5
+  ppo_minibatches: 1
+  ppo_entropy: 0.01
+  ppo_value_coeff: 1.0
+  ppo_max_grad_norm: 10.0
+  ppo_games_per_batch: 32
+  ppo_decision_interval: 8
+  ppo_critic: local
+agent:
+  max_units: 6
+  grid_cells: 9
+  cell_size: 32.0
+  near_distance: 224.0
+  action_time_limit: 48
+  reach_margin: 17.0
+  surrounded_threshold: 0.25
+  evade_hold_frames: 8
+  stmr_decay: 0.8
+  kill_reward: 60.0
+  win_reward: 60.0
+  loss_reward: -60.0
+  timeout_reward: -60.0
+  reward_scale: 0.016666666666666666
+  temperature_units: raw
+  dead_reward: mean_living
+  end_reward: all
+seed: 2
+games: 50000
+opponent: focus_fire
+init: ${runs}/3v3_ppo/seed${seed}
+init_output: keep
+init_exploration: restart
+time_limit: 2400
+latency: 2
+timing: engine
+formation: placed
+checkpoint_every: 1000
+progress: true
+runs: /work/scratch/baselines2_focus_fire/runs

@@ -1,0 +1,4 @@
+- experiment=6v6_ppo
+- seed=2
+- opponent=focus_fire
+- runs=/work/scratch/baselines2_focus_fire/runs
