@@ -769,6 +769,7 @@ def engine_orders(u, ev, table, reach, rng) -> int:
     the animation's end) is the movement lock after the shot (6 frames, the same end).
     """
     changed = 0
+    flingy = any_type_has(table, ACCEL)  # (once: a marine-only game reads no unit's ACCEL below)
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0:
             continue
@@ -797,7 +798,7 @@ def engine_orders(u, ev, table, reach, rng) -> int:
                 changed |= CH_EVENTS
         committed = u[i, WINDUP] > 0.0
         # a flingy mover sliding to a halt turns with its movement (_move_flingy), not toward its target
-        locked = u[i, LOCK] != 0.0 or sliding(u, i, table)
+        locked = u[i, LOCK] != 0.0 or (flingy and sliding(u, i, table))
         if not order_frame:
             if u[i, IN_RANGE] == 1.0 and not locked and not committed:
                 _turn_unit(u, i, u[j, X], u[j, Y], table, t)
@@ -1287,6 +1288,7 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
     k = min(k, to_restagger)
     if k <= 0:
         return 0
+    flingy = any_type_has(table, ACCEL)
     for i in range(u.shape[0]):
         if u[i, BULLET_TARGET] >= 0.0:
             if table[int(u[i, TYPE]), FLIGHT_FOLLOWS] > 0.0:  # a shot following its target: its landing is not foreseen
@@ -1298,7 +1300,7 @@ def engine_quiet_ticks(u, table, reach, limit: int, frame: int) -> int:
             return 0
         if u[i, ALIVE] == 0.0:
             continue
-        if _pending_order(u, i) or u[i, FLINGY_SPEED] != 0.0:  # (a vulture with speed runs or brakes)
+        if _pending_order(u, i) or (flingy and u[i, FLINGY_SPEED] != 0.0):  # (a vulture with speed runs or brakes)
             return 0
         order = u[i, ORDER]
         if order == ORDER_STOP:
