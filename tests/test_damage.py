@@ -103,8 +103,7 @@ def test_the_marines_numbers_are_the_tables():
 # --- the same attacks landed by the simulator (rules.land_bullets) ---------------------------------------
 def _table(*names):
     """Unit table rows with the marine's movement and timing and each named type's combat numbers: every
-    pair of the seven, the four that play (units.UNIT_TYPES) and the three that do not yet alike (the
-    damage rule is the same for all)."""
+    pair of the seven alike (the damage rule is the same for all, whatever a type's movement and timing)."""
     from starcraft_rl.sim import units as U
 
     rows = []
