@@ -75,8 +75,6 @@ from starcraft_rl.sim.units import (
 )
 from starcraft_rl.sim.units import COOLDOWN as NOMINAL_COOLDOWN
 
-_SCALE = OWN_TYPE_SCALES
-
 
 @inline_kernel
 def life_fraction(u, k: int, table) -> float:
@@ -218,7 +216,7 @@ def sense_shared(u, i: int, table, ap, n_ally0: int, n_enemy0: int, x, order_buf
             k = order_buf[s]
             x[off + s] = life_fraction(u, k, table)
     if ap[AP_OWN_TYPE]:
-        own_type_inputs(table, ti, x[base + N_SCALARS + 2 * m - 1 : base + N_SCALARS + 2 * m - 1 + N_OWN_TYPE])
+        own_type_inputs(table, ti, x[x.shape[0] - N_OWN_TYPE :])  # the vector's last entries (layout.py)
 
 
 @inline_kernel
@@ -227,15 +225,15 @@ def own_type_inputs(table, t: int, out) -> None:
     is and does, each over its fixed scale. Size and damage type (the engine's numbers, sim/damage.py)
     become 0, 0.5 and 1: small / medium / large, normal / concussive / explosive."""
     life = table[t, HP_MAX] + table[t, SHIELDS_MAX]
-    out[OWN_LIFE] = life / _SCALE[OWN_LIFE]
-    out[OWN_SHIELD_SHARE] = table[t, SHIELDS_MAX] / life / _SCALE[OWN_SHIELD_SHARE]
-    out[OWN_ARMOR] = table[t, ARMOR] / _SCALE[OWN_ARMOR]
-    out[OWN_SIZE] = (table[t, SIZE] - SIZE_SMALL) / 2.0 / _SCALE[OWN_SIZE]
-    out[OWN_RANGE] = table[t, WEAPON_RANGE] / _SCALE[OWN_RANGE]
-    out[OWN_DAMAGE] = table[t, DAMAGE] * table[t, HITS] / _SCALE[OWN_DAMAGE]
-    out[OWN_COOLDOWN] = table[t, NOMINAL_COOLDOWN] / _SCALE[OWN_COOLDOWN]
-    out[OWN_SPEED] = table[t, SPEED] / _SCALE[OWN_SPEED]
-    out[OWN_DAMAGE_TYPE] = (DAMAGE_NORMAL - table[t, DAMAGE_TYPE]) / 2.0 / _SCALE[OWN_DAMAGE_TYPE]
+    out[OWN_LIFE] = life / OWN_TYPE_SCALES[OWN_LIFE]
+    out[OWN_SHIELD_SHARE] = table[t, SHIELDS_MAX] / life / OWN_TYPE_SCALES[OWN_SHIELD_SHARE]
+    out[OWN_ARMOR] = table[t, ARMOR] / OWN_TYPE_SCALES[OWN_ARMOR]
+    out[OWN_SIZE] = (table[t, SIZE] - SIZE_SMALL) / 2.0 / OWN_TYPE_SCALES[OWN_SIZE]
+    out[OWN_RANGE] = table[t, WEAPON_RANGE] / OWN_TYPE_SCALES[OWN_RANGE]
+    out[OWN_DAMAGE] = table[t, DAMAGE] * table[t, HITS] / OWN_TYPE_SCALES[OWN_DAMAGE]
+    out[OWN_COOLDOWN] = table[t, NOMINAL_COOLDOWN] / OWN_TYPE_SCALES[OWN_COOLDOWN]
+    out[OWN_SPEED] = table[t, SPEED] / OWN_TYPE_SCALES[OWN_SPEED]
+    out[OWN_DAMAGE_TYPE] = (DAMAGE_NORMAL - table[t, DAMAGE_TYPE]) / 2.0 / OWN_TYPE_SCALES[OWN_DAMAGE_TYPE]
 
 
 @kernel

@@ -302,7 +302,7 @@ def new_orders(u, table) -> None:
     order (``builtin`` does that at its order frames); here any change of target is a new order, so
     such a switch starts the next attack from rest (two frames to the shot, not zero).
 
-    A flingy mover (the vulture) told to stop brakes and slides to its halt point (``stop_flingy``)."""
+    A flingy mover (the vulture) told to stop brakes and slides to its halt point (``stop_unit``)."""
     for i in range(u.shape[0]):
         if u[i, ALIVE] == 0.0:
             continue
@@ -317,7 +317,7 @@ def new_orders(u, table) -> None:
             u[i, IN_RANGE] = 0.0
             u[i, SHOT_TARGET] = -1.0
             if u[i, ORDER] == ORDER_STOP and table[int(u[i, TYPE]), ACCEL] > 0.0:
-                stop_flingy(u, i, table)  # a vulture told to stop slides to a halt
+                stop_unit(u, i, table)  # a vulture told to stop slides to a halt
 
 
 @inline_kernel
@@ -786,8 +786,8 @@ def engine_orders(u, ev, table, reach, rng) -> int:
             u[i, IN_RANGE] = 0.0
             u[i, ORDER] = ORDER_STOP
             u[i, SEEN_ORDER] = ORDER_STOP
-            if table[int(u[i, TYPE]), ACCEL] > 0.0:
-                stop_flingy(u, i, table)
+            if flingy and table[int(u[i, TYPE]), ACCEL] > 0.0:
+                stop_unit(u, i, table)
             changed |= CH_ORDER
             continue
         t = int(u[i, TYPE])
@@ -810,13 +810,9 @@ def engine_orders(u, ev, table, reach, rng) -> int:
                 u[i, DEST_Y] = u[j, Y]
                 u[i, MOVE_TIMER] = MOVE_TARGET_TIMER
             continue
-        if u[i, IN_RANGE] == 0.0:  # stop_unit
-            if table[t, ACCEL] > 0.0:
-                stop_flingy(u, i, table)  # (sliding from here on: no turning toward the target)
-                locked = locked or sliding(u, i, table)
-            else:
-                u[i, DEST_X] = u[i, X]
-                u[i, DEST_Y] = u[i, Y]
+        if u[i, IN_RANGE] == 0.0:
+            stop_unit(u, i, table)
+            locked = locked or (flingy and sliding(u, i, table))  # a sliding vulture turns with its movement
             u[i, MOVE_TIMER] = MOVE_TARGET_TIMER
         u[i, IN_RANGE] = 1.0
         facing = 1.0
@@ -977,10 +973,14 @@ def sliding(u, i: int, table) -> bool:
 
 
 @inline_kernel
-def stop_flingy(u, i: int, table) -> None:
-    """A flingy mover told to stand (``stop_flingy``, l. 1935-1949, through ``stop_unit``): if it is
-    moving, its destination becomes the point its halt distance ahead along its velocity, so it brakes
-    and slides there; otherwise where it stands."""
+def stop_unit(u, i: int, table) -> None:
+    """Unit i told to stand (``stop_unit``, l. 1951-1960, and its ``stop_flingy``, l. 1935-1949): its
+    destination is where it stands; a flingy mover still moving (``sliding``) gets the point its halt
+    distance ahead along its velocity instead, so it brakes and slides there.
+
+    ``engine_orders`` calls it for every unit that comes into range (a walker's destination is then
+    its own position, as before the vulture), ``new_orders`` and a dead target's stop only for flingy
+    movers: a walker never reads the destination an order to stop would set."""
     if sliding(u, i, table):
         t = int(u[i, TYPE])
         d = halt_distance(u[i, FLINGY_SPEED], table[t, ACCEL]) / FP
@@ -998,7 +998,7 @@ def _move_flingy(u, i: int, table, t: int, width: float, height: float, one: int
 
     - The goal: a move order's point; an attack order's destination out of range (the chase's
       remembered point, ``engine_orders``); standing (stopped, in range for its attack, or in an
-      attack's lock) the point ``stop_flingy`` set, where it slides to a stop. At rest and standing
+      attack's lock) the point ``stop_unit`` set, where it slides to a stop. At rest and standing
       it does nothing here (``engine_orders`` turns it toward its target).
     - Its velocity turns toward the goal at half its turn rate (``unit_turn_rate``, l. 8624-8632), its
       heading at the full rate (``update_unit_heading``, l. 8654-8679); unlike a walker it never
